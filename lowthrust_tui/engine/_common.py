@@ -1,0 +1,191 @@
+"""Shared engine machinery: unit constants, broadcasting, result objects, vectorised roots.
+
+Everything here is plain numpy; scipy is imported lazily by the modules that need it so
+that importing the engine stays fast.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+
+import numpy as np
+
+SECONDS_PER_DAY = 86400.0
+#: J [m^2/s^3] x T [days] -> (km/s)^2 : 86400 s/day / 1e6 (m/km)^2
+JT_TO_KM2_S2 = 0.0864
+#: gamma^2 = alpha_w [kg/kW] J [m^2/s^3] / 2000  (Section II, gamma^2 = alpha_w J / 2)
+GAMMA2_PER_ALPHA_J = 1.0 / 2000.0
+STANDARD_GRAVITY_M_S2 = 9.80665
+
+
+def as_arrays(*values):
+    """Broadcast the inputs to float arrays.
+
+    Returns ``(arrays, scalar)``; ``scalar`` is True when every input was a scalar, so the
+    caller can hand back plain floats.
+    """
+    scalar = all(np.ndim(v) == 0 for v in values)
+    arrays = np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values])
+    return [np.array(a, dtype=float) for a in arrays], scalar
+
+
+def plain(value):
+    """A 0-d array or numpy scalar as a Python float/bool; arrays unchanged."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.floating | np.integer):
+        return float(value)
+    return value
+
+
+class EngineResult:
+    """Mixin for the engine's frozen result dataclasses."""
+
+    def as_dict(self) -> dict:
+        """The result's fields as a plain dict (arrays become lists)."""
+        out = {}
+        for field in dataclasses.fields(self):
+            value = plain(getattr(self, field.name))
+            if isinstance(value, np.ndarray):
+                value = value.tolist()
+            out[field.name] = value
+        return out
+
+
+def finish(scalar: bool, values: dict) -> dict:
+    """Turn 0-d arrays into Python scalars when every input was a scalar."""
+    if not scalar:
+        return values
+    return {key: plain(value) for key, value in values.items()}
+
+
+def describe_infeasible(feasible, codes, messages: dict[int, str], scalar: bool) -> str:
+    """A human-readable reason for an infeasible result.
+
+    ``codes`` is an integer array (0 = feasible) indexing ``messages``. For a scalar result
+    the reason of that point is returned ('' when feasible); for arrays, the first reason
+    and the count.
+    """
+    feasible = np.asarray(feasible)
+    codes = np.asarray(codes)
+    if scalar:
+        return "" if bool(feasible) else messages.get(int(codes), "infeasible")
+    bad = ~feasible
+    n_bad = int(bad.sum())
+    if n_bad == 0:
+        return ""
+    first = int(codes[bad].ravel()[0])
+    return f"{messages.get(first, 'infeasible')} (infeasible at {n_bad} of {feasible.size} points)"
+
+
+def find_root(
+    func: Callable[[np.ndarray], np.ndarray],
+    lo,
+    hi,
+    *,
+    xtol: float = 0.0,
+    rtol: float = 1e-13,
+    maxiter: int = 100,
+) -> np.ndarray:
+    """Elementwise root of ``func`` in the brackets ``[lo, hi]`` (Chandrupatla's method).
+
+    A vectorised bracketing solver: inverse quadratic interpolation where it is safe,
+    bisection otherwise, so it never leaves the bracket and converges superlinearly.
+    ``func`` is evaluated on whole arrays. Elements whose bracket holds no sign change
+    (or is NaN) come back as NaN.
+
+    >>> import numpy as np
+    >>> r = find_root(lambda x: x**3 - x - np.array([1.0, 2.0]), 1.0, 3.0)
+    >>> np.round(r, 10).tolist()
+    [1.3247179572, 1.5213797068]
+    """
+    a = np.array(lo, dtype=float)
+    b = np.array(hi, dtype=float)
+    a, b = np.broadcast_arrays(a, b)
+    a, b = a.copy(), b.copy()
+    fa = np.asarray(func(a), dtype=float)
+    fb = np.asarray(func(b), dtype=float)
+    a, b, fa, fb = (np.array(v, dtype=float) for v in np.broadcast_arrays(a, b, fa, fb))
+    valid = np.isfinite(fa) & np.isfinite(fb) & (np.sign(fa) * np.sign(fb) <= 0)
+    # the algorithm keeps (a, fa) the newest point, (b, fb) the one across the root,
+    # (c, fc) the previous a.
+    c, fc = a.copy(), fa.copy()
+    t = np.full(a.shape, 0.5)
+    done = ~valid | (fa == 0) | (fb == 0)
+    root = np.where(fa == 0, a, np.where(fb == 0, b, np.nan))
+    eps = np.finfo(float).eps
+    for _ in range(maxiter):
+        if done.all():
+            break
+        xt = a + t * (b - a)
+        ft = np.asarray(func(xt), dtype=float)
+        ft = np.broadcast_to(ft, a.shape)
+        same = np.sign(ft) == np.sign(fa)
+        # where f(xt) has the sign of f(a): c <- a; else c <- b, b <- a
+        c = np.where(same, a, b)
+        fc = np.where(same, fa, fb)
+        b = np.where(same, b, a)
+        fb = np.where(same, fb, fa)
+        a, fa = xt, ft
+        use_a = np.abs(fa) < np.abs(fb)
+        xm = np.where(use_a, a, b)
+        fm = np.where(use_a, fa, fb)
+        tol = 2.0 * eps * np.abs(xm) + 0.5 * xtol + rtol * np.abs(xm)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tlim = tol / np.abs(b - c)
+            converged = (tlim > 0.5) | (fm == 0) | ~np.isfinite(tlim)
+            newly = converged & ~done
+            root = np.where(newly, xm, root)
+            done = done | converged
+            xi = (a - b) / (c - b)
+            phi = (fa - fb) / (fc - fb)
+            iqi = (phi**2 < xi) & ((1 - phi) ** 2 < 1 - xi)
+            t_iqi = fa / (fb - fa) * fc / (fb - fc) + (c - a) / (b - a) * fa / (fc - fa) * fb / (
+                fc - fb
+            )
+        t = np.where(iqi & np.isfinite(t_iqi), t_iqi, 0.5)
+        t = np.clip(t, np.minimum(tlim, 0.5), np.maximum(1 - tlim, 0.5))
+        t = np.where(np.isfinite(t), t, 0.5)
+    # anything still running after maxiter: best point so far
+    root = np.where(done, root, np.where(np.abs(fa) < np.abs(fb), a, b))
+    root = np.where(valid | (fa == 0), root, np.nan)
+    return root
+
+
+def bracket_increasing(
+    func: Callable[[np.ndarray], np.ndarray],
+    lo,
+    hi,
+    *,
+    grow: float = 2.0,
+    maxiter: int = 60,
+    floor: float = 0.0,
+):
+    """Widen positive brackets ``[lo, hi]`` until ``func(lo) < 0 < func(hi)`` elementwise.
+
+    For a function that is negative below its root and positive above it (NaN counts as
+    "below", i.e. the variable is too small). ``lo`` shrinks geometrically towards
+    ``floor``, ``hi`` grows. Returns ``(lo, hi, ok)``.
+    """
+    lo = np.array(lo, dtype=float)
+    hi = np.array(hi, dtype=float)
+    lo, hi = (v.copy() for v in np.broadcast_arrays(lo, hi))
+    for _ in range(maxiter):
+        flo = np.asarray(func(lo), dtype=float)
+        fhi = np.asarray(func(hi), dtype=float)
+        lo_bad = flo >= 0
+        hi_bad = ~(fhi > 0)
+        if not (lo_bad.any() or hi_bad.any()):
+            break
+        # a point that is already "above" serves as the new upper end, and vice versa
+        hi = np.where(lo_bad, np.minimum(hi, lo), hi)
+        lo = np.where(lo_bad, floor + (lo - floor) / grow, lo)
+        lo = np.where(hi_bad & ~lo_bad, np.maximum(lo, hi), lo)
+        hi = np.where(hi_bad, hi * grow, hi)
+    flo = np.asarray(func(lo), dtype=float)
+    fhi = np.asarray(func(hi), dtype=float)
+    ok = (flo < 0) & (fhi > 0) | (flo == 0) | (fhi == 0)
+    return lo, hi, ok
