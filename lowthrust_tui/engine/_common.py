@@ -176,14 +176,14 @@ def bracket_increasing(
     for _ in range(maxiter):
         flo = np.asarray(func(lo), dtype=float)
         fhi = np.asarray(func(hi), dtype=float)
-        lo_bad = flo >= 0
-        hi_bad = ~(fhi > 0)
+        lo_bad = flo > 0
+        hi_bad = (fhi < 0) | np.isnan(fhi)
         if not (lo_bad.any() or hi_bad.any()):
             break
-        # a point that is already "above" serves as the new upper end, and vice versa
+        # a point found on the far side of the root becomes the other end of the bracket
         hi = np.where(lo_bad, np.minimum(hi, lo), hi)
         lo = np.where(lo_bad, floor + (lo - floor) / grow, lo)
-        lo = np.where(hi_bad & ~lo_bad, np.maximum(lo, hi), lo)
+        lo = np.where(hi_bad & ~lo_bad & (fhi < 0), np.maximum(lo, hi), lo)
         hi = np.where(hi_bad, hi * grow, hi)
     flo = np.asarray(func(lo), dtype=float)
     fhi = np.asarray(func(hi), dtype=float)

@@ -27,4 +27,4 @@ def test_bracket_increasing_widens_both_ways():
     target = np.array([1e-3, 1.0, 1e4])
     lo, hi, ok = bracket_increasing(lambda x: np.log(x / target), 1.0, 2.0)
     assert ok.all()
-    assert (lo < target).all() and (hi > target).all()
+    assert (lo <= target).all() and (hi >= target).all()
