@@ -1,0 +1,321 @@
+"""The mission schema: one description of every mission-file field.
+
+The TOML validator, the app's form labels, units, validators and help, the CLI help and the
+docs are all generated from :data:`FIELDS`. A new input is one entry here.
+
+Keys are dotted paths ``section.key``; the app's widget id for a field is its path with the
+dot replaced by a hyphen (``powerplant-specific_mass_kg_per_kw``).
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from dataclasses import dataclass
+from typing import Any
+
+HELIOCENTRIC_TARGETS = ("mercury", "jupiter", "saturn", "uranus")
+SPIRAL_PLANETS = (
+    "mercury", "venus", "earth", "mars", "jupiter", "saturn", "uranus", "neptune", "pluto",
+)
+THRUSTER_MASS_MODELS = (
+    "none",
+    "electron-bombardment-1",
+    "electron-bombardment-2",
+    "contact-1",
+    "contact-2",
+    "electron-bombardment-1-polynomial",
+    "electron-bombardment-2-polynomial",
+    "contact-1-polynomial",
+    "contact-2-polynomial",
+)
+
+
+@dataclass(frozen=True)
+class Field:
+    """One mission-file input.
+
+    ``kind`` is ``"float"``, ``"str"`` or ``"choice"``. Numeric ranges are inclusive unless
+    ``min_exclusive``/``max_exclusive``. ``default is None`` with ``required=False`` means the
+    field is optional and, when absent, switches something off (e.g. a system variation).
+    """
+
+    section: str
+    key: str
+    label: str
+    kind: str = "float"
+    symbol: str = ""
+    unit: str = ""
+    default: Any = None
+    required: bool = False
+    minimum: float | None = None
+    maximum: float | None = None
+    min_exclusive: bool = False
+    max_exclusive: bool = False
+    choices: tuple[str, ...] = ()
+    help: str = ""
+    reference: str = ""
+
+    @property
+    def path(self) -> str:
+        """Dotted key path, e.g. ``powerplant.specific_mass_kg_per_kw``."""
+        return f"{self.section}.{self.key}"
+
+    @property
+    def widget_id(self) -> str:
+        """The app's id for this field's input: ``section-key``."""
+        return f"{self.section}-{self.key}"
+
+    def range_text(self) -> str:
+        """The allowed values in words, e.g. ``0 < value <= 500``."""
+        if self.kind == "choice":
+            return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind != "float":
+            return "text"
+        parts = []
+        if self.minimum is not None:
+            parts.append(f"{_fmt(self.minimum)} {'<' if self.min_exclusive else '<='} ")
+        parts.append("value")
+        if self.maximum is not None:
+            parts.append(f" {'<' if self.max_exclusive else '<='} {_fmt(self.maximum)}")
+        return "".join(parts) if len(parts) > 1 else "a number"
+
+    def validate(self, value: Any) -> Any:
+        """The value converted to its type, or :class:`FieldError` saying why it is refused."""
+        raw = value
+        if self.kind == "choice":
+            text = str(value).strip()
+            lowered = {c.lower(): c for c in self.choices}
+            if text.lower() in lowered:
+                return lowered[text.lower()]
+            hint = difflib.get_close_matches(text.lower(), list(lowered), n=1)
+            extra = f" (did you mean {lowered[hint[0]]!r}?)" if hint else ""
+            raise FieldError(self, value, f"must be {self.range_text()}{extra}")
+        if self.kind == "str":
+            if not isinstance(value, str):
+                raise FieldError(self, value, "must be text")
+            return value
+        if isinstance(value, bool):
+            raise FieldError(self, value, "must be a number")
+        if isinstance(value, str):
+            text = value.strip().replace("_", "")
+            try:
+                value = float(text)
+            except ValueError:
+                raise FieldError(self, value, "must be a number") from None
+        if not isinstance(value, int | float):
+            raise FieldError(self, value, "must be a number")
+        number = float(value)
+        if not math.isfinite(number):
+            raise FieldError(self, value, "must be a finite number")
+        low_bad = self.minimum is not None and (
+            number < self.minimum or (self.min_exclusive and number == self.minimum)
+        )
+        high_bad = self.maximum is not None and (
+            number > self.maximum or (self.max_exclusive and number == self.maximum)
+        )
+        if low_bad or high_bad:
+            raise FieldError(self, raw, f"out of range: allowed {self.range_text()}")
+        return number
+
+
+class FieldError(ValueError):
+    """A refused value: names the field, the value and the allowed range."""
+
+    def __init__(self, field_: Field, value: Any, message: str):
+        self.field = field_
+        self.value = value
+        self.message = message
+        unit = f" {field_.unit}" if field_.unit and field_.kind == "float" else ""
+        super().__init__(f"{field_.path} = {value!r}{unit}: {message}")
+
+
+def _fmt(number: float) -> str:
+    return f"{number:g}"
+
+
+_FIT_HELP = "Own fit constants instead of the built-in table (as deck F668 takes them)"
+
+FIELDS: tuple[Field, ...] = (
+    # --- mission -----------------------------------------------------------------------
+    Field("mission", "name", "Mission name", kind="str", default="Untitled mission",
+          help="A label for the mission; printed on reports."),
+    Field("mission", "kind", "Mission kind", kind="choice", default="interplanetary",
+          choices=("interplanetary", "orbit-transfer"),
+          help="interplanetary: departure, heliocentric transfer, arrival; orbit-transfer: "
+               "spiral between two circular orbits of the departure planet.",
+          reference="Sec. IV, V"),
+    Field("mission", "duration_days", "Mission duration", symbol="T", unit="days",
+          default=1000.0, required=True, minimum=0.0, maximum=20000.0, min_exclusive=True,
+          help="Total duration T = T_D + T_H + T_C (orbit transfer: the thrusting time).",
+          reference="Sec. V Eq. 1"),
+    Field("mission", "target", "Target planet", kind="choice", default="saturn",
+          choices=HELIOCENTRIC_TARGETS,
+          help="Destination of the heliocentric transfer (Table IV-1 data).",
+          reference="Table IV-1"),
+    Field("mission", "heliocentric", "Heliocentric mode", kind="choice", default="flyby",
+          choices=("flyby", "rendezvous"),
+          help="Flyby: pass the target; rendezvous: arrive at its position and velocity.",
+          reference="Table IV-1"),
+    # --- departure ---------------------------------------------------------------------
+    Field("departure", "mode", "Departure mode", kind="choice", default="spiral",
+          choices=("spiral", "escape"),
+          help="spiral: electric spiral from the parking orbit; escape: high-thrust escape.",
+          reference="Sec. V"),
+    Field("departure", "planet", "Departure planet", kind="choice", default="earth",
+          choices=SPIRAL_PLANETS, help="Planet the spiral leaves.", reference="Table IV-3"),
+    Field("departure", "parking_radius", "Departure parking radius", symbol="r_p",
+          unit="planet radii", default=1.05, minimum=1.0, maximum=100.0,
+          help="Circular parking-orbit radius in planet radii.", reference="Table IV-3"),
+    Field("departure", "J_ref", "Departure reference J", symbol="Ĵ_D", unit="m²/s³",
+          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ": J = Ĵ (T/T̂)^m.",
+          reference="Table IV-3"),
+    Field("departure", "T_ref_days", "Departure reference time", symbol="T̂_D", unit="days",
+          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".", reference="Table IV-3"),
+    Field("departure", "m", "Departure fit exponent", symbol="m_D", minimum=-10.0,
+          maximum=0.0, max_exclusive=True, help=_FIT_HELP + " (negative).",
+          reference="Table IV-3"),
+    # --- arrival -----------------------------------------------------------------------
+    Field("arrival", "mode", "Arrival mode", kind="choice", default="none",
+          choices=("none", "spiral", "escape"),
+          help="none: flyby or no capture; spiral: electric capture spiral; escape: "
+               "high-thrust capture from escape (parabolic) conditions.",
+          reference="Sec. V"),
+    Field("arrival", "parking_radius", "Arrival parking radius", symbol="r_p",
+          unit="planet radii", default=1.05, minimum=1.0, maximum=100.0,
+          help="Circular parking-orbit radius at the target, in planet radii (orbit "
+               "transfer: the final orbit of the departure planet).",
+          reference="Table IV-3"),
+    Field("arrival", "J_ref", "Capture reference J", symbol="Ĵ_C", unit="m²/s³",
+          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ": J = Ĵ (T/T̂)^m.",
+          reference="Table IV-3"),
+    Field("arrival", "T_ref_days", "Capture reference time", symbol="T̂_C", unit="days",
+          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".", reference="Table IV-3"),
+    Field("arrival", "m", "Capture fit exponent", symbol="m_C", minimum=-10.0, maximum=0.0,
+          max_exclusive=True, help=_FIT_HELP + " (negative).", reference="Table IV-3"),
+    # --- heliocentric fit override ------------------------------------------------------
+    Field("heliocentric", "J_ref", "Heliocentric reference J", symbol="Ĵ_H", unit="m²/s³",
+          minimum=0.0, min_exclusive=True,
+          help=_FIT_HELP + ": J_H = Ĵ_H (T_H/T̂_H)^m_H.", reference="Table IV-1"),
+    Field("heliocentric", "T_ref_days", "Heliocentric reference time", symbol="T̂_H",
+          unit="days", minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".",
+          reference="Table IV-1"),
+    Field("heliocentric", "m", "Heliocentric J exponent", symbol="m_H", minimum=-10.0,
+          maximum=0.0, max_exclusive=True, help=_FIT_HELP + " (negative).",
+          reference="Table IV-1"),
+    Field("heliocentric", "Tp_ref_days", "Reference powered time", symbol="T̂_HP",
+          unit="days", minimum=0.0, min_exclusive=True,
+          help=_FIT_HELP + ": T_HP = T̂_HP (T_H/T̂_H)^m_HP.", reference="Table IV-1"),
+    Field("heliocentric", "m_p", "Powered-time exponent", symbol="m_HP", minimum=0.0,
+          maximum=3.0, min_exclusive=True, help=_FIT_HELP + " (positive).",
+          reference="Table IV-1"),
+    # --- power plant -------------------------------------------------------------------
+    Field("powerplant", "specific_mass_kg_per_kw", "Powerplant specific mass", symbol="α_w",
+          unit="kg/kW", default=20.0, required=True, minimum=0.0, maximum=1000.0,
+          min_exclusive=True, help="Powerplant mass per unit output power, α_w = m_w/P.",
+          reference="Sec. II"),
+    Field("powerplant", "mass_kg", "Powerplant mass", symbol="m_w", unit="kg", minimum=0.0,
+          maximum=1e7, min_exclusive=True,
+          help="Given powerplant mass: enables variation B (fixed power system).",
+          reference="Sec. V, B"),
+    Field("powerplant", "power_kw", "Powerplant power", symbol="P", unit="kW", minimum=0.0,
+          maximum=1e7, min_exclusive=True,
+          help="Output power; with the mass it is checked against α_w = m_w/P.",
+          reference="Sec. V, B"),
+    # --- thruster ----------------------------------------------------------------------
+    Field("thruster", "efficiency_parameter_km_s", "Efficiency parameter", symbol="d",
+          unit="km/s", default=20.0, minimum=0.0, maximum=500.0,
+          help="η(C) = 1/(1 + (d/C)²); d = 0 is a perfect thruster.", reference="Sec. II"),
+    Field("thruster", "specific_mass_model", "Thruster specific-mass model", symbol="α_F(C)",
+          kind="choice", default="none", choices=THRUSTER_MASS_MODELS,
+          help="α_F(C) for the improved payload definition (Tables III-1, III-3).",
+          reference="Tables III-1, III-3"),
+    # --- vehicle -----------------------------------------------------------------------
+    Field("vehicle", "gross_mass_kg", "Gross mass", symbol="m_0", unit="kg", minimum=0.0,
+          maximum=1e8, min_exclusive=True,
+          help="Given gross mass (with the powerplant mass): enables variation C.",
+          reference="Sec. V, C"),
+    Field("vehicle", "net_mass_kg", "Net mass", symbol="m_L", unit="kg", minimum=0.0,
+          maximum=1e8, min_exclusive=True,
+          help="Given net spacecraft mass (with the powerplant mass): enables variation D.",
+          reference="Sec. V, D"),
+    Field("vehicle", "tank_fraction", "Tank propellant fraction", symbol="ρ", default=1.0,
+          minimum=0.0, maximum=1.0, min_exclusive=True,
+          help="ρ = m_p/(m_p + m_t); 1 means no tankage.", reference="Sec. II Eq. 3"),
+    Field("vehicle", "structure_factor", "Structure factor", symbol="σ", default=0.0,
+          minimum=0.0, maximum=1.0,
+          help="σ = m_s/(m_f + m_t + m_p + m_w); 0 means no structure.",
+          reference="Sec. II Eq. 3"),
+    # --- options -----------------------------------------------------------------------
+    Field("options", "mean", "Average-acceleration mean", kind="choice", default="GM",
+          choices=("GM", "AM"),
+          help="GM: geometric mean (closed form, Sec. VI); AM: arithmetic mean (iterative).",
+          reference="Sec. II Eqs. 13-22"),
+)
+
+SECTIONS: tuple[str, ...] = tuple(dict.fromkeys(f.section for f in FIELDS))
+FIELDS_BY_PATH: dict[str, Field] = {f.path: f for f in FIELDS}
+SECTION_TITLES = {
+    "mission": "Mission",
+    "departure": "Departure",
+    "arrival": "Arrival",
+    "heliocentric": "Heliocentric fit (optional)",
+    "powerplant": "Power plant",
+    "thruster": "Thruster",
+    "vehicle": "Vehicle",
+    "options": "Options",
+}
+
+
+def section_fields(section: str) -> tuple[Field, ...]:
+    """The fields of one section, in schema order."""
+    return tuple(f for f in FIELDS if f.section == section)
+
+
+def suggest(name: str, candidates) -> str:
+    """`` (did you mean 'x'?)`` for the closest candidate, or ''."""
+    hint = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
+    return f" (did you mean {hint[0]!r}?)" if hint else ""
+
+
+def defaults() -> dict[str, dict[str, Any]]:
+    """A complete mission as nested dicts: every field with a default."""
+    out: dict[str, dict[str, Any]] = {s: {} for s in SECTIONS}
+    for f in FIELDS:
+        if f.default is not None:
+            out[f.section][f.key] = f.default
+    return out
+
+
+FIT_GROUPS = {
+    "departure": ("J_ref", "T_ref_days", "m"),
+    "arrival": ("J_ref", "T_ref_days", "m"),
+    "heliocentric": ("J_ref", "T_ref_days", "m", "Tp_ref_days", "m_p"),
+}
+
+
+def cross_check(mission: dict[str, dict[str, Any]]) -> list[tuple[str, str]]:
+    """Checks between fields of an otherwise valid mission: ``[(path, message), ...]``."""
+    problems: list[tuple[str, str]] = []
+    get = lambda s, k: mission.get(s, {}).get(k)  # noqa: E731
+    for section, keys in FIT_GROUPS.items():
+        given = [k for k in keys if get(section, k) is not None]
+        if given and len(given) != len(keys):
+            missing = [k for k in keys if k not in given]
+            problems.append((f"{section}.{missing[0]}",
+                             f"own fit constants need all of {', '.join(keys)}; "
+                             f"missing {', '.join(missing)}"))
+    if get("mission", "kind") == "orbit-transfer":
+        return problems
+    helio = get("mission", "heliocentric")
+    arrival = get("arrival", "mode")
+    if helio == "flyby" and arrival in ("spiral", "escape"):
+        problems.append(("arrival.mode",
+                         f"arrival mode {arrival!r} needs heliocentric = 'rendezvous' "
+                         "(a flyby does not stop at the planet)"))
+    if (helio == "rendezvous" and get("mission", "target") == "uranus"
+            and get("heliocentric", "J_ref") is None):
+        problems.append(("mission.target",
+                         "Table IV-1 has no Uranus rendezvous data: give [heliocentric] "
+                         "J_ref, T_ref_days, m, Tp_ref_days, m_p"))
+    return problems
