@@ -89,42 +89,58 @@ def find_root(
     xtol: float = 0.0,
     rtol: float = 1e-13,
     maxiter: int = 100,
+    f_lo=None,
+    f_hi=None,
+    subset: Callable[[np.ndarray], Callable] | None = None,
 ) -> np.ndarray:
     """Elementwise root of ``func`` in the brackets ``[lo, hi]`` (Chandrupatla's method).
 
     A vectorised bracketing solver: inverse quadratic interpolation where it is safe,
     bisection otherwise, so it never leaves the bracket and converges superlinearly.
     ``func`` is evaluated on whole arrays. Elements whose bracket holds no sign change
-    (or is NaN) come back as NaN.
+    (or is NaN) come back as NaN. ``f_lo``/``f_hi`` pass known values at the ends.
+
+    ``subset``, if given, maps an index array (into the flattened broadcast shape) to a
+    function of those elements alone; the solver then works only on the elements still
+    converging, so a few slow elements don't cost a full-size evaluation each.
 
     >>> import numpy as np
     >>> r = find_root(lambda x: x**3 - x - np.array([1.0, 2.0]), 1.0, 3.0)
     >>> np.round(r, 10).tolist()
     [1.3247179572, 1.5213797068]
     """
-    a = np.array(lo, dtype=float)
-    b = np.array(hi, dtype=float)
-    a, b = np.broadcast_arrays(a, b)
-    a, b = a.copy(), b.copy()
-    fa = np.asarray(func(a), dtype=float)
-    fb = np.asarray(func(b), dtype=float)
-    a, b, fa, fb = (np.array(v, dtype=float) for v in np.broadcast_arrays(a, b, fa, fb))
+    a, b = np.broadcast_arrays(np.array(lo, dtype=float), np.array(hi, dtype=float))
+    fa = np.asarray(func(a) if f_lo is None else f_lo, dtype=float)
+    fb = np.asarray(func(b) if f_hi is None else f_hi, dtype=float)
+    a, b, fa, fb = np.broadcast_arrays(a, b, fa, fb)
+    shape = a.shape
+    a, b, fa, fb = (np.array(v, dtype=float).ravel() for v in (a, b, fa, fb))
+    n = a.size
     valid = np.isfinite(fa) & np.isfinite(fb) & (np.sign(fa) * np.sign(fb) <= 0)
-    # the algorithm keeps (a, fa) the newest point, (b, fb) the one across the root,
-    # (c, fc) the previous a.
+    root = np.full(n, np.nan)
+    root[fa == 0] = a[fa == 0]
+    root[fb == 0] = b[fb == 0]
+    active = valid & (fa != 0) & (fb != 0)
+    idx = np.flatnonzero(active)
+    a, b, fa, fb = a[idx], b[idx], fa[idx], fb[idx]
+    # (a, fa) is the newest point, (b, fb) the one across the root, (c, fc) the previous a
     c, fc = a.copy(), fa.copy()
-    t = np.full(a.shape, 0.5)
-    done = ~valid | (fa == 0) | (fb == 0)
-    root = np.where(fa == 0, a, np.where(fb == 0, b, np.nan))
+    t = np.full(idx.size, 0.5)
+    x_full = np.where(np.isfinite(root), root, 0.5 * (np.ravel(np.broadcast_to(lo, shape))
+                                                      + np.ravel(np.broadcast_to(hi, shape))))
+    sub = None
     eps = np.finfo(float).eps
     for _ in range(maxiter):
-        if done.all():
+        if idx.size == 0:
             break
         xt = a + t * (b - a)
-        ft = np.asarray(func(xt), dtype=float)
-        ft = np.broadcast_to(ft, a.shape)
+        if sub is not None:
+            ft = np.asarray(sub(xt), dtype=float).ravel()
+        else:
+            x_full[idx] = xt
+            ft = np.broadcast_to(np.asarray(func(x_full.reshape(shape)), dtype=float),
+                                 shape).ravel()[idx]
         same = np.sign(ft) == np.sign(fa)
-        # where f(xt) has the sign of f(a): c <- a; else c <- b, b <- a
         c = np.where(same, a, b)
         fc = np.where(same, fa, fb)
         b = np.where(same, b, a)
@@ -137,9 +153,6 @@ def find_root(
         with np.errstate(divide="ignore", invalid="ignore"):
             tlim = tol / np.abs(b - c)
             converged = (tlim > 0.5) | (fm == 0) | ~np.isfinite(tlim)
-            newly = converged & ~done
-            root = np.where(newly, xm, root)
-            done = done | converged
             xi = (a - b) / (c - b)
             phi = (fa - fb) / (fc - fb)
             iqi = (phi**2 < xi) & ((1 - phi) ** 2 < 1 - xi)
@@ -149,10 +162,16 @@ def find_root(
         t = np.where(iqi & np.isfinite(t_iqi), t_iqi, 0.5)
         t = np.clip(t, np.minimum(tlim, 0.5), np.maximum(1 - tlim, 0.5))
         t = np.where(np.isfinite(t), t, 0.5)
-    # anything still running after maxiter: best point so far
-    root = np.where(done, root, np.where(np.abs(fa) < np.abs(fb), a, b))
-    root = np.where(valid | (fa == 0), root, np.nan)
-    return root
+        if converged.any():
+            root[idx[converged]] = xm[converged]
+            x_full[idx[converged]] = xm[converged]
+            keep = ~converged
+            idx, a, b, c, fa, fb, fc, t = (v[keep] for v in (idx, a, b, c, fa, fb, fc, t))
+            if subset is not None and idx.size:
+                sub = subset(idx)
+    if idx.size:  # still running after maxiter: the best point so far
+        root[idx] = np.where(np.abs(fa) < np.abs(fb), a, b)
+    return root.reshape(shape)
 
 
 def bracket_increasing(
@@ -163,29 +182,40 @@ def bracket_increasing(
     grow: float = 2.0,
     maxiter: int = 60,
     floor: float = 0.0,
+    return_values: bool = False,
 ):
     """Widen positive brackets ``[lo, hi]`` until ``func(lo) < 0 < func(hi)`` elementwise.
 
     For a function that is negative below its root and positive above it (NaN counts as
     "below", i.e. the variable is too small). ``lo`` shrinks geometrically towards
-    ``floor``, ``hi`` grows. Returns ``(lo, hi, ok)``.
+    ``floor``, ``hi`` grows. Returns ``(lo, hi, ok)``, or ``(lo, hi, ok, f_lo, f_hi)`` with
+    ``return_values`` (to hand to :func:`find_root`).
     """
-    lo = np.array(lo, dtype=float)
-    hi = np.array(hi, dtype=float)
-    lo, hi = (v.copy() for v in np.broadcast_arrays(lo, hi))
+    lo, hi = np.broadcast_arrays(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float))
+    flo, fhi = np.asarray(func(lo), dtype=float), np.asarray(func(hi), dtype=float)
+    lo, hi, flo, fhi = (np.array(v, dtype=float) for v in np.broadcast_arrays(lo, hi, flo, fhi))
     for _ in range(maxiter):
-        flo = np.asarray(func(lo), dtype=float)
-        fhi = np.asarray(func(hi), dtype=float)
         lo_bad = flo > 0
         hi_bad = (fhi < 0) | np.isnan(fhi)
         if not (lo_bad.any() or hi_bad.any()):
             break
         # a point found on the far side of the root becomes the other end of the bracket
-        hi = np.where(lo_bad, np.minimum(hi, lo), hi)
-        lo = np.where(lo_bad, floor + (lo - floor) / grow, lo)
-        lo = np.where(hi_bad & ~lo_bad & (fhi < 0), np.maximum(lo, hi), lo)
-        hi = np.where(hi_bad, hi * grow, hi)
-    flo = np.asarray(func(lo), dtype=float)
-    fhi = np.asarray(func(hi), dtype=float)
-    ok = (flo < 0) & (fhi > 0) | (flo == 0) | (fhi == 0)
+        move_hi_down = lo_bad
+        move_lo_up = hi_bad & ~lo_bad & (fhi < 0)
+        new_lo = np.where(lo_bad, floor + (lo - floor) / grow, np.where(move_lo_up, hi, lo))
+        new_hi = np.where(move_hi_down, np.minimum(hi, lo), np.where(hi_bad, hi * grow, hi))
+        flo_new = np.where(move_lo_up, fhi, flo)
+        fhi_new = np.where(move_hi_down & (lo < hi), flo, fhi)
+        lo, hi = new_lo, new_hi
+        # only the ends that moved to new points need the function again
+        changed_lo = lo_bad
+        changed_hi = hi_bad
+        if changed_lo.any():
+            flo_new = np.where(changed_lo, np.asarray(func(lo), dtype=float), flo_new)
+        if changed_hi.any():
+            fhi_new = np.where(changed_hi, np.asarray(func(hi), dtype=float), fhi_new)
+        flo, fhi = flo_new, fhi_new
+    ok = ((flo < 0) & (fhi > 0)) | (flo == 0) | (fhi == 0)
+    if return_values:
+        return lo, hi, ok, flo, fhi
     return lo, hi, ok

@@ -56,8 +56,10 @@ def thruster_efficiency(C, d):
     C = np.asarray(C, dtype=float)
     d = np.asarray(d, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
-        eta = C**2 / (C**2 + d**2)
-    eta = np.where(d == 0, 1.0, eta)
+        C2 = C * C
+        eta = C2 / (C2 + d * d)
+    if d.ndim or d == 0:
+        eta = np.where(d == 0, 1.0, eta)
     return plain(eta)
 
 
