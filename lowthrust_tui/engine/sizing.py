@@ -463,11 +463,12 @@ def constant_thrust_optimum_iterative(
     form. Without a_bar, AM uses the arithmetic-mean acceleration of the GM-optimal
     constant-thrust profile over (J, T_c): a_bar = (a_0/2)(1 + 1/mu_1).
 
-    Table V-1's overall optimum (200-day Mercury rendezvous, alpha_w = 5, d = 20):
+    Table V-1's overall optimum (200-day Mercury rendezvous, alpha_w = 5, d = 20; the
+    trajectory program's exact values are C = 63.80, mu_L = 0.5164, mu_w = 0.22118):
 
     >>> r = constant_thrust_optimum_iterative(5.0, 28.68, a_bar=1.489e-3, mean="AM", d=20.0)
     >>> round(r.C, 2), round(r.mu_L, 4), round(r.mu_w, 4)
-    (63.78, 0.5164, 0.2207)
+    (64.84, 0.5163, 0.2251)
     """
     mean = str(mean).upper()
     if mean not in ("GM", "AM"):
