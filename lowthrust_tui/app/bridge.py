@@ -1,0 +1,354 @@
+"""The app's doorway to the rest of the package: solve, files, exports, result labels.
+
+No textual here and no physics: the app asks :mod:`lowthrust_tui.analysis` for numbers,
+:mod:`lowthrust_tui.missionfile` for files and :mod:`lowthrust_tui.report` for exports.
+Where one of those modules is not merged yet, a small stand-in keeps the app usable; each
+stand-in says so and goes away once the real module is present.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from lowthrust_tui import schema
+
+PRESET_NAME = "saturn-flyby-snap50.toml"
+
+#: Variations in display order; "trajectory" is the shared trajectory block.
+VARIATIONS = ("A", "B", "C", "D")
+
+#: (variation, key) -> (symbol, label, unit, format); used when analysis has no QUANTITIES.
+_FALLBACK_QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
+    ("trajectory", "T_D_days"): ("T_D", "departure (spiral) time", "days", ".2f"),
+    ("trajectory", "T_H_days"): ("T_H", "heliocentric time", "days", ".2f"),
+    ("trajectory", "T_C_days"): ("T_C", "capture (spiral) time", "days", ".2f"),
+    ("trajectory", "T_HP_days"): ("T_HP", "heliocentric powered time", "days", ".2f"),
+    ("trajectory", "T_p_days"): ("T_p", "total powered time", "days", ".2f"),
+    ("trajectory", "J_D"): ("J_D", "departure J", "m²/s³", ".4f"),
+    ("trajectory", "J_H"): ("J_H", "heliocentric J", "m²/s³", ".4f"),
+    ("trajectory", "J_C"): ("J_C", "capture J", "m²/s³", ".4f"),
+    ("trajectory", "J"): ("J", "total J", "m²/s³", ".4f"),
+    ("A", "C_km_s"): ("C", "exhaust velocity", "km/s", ".3f"),
+    ("A", "isp_s"): ("Isp", "specific impulse", "s", ".0f"),
+    ("A", "eta"): ("η", "thruster efficiency", "", ".5f"),
+    ("A", "mu_w"): ("μw", "powerplant fraction", "", ".5f"),
+    ("A", "mu_1"): ("μ1", "terminal mass fraction", "", ".5f"),
+    ("A", "mu_L"): ("μL", "payload fraction", "", ".5f"),
+    ("A", "alpha_w_max"): ("αw,max", "zero-payload specific mass", "kg/kW", ".3f"),
+    ("A", "m_0_kg"): ("m0", "gross mass", "kg", ".1f"),
+    ("A", "m_L_kg"): ("mL", "net mass", "kg", ".1f"),
+}
+
+#: One line per result quantity for the help screen (handbook terms, equation numbers).
+RESULT_HELP: dict[str, str] = {
+    "T_D_days": "Time spent spiralling out of the departure parking orbit (Sec. V Eq. 1).",
+    "T_H_days": "Time on the heliocentric transfer; T = T_D + T_H + T_C (Sec. V Eq. 1).",
+    "T_C_days": "Time spent spiralling down into the arrival parking orbit (Sec. V Eq. 1).",
+    "T_HP_days": "Powered part of the heliocentric time, T_HP = T̂_HP (T_H/T̂_H)^m_HP "
+                 "(Table IV-1 fit).",
+    "T_p_days": "Total thrusting time T_p = T_D + T_HP + T_C: the T_c of the sizing equations.",
+    "J_D": "Departure trajectory characteristic J_D = ∫a² dt of the spiral (Table IV-3 fit).",
+    "J_H": "Heliocentric J_H = Ĵ_H (T_H/T̂_H)^m_H (Table IV-1 fit).",
+    "J_C": "Capture-spiral J_C (Table IV-3 fit).",
+    "J": "Mission trajectory characteristic J = J_D + J_H + J_C [m²/s³].",
+    "C_km_s": "Optimum exhaust velocity C (Sec. II Eq. 16 for the GM closed form).",
+    "isp_s": "Specific impulse Isp = C/g₀ [s].",
+    "eta": "Thruster efficiency at the optimum, η(C) = 1/(1 + (d/C)²).",
+    "mu_w": "Powerplant mass fraction μw = m_w/m_0 (Sec. II Eq. 17).",
+    "mu_1": "Terminal mass fraction μ1 = m_1/m_0, the rocket equation (Sec. II Eq. 18).",
+    "mu_L": "Payload (net) fraction μL = m_L/m_0 (Sec. II Eq. 19).",
+    "alpha_w_max": "The specific mass αw at which the best payload vanishes (Sec. II Eq. 20).",
+    "m_0_kg": "Gross (initial) mass m_0 [kg], when a mass is given (Sec. V B-D).",
+    "m_L_kg": "Net spacecraft mass m_L = μL m_0 [kg], when a mass is given (Sec. V B-D).",
+}
+
+VARIATION_TITLES = {
+    "A": "A: given αw",
+    "B": "B: fixed power plant",
+    "C": "C: given gross mass",
+    "D": "D: given net mass",
+}
+
+
+class MissionProblem(Exception):
+    """The mission can't be analysed at all (a cross-check failed): names the field."""
+
+    def __init__(self, path: str, message: str):
+        super().__init__(f"{path}: {message}")
+        self.path = path
+        self.message = message
+
+
+# --------------------------------------------------------------------------------------
+# Result labels
+
+
+def quantities() -> dict[tuple[str, str], tuple[str, str, str, str]]:
+    """Result labels (symbol, label, unit, format) keyed by (variation, key)."""
+    try:
+        from lowthrust_tui.analysis import QUANTITIES
+    except ImportError:
+        return dict(_FALLBACK_QUANTITIES)
+    merged = dict(_FALLBACK_QUANTITIES)
+    merged.update(QUANTITIES)
+    return merged
+
+
+def quantity(variation: str, key: str, table=None):
+    """(symbol, label, unit, format) of one result; variations share A's labels."""
+    table = quantities() if table is None else table
+    for probe in ((variation, key), ("A", key), ("trajectory", key)):
+        if probe in table:
+            return table[probe]
+    return (key, key, "", ".5g")
+
+
+def trajectory_keys(table=None) -> list[str]:
+    table = quantities() if table is None else table
+    return [k for (v, k) in table if v == "trajectory"]
+
+
+def variation_keys(table=None) -> list[str]:
+    table = quantities() if table is None else table
+    return list(dict.fromkeys(k for (v, k) in table if v in VARIATIONS))
+
+
+def format_number(value: Any, fmt: str) -> str:
+    """A result number as the app and exports show it; '—' for missing or NaN."""
+    if value is None or isinstance(value, bool):
+        return "—"
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return str(value)
+    if not math.isfinite(number):
+        return "—"
+    return format(number, fmt)
+
+
+def format_input(field: schema.Field, value: Any) -> str:
+    """A committed value as its cell shows it (blank for absent)."""
+    if value is None:
+        return ""
+    if field.kind == "float":
+        return f"{float(value):.10g}"
+    return str(value)
+
+
+# --------------------------------------------------------------------------------------
+# Missions
+
+
+def nest(values: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """{"section.key": value} -> {section: {key: value}} (absent fields simply missing)."""
+    out: dict[str, dict[str, Any]] = {}
+    for path, value in values.items():
+        section, key = path.split(".", 1)
+        out.setdefault(section, {})[key] = value
+    return out
+
+
+def flatten(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """{section: {key: value}} -> {"section.key": value} for fields the schema knows."""
+    return {f"{s}.{k}": v for s, keys in mission.items() if isinstance(keys, dict)
+            for k, v in keys.items() if f"{s}.{k}" in schema.FIELDS_BY_PATH}
+
+
+def preset_path() -> Path | None:
+    """The Saturn preset the app opens on, if the presets are installed."""
+    try:
+        path = resources.files("lowthrust_tui") / "presets" / PRESET_NAME
+    except (ModuleNotFoundError, TypeError):
+        return None
+    path = Path(str(path))
+    return path if path.is_file() else None
+
+
+class FileProblem(Exception):
+    """A mission file could not be read or written; ``key`` names the field when known."""
+
+    def __init__(self, message: str, key: str | None = None):
+        super().__init__(message)
+        self.key = key
+        self.message = message
+
+
+def load_mission(path: str | Path) -> dict[str, dict[str, Any]]:
+    """Read and validate a mission file (via :mod:`lowthrust_tui.missionfile`)."""
+    try:
+        from lowthrust_tui import missionfile
+    except ImportError:
+        return _fallback_load(Path(path))
+    try:
+        return missionfile.load(path)
+    except missionfile.MissionFileError as error:
+        raise FileProblem(str(error), getattr(error, "key", None)) from error
+    except OSError as error:
+        raise FileProblem(f"{path}: {error.strerror or error}") from error
+
+
+def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
+    """Write a mission file (via :mod:`lowthrust_tui.missionfile`)."""
+    try:
+        from lowthrust_tui import missionfile
+    except ImportError:
+        return _fallback_save(mission, Path(path))
+    try:
+        missionfile.save(mission, path)
+    except OSError as error:
+        raise FileProblem(f"{path}: {error.strerror or error}") from error
+    except missionfile.MissionFileError as error:
+        raise FileProblem(str(error), getattr(error, "key", None)) from error
+
+
+def _fallback_load(path: Path) -> dict[str, dict[str, Any]]:
+    # Stand-in until lowthrust_tui.missionfile is merged: plain TOML + schema validation.
+    import tomllib
+
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except OSError as error:
+        raise FileProblem(f"{path}: {error.strerror or error}") from error
+    except tomllib.TOMLDecodeError as error:
+        raise FileProblem(f"{path}: {error}") from error
+    values = {}
+    for section, keys in data.items():
+        for key, value in (keys.items() if isinstance(keys, dict) else ()):
+            field = schema.FIELDS_BY_PATH.get(f"{section}.{key}")
+            if field is None:
+                raise FileProblem(f"{path}: unknown key {section}.{key}", f"{section}.{key}")
+            try:
+                values[field.path] = field.validate(value)
+            except schema.FieldError as error:
+                raise FileProblem(f"{path}: {error}", field.path) from error
+    for field in schema.FIELDS:
+        if field.path not in values and field.default is not None:
+            values[field.path] = field.default
+    return nest(values)
+
+
+def _fallback_save(mission: dict[str, dict[str, Any]], path: Path) -> None:
+    import tomli_w
+
+    try:
+        path.write_text(tomli_w.dumps(mission), encoding="utf-8")
+    except OSError as error:
+        raise FileProblem(f"{path}: {error.strerror or error}") from error
+
+
+# --------------------------------------------------------------------------------------
+# Solving
+
+
+def solve(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """The report dict of :func:`lowthrust_tui.analysis.solve` (contract layout).
+
+    Raises :class:`MissionProblem` when the mission can't be analysed at all.
+    """
+    problems = schema.cross_check(mission)
+    if problems:
+        raise MissionProblem(*problems[0])
+    try:
+        from lowthrust_tui import analysis
+    except ImportError:
+        return _placeholder_solve(mission)
+    try:
+        report = analysis.solve(mission)
+    except analysis.MissionError as error:
+        raise MissionProblem(getattr(error, "path", ""),
+                             getattr(error, "message", str(error))) from error
+    return report.to_dict() if hasattr(report, "to_dict") else dict(report)
+
+
+def _placeholder_solve(mission):
+    # TEMPORARY stand-in until lowthrust_tui.analysis lands on main (the lead's module).
+    # It is not the mission model: it sizes variation A on the Section VI-A 1000-day Saturn
+    # flyby trajectory (J = 17.645 m^2/s^3, T_p = 568.47 days) whatever the mission says.
+    from lowthrust_tui.engine.sizing import constant_thrust_optimum
+
+    alpha_w = mission["powerplant"]["specific_mass_kg_per_kw"]
+    d = mission.get("thruster", {}).get("efficiency_parameter_km_s", 0.0)
+    r = constant_thrust_optimum(alpha_w, 17.645, 568.47, d)
+    variation = {"mean": "GM", "feasible": bool(r.feasible), "reason": r.reason,
+                 "C_km_s": r.C, "isp_s": r.isp_s, "eta": r.eta, "mu_w": r.mu_w,
+                 "mu_1": r.mu_1, "mu_L": r.mu_L, "alpha_w_max": r.alpha_w_max}
+    return {"mission": mission.get("mission", {}),
+            "trajectory": {"T_D_days": 0.0, "T_H_days": 1000.0, "T_C_days": 0.0,
+                           "T_HP_days": 568.47, "T_p_days": 568.47, "J_D": 0.0,
+                           "J_H": 17.645, "J_C": 0.0, "J": 17.645, "profile": "placeholder"},
+            "A": variation,
+            "warnings": ["placeholder numbers: lowthrust_tui.analysis is not merged yet"]}
+
+
+# --------------------------------------------------------------------------------------
+# Exports
+
+EXPORT_FORMATS = {"markdown": ".md", "csv": ".csv", "json": ".json"}
+
+
+def export_text(report: dict[str, Any], fmt: str) -> str:
+    """The results as Markdown, CSV or JSON text (via :mod:`lowthrust_tui.report`)."""
+    try:
+        from lowthrust_tui import report as report_module
+    except ImportError:
+        report_module = None
+    name = {"markdown": "to_markdown", "csv": "to_csv", "json": "to_json"}[fmt]
+    if report_module is not None and hasattr(report_module, name):
+        return getattr(report_module, name)(report)
+    return {"markdown": _md, "csv": _csv, "json": _json}[fmt](report)
+
+
+def _rows(report):
+    table = quantities()
+    for key in trajectory_keys(table):
+        if key in report.get("trajectory", {}):
+            symbol, label, unit, fmt = quantity("trajectory", key, table)
+            yield "trajectory", symbol, label, format_number(report["trajectory"][key], fmt), unit
+    for variation in VARIATIONS:
+        block = report.get(variation)
+        if not block:
+            continue
+        for key in variation_keys(table):
+            if key in block:
+                symbol, label, unit, fmt = quantity(variation, key, table)
+                yield variation, symbol, label, format_number(block[key], fmt), unit
+
+
+def _md(report):
+    name = report.get("mission", {}).get("name", "")
+    lines = [f"# {name}", "", "| block | symbol | quantity | value | unit |",
+             "|---|---|---|---:|---|"]
+    lines += [f"| {b} | {s} | {lab} | {v} | {u} |" for b, s, lab, v, u in _rows(report)]
+    for variation in VARIATIONS:
+        block = report.get(variation)
+        if block and not block.get("feasible", True):
+            lines.append(f"\n{variation} infeasible: {block.get('reason', '')}")
+    lines += [f"- warning: {w}" for w in report.get("warnings", [])]
+    return "\n".join(lines) + "\n"
+
+
+def _csv(report):
+    out = io.StringIO()
+    writer = csv.writer(out)
+    writer.writerow(["block", "symbol", "quantity", "value", "unit"])
+    writer.writerows(_rows(report))
+    return out.getvalue()
+
+
+def _json(report):
+    def clean(value):
+        if isinstance(value, float) and not math.isfinite(value):
+            return None
+        if isinstance(value, dict):
+            return {k: clean(v) for k, v in value.items()}
+        if isinstance(value, list):
+            return [clean(v) for v in value]
+        return value
+
+    return json.dumps(clean(report), indent=2, ensure_ascii=False) + "\n"

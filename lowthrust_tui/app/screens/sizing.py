@@ -1,0 +1,110 @@
+"""The main sizing screen: the mission form beside the live results."""
+
+from __future__ import annotations
+
+from textual.app import ComposeResult
+from textual.containers import Horizontal
+from textual.markup import escape
+from textual.screen import Screen
+from textual.widgets import Footer, Header, Static
+
+from lowthrust_tui import schema
+from lowthrust_tui.app.widgets import MissionForm, ResultsPanel
+from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
+
+HELP = """\
+## Sizing screen
+
+The left side is the mission, one row per input as in the handbook's input sheets:
+symbol, name, value, unit, one-line help (fields marked * are required; a blank optional
+field is absent and switches its feature off, e.g. variation B without a powerplant mass).
+
+* **Enter** commits a cell, **Esc** puts back its last committed value, **Tab/Shift+Tab**
+  move (leaving a cell commits it). Choices open with Enter or Space.
+* Results follow every valid keystroke. A refused value is shown in red with the reason and
+  the allowed range; the results keep the last good numbers and say **STALE**.
+
+The right side is the sizing: the time split T = T_D + T_H + T_C and the powered time, the
+trajectory characteristic J of each phase and in total, and one column per system variation
+(A: given αw; B: fixed power plant m_w; C: given gross mass m_0; D: given net mass m_L).
+"""
+
+
+class SizingScreen(Screen):
+    """Forms on the left, results on the right, a message line at the bottom."""
+
+    HELP = HELP
+
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with Horizontal(id="sizing-body"):
+            yield MissionForm(self.app.values, id="forms")
+            yield ResultsPanel(id="results")
+        yield Static("", id="message-line")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.watch(self.app, "revision", self._show_results, init=False)
+        self.watch(self.app, "generation", self._reload, init=False)
+        self._show_results()
+        self.query_one(MissionForm).cell(schema.FIELDS[0]).focus()
+
+    # --- the app's state, shown ----------------------------------------------------------
+
+    def _show_results(self, *_):
+        self.query_one(ResultsPanel).show(self.app.report, self.app.stale, self.app.stale_why())
+        problem = self.app.problem
+        for f in schema.FIELDS:
+            cell = self.query_one(MissionForm).cell(f)
+            why = self.app.invalid.get(f.path, "")
+            if not why and problem is not None and problem.path == f.path:
+                why = problem.message
+            cell.show_problem(why)
+
+    def _reload(self, *_):
+        self.query_one(MissionForm).show_values(self.app.values)
+        self._show_results()
+
+    def say(self, text: str) -> None:
+        self.query_one("#message-line", Static).update(text)
+
+    # --- what the user does --------------------------------------------------------------
+
+    def on_cell_edited(self, event: CellEdited) -> None:
+        if event.ok:
+            self.app.preview(event.field.path, event.value, event.text)
+            self.say(self._hint(event.field))
+        else:
+            self.app.mark_invalid(event.field.path, event.why)
+            self.say(f"[b]{escape(event.field.label)}[/]: {escape(event.why)}")
+
+    def on_cell_committed(self, event: CellCommitted) -> None:
+        if event.ok:
+            self.app.commit(event.field.path, event.value)
+        else:
+            self.app.mark_invalid(event.field.path, event.why)
+
+    def on_cell_reverted(self, event: CellReverted) -> None:
+        f = event.field
+        self.app.revert(f.path)
+        cell = self.query_one(MissionForm).cell(f)
+        from lowthrust_tui.app.bridge import format_input
+
+        cell.value = format_input(f, self.app.values.get(f.path))
+        cell.show_problem("")
+        self.say(f"{f.label}: reverted")
+
+    def on_descendant_focus(self, event) -> None:
+        field = getattr(event.widget, "field", None)
+        if field is None:
+            return
+        why = self.app.invalid.get(field.path)
+        self.say(f"[b]{escape(field.label)}[/]: {escape(why)}" if why else self._hint(field))
+
+    @staticmethod
+    def _hint(field: schema.Field) -> str:
+        ref = f" [dim]({escape(field.reference)})[/]" if field.reference else ""
+        unit = f" ({escape(field.unit)})" if field.unit else ""
+        name = escape(f"{field.symbol} {field.label}".strip())
+        allowed = f" Allowed: {escape(field.range_text())}." if field.kind != "str" else ""
+        return f"[b]{name}[/]{unit}: {escape(field.help)}{allowed}{ref}"

@@ -1,0 +1,189 @@
+"""The mission form, generated from :mod:`lowthrust_tui.schema`.
+
+One row per field, as in the handbook's input sheets: symbol, name, value, unit, help.
+Numbers and text are :class:`CellInput`, choices :class:`CellSelect`; each cell's id is the
+field's ``widget_id``. The form only reports what the user does (messages below); the app
+owns the committed values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, VerticalScroll
+from textual.message import Message
+from textual.validation import ValidationResult, Validator
+from textual.widgets import Input, Label, Select
+
+from lowthrust_tui import schema
+from lowthrust_tui.app.bridge import format_input
+
+
+def explain(field: schema.Field, message: str) -> str:
+    """A refusal in words, always with the allowed range."""
+    allowed = field.range_text()
+    if field.kind == "float" and allowed not in message:
+        message = f"{message} (allowed {allowed})"
+    return message
+
+
+def check(field: schema.Field, text: str) -> tuple[bool, Any, str]:
+    """(ok, value, why) for a cell's text; a blank optional cell is ok with value None."""
+    if not text.strip():
+        if field.required:
+            return False, None, explain(field, "a value is required")
+        return True, None, ""
+    try:
+        return True, field.validate(text if field.kind != "str" else text), ""
+    except schema.FieldError as error:
+        return False, None, explain(field, error.message)
+
+
+class FieldValidator(Validator):
+    """Textual validator backed by :meth:`Field.validate` (gives the ``-invalid`` class)."""
+
+    def __init__(self, field: schema.Field) -> None:
+        super().__init__()
+        self.field = field
+
+    def validate(self, value: str) -> ValidationResult:
+        ok, _, why = check(self.field, value)
+        return self.success() if ok else self.failure(why)
+
+
+@dataclass
+class CellEdited(Message):
+    """The user typed in a cell (``ok``: the text passed validation)."""
+
+    field: schema.Field
+    text: str
+    ok: bool
+    value: Any
+    why: str
+
+
+@dataclass
+class CellCommitted(Message):
+    """Enter, blur or a choice: the cell's text is to become the committed value."""
+
+    field: schema.Field
+    text: str
+    ok: bool
+    value: Any
+    why: str
+
+
+@dataclass
+class CellReverted(Message):
+    """Esc: put the last committed value back."""
+
+    field: schema.Field
+
+
+class CellInput(Input):
+    """A number or text cell. Enter commits, Esc reverts, leaving the cell commits."""
+
+    BINDINGS = [Binding("escape", "revert", "Revert cell", show=False, id="revert-cell")]
+
+    def __init__(self, field: schema.Field, value: Any) -> None:
+        validators = [FieldValidator(field)] if field.kind == "float" else []
+        super().__init__(format_input(field, value), id=field.widget_id,
+                         validators=validators, validate_on=["changed", "submitted"],
+                         placeholder="—" if not field.required else "",
+                         select_on_focus=True, compact=True)
+        self.field = field
+        self.tooltip = field.help
+
+    def action_revert(self) -> None:
+        self.post_message(CellReverted(self.field))
+
+    def _report(self, cls) -> None:
+        ok, value, why = check(self.field, self.value)
+        self.post_message(cls(self.field, self.value, ok, value, why))
+
+    def on_input_changed(self, event: Input.Changed) -> None:
+        event.stop()
+        self._report(CellEdited)
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        self._report(CellCommitted)
+
+    def on_input_blurred(self, event: Input.Blurred) -> None:
+        event.stop()
+        self._report(CellCommitted)
+
+    def show_problem(self, why: str) -> None:
+        """Mark the cell invalid (or clear it when ``why`` is empty)."""
+        self.set_class(bool(why), "-invalid")
+        self.tooltip = f"{why}\n\n{self.field.help}" if why else self.field.help
+
+
+class CellSelect(Select):
+    """A choice cell; picking an option commits it."""
+
+    def __init__(self, field: schema.Field, value: Any) -> None:
+        super().__init__([(c, c) for c in field.choices], value=value or field.default,
+                         id=field.widget_id, allow_blank=False, compact=True)
+        self.field = field
+        self.tooltip = field.help
+
+    def on_select_changed(self, event: Select.Changed) -> None:
+        event.stop()
+        text = str(event.value)
+        self.post_message(CellCommitted(self.field, text, True, text, ""))
+
+    def show_problem(self, why: str) -> None:
+        self.set_class(bool(why), "-invalid")
+        self.tooltip = f"{why}\n\n{self.field.help}" if why else self.field.help
+
+
+class FieldRow(Horizontal):
+    """symbol | name | value | unit | help."""
+
+    def __init__(self, field: schema.Field, value: Any) -> None:
+        super().__init__(classes="field-row", id=f"row-{field.widget_id}")
+        self.field = field
+        self.value = value
+
+    def compose(self) -> ComposeResult:
+        f = self.field
+        yield Label(f.symbol, classes="cell-symbol", markup=False)
+        yield Label(f.label + (" *" if f.required else ""), classes="cell-name", markup=False)
+        yield CellSelect(f, self.value) if f.kind == "choice" else CellInput(f, self.value)
+        yield Label(f.unit, classes="cell-unit", markup=False)
+        yield Label(f.help, classes="cell-help", markup=False)
+
+
+class MissionForm(VerticalScroll, can_focus=False):
+    """Every schema section with its rows, in schema order."""
+
+    def __init__(self, values: dict[str, Any], **kwargs) -> None:
+        super().__init__(**kwargs)
+        self.values = values
+
+    def compose(self) -> ComposeResult:
+        for number, section in enumerate(schema.SECTIONS):
+            classes = "section-title -first" if number == 0 else "section-title"
+            yield Label(schema.SECTION_TITLES.get(section, section), classes=classes,
+                        markup=False)
+            for f in schema.section_fields(section):
+                yield FieldRow(f, self.values.get(f.path))
+
+    def cell(self, field: schema.Field) -> CellInput | CellSelect:
+        return self.query_one(f"#{field.widget_id}")
+
+    def show_values(self, values: dict[str, Any]) -> None:
+        """Put committed values back in every cell (after opening a file)."""
+        self.values = values
+        for f in schema.FIELDS:
+            cell = self.cell(f)
+            value = values.get(f.path)
+            if isinstance(cell, CellSelect):
+                cell.value = value or f.default
+            else:
+                cell.value = format_input(f, value)
+            cell.show_problem("")
