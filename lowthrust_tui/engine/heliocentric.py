@@ -103,9 +103,9 @@ def heliocentric_requirement(target: str, kind: str = "rendezvous", T_H=None) ->
         reason = f"Table IV-1 has no data for {name.capitalize()} {kind_key}"
         if not scalar:
             reason += f" (infeasible at {t.size} of {t.size} points)"
-        values = finish(
-            scalar, {"J_H": nan, "T_HP": nan.copy(), "in_range": feasible.copy(), "feasible": feasible}
-        )
+        values = {"J_H": nan, "T_HP": nan.copy(), "in_range": feasible.copy(),
+                  "feasible": feasible}
+        values = finish(scalar, values)
         return HeliocentricResult(T_min=np.nan, T_max=np.nan, reason=reason, **values)
     ok = np.isfinite(t) & (t > 0)
     with np.errstate(invalid="ignore", divide="ignore"):

@@ -12,7 +12,8 @@ defines the intercept time G (B-12, B-14, B-17), with m = k^2 the *parameter* of
 scipy.special.ellipk/ellipe (the handbook's "modulus k^2"; G(0) = -1.19814 confirms it):
 
     -2 < U_0 <= 2 :  G = sqrt(2) K(m) - 2 sqrt(2) E(m),    m = 1/2 - U_0/4
-    U_0 >= 2      :  G = -[U_0 + sqrt(U_0^2 - 4)]^(1/2) E(m),  m = 2 sqrt(U_0^2-4)/(U_0 + sqrt(U_0^2-4))
+    U_0 >= 2      :  G = -[U_0 + sqrt(U_0^2 - 4)]^(1/2) E(m),
+                     m = 2 sqrt(U_0^2 - 4)/(U_0 + sqrt(U_0^2 - 4))
 
 Erratum: Eqs. (B-14)/(B-17) print the second prefactor as [2(U_0 + sqrt(U_0^2 - 4))]^(1/2);
 that is sqrt(2) too large (G would jump from -2.2214 to -3.1416 at U_0 = 2). Eq. (IV-16)
@@ -40,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._common import EngineResult, as_arrays, describe_infeasible, finish, find_root
+from ._common import EngineResult, as_arrays, describe_infeasible, find_root, finish
 
 __all__ = [
     "InterceptTimeResult",

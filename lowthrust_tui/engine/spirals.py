@@ -29,7 +29,7 @@ from importlib import resources
 
 import numpy as np
 
-from ._common import EngineResult, JT_TO_KM2_S2, as_arrays, describe_infeasible, finish, find_root
+from ._common import JT_TO_KM2_S2, EngineResult, as_arrays, describe_infeasible, find_root, finish
 from .planets import planet_mu_radius
 
 __all__ = [
@@ -78,7 +78,7 @@ def hypothetical_efficiency(C, d):
 
 @functools.cache
 def spiral_fits() -> dict:
-    """Table IV-3 as stored in ``data/table_iv3.toml``: {planet: {T_hat, T_min, T_max, r_p, J_hat, m}}.
+    """Table IV-3 from ``data/table_iv3.toml``: {planet: {T_hat, T_min, T_max, r_p, J_hat, m}}.
 
     >>> spiral_fits()["earth"]["J_hat"][0]
     13.588
@@ -231,7 +231,8 @@ def _zeta(steering) -> float:
         key = steering.strip().casefold()
         if key not in STEERING_ZETA:
             raise ValueError(
-                f"unknown steering {steering!r}; choose one of {', '.join(STEERING_ZETA)} or a number"
+                f"unknown steering {steering!r}; "
+                f"choose one of {', '.join(STEERING_ZETA)} or a number"
             )
         return STEERING_ZETA[key]
     return float(steering)
@@ -396,8 +397,8 @@ def spiral_breakwell_rauch(
 
 @dataclass(frozen=True)
 class OrbitTransferResult(EngineResult):
-    """Orbit-to-orbit tangential spiral: mu_1 [-], J [m^2/s^3], delta_v [km/s] = |V(rho_0) - V(rho_1)|,
-    a_0 initial thrust acceleration [m/s^2]."""
+    """Orbit-to-orbit tangential spiral: mu_1 [-], J [m^2/s^3],
+    delta_v = |V(rho_0) - V(rho_1)| [km/s], a_0 initial thrust acceleration [m/s^2]."""
 
     mu_1: object
     J: object
