@@ -25,10 +25,11 @@ D = (dV - v_inf)/(f mu_p)^(1/4), C = dR (f/mu_p)^(1/2).
 
 Printed fits, measured against the exact values (docs/trajectories.md):
 
-* D = a r^x + b s^x (Eq. 24): within 1 % only for x = v_inf (f mu_p)^(-1/4) <= 2.9
-  (0.55 % at x = 0); 1.4 % at x = 4 and 32 % at x = 6 (where D itself is small).
-* C = a e^(-r x^2) + b e^(-s x^2) (Eq. 25): within 1 % only for x <= 3.3; 1.5 % at x = 4,
-  25 % at x = 8.
+* D = a r^x + b s^x (Eq. 24): within 1 % only for x = v_inf (f mu_p)^(-1/4) <= 2.95
+  (0.55 % at x = 0); 1.4 % at x = 4, 32 % at x = 6 (where D itself is small). The velocity
+  offset dV = v_inf + D (f mu_p)^(1/4) it gives is within 0.55 % for every x.
+* C = a e^(-r x^2) + b e^(-s x^2) (Eq. 25): within 1 % only for x <= 2.74 (0.74 % at
+  x = 0); 1.5 % at x = 4, 25 % at x = 8.
 * G = a U_0^r + b U_0^s (Eq. B-18): does not reproduce G(U_0) for any reading of its
   variable tried (U_0, U_0 + 2, y_inf0); e.g. it is -1e-4 at U_0 = 1 where G = -1.767.
 
