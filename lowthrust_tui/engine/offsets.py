@@ -53,17 +53,17 @@ __all__ = [
     "offset_correction_factors",
     "hyperbolic_departure_mass_fraction",
     "hyperbolic_capture_mass_fraction",
-    "D_FIT",
-    "C_FIT",
-    "G_FIT",
+    "OFFSET_D_FIT",
+    "OFFSET_C_FIT",
+    "INTERCEPT_G_FIT",
 ]
 
 #: Eq. (24): D = a r^x + b s^x
-D_FIT = {"a": 0.052688, "r": 0.909470, "b": 1.15207, "s": 0.394237}
+OFFSET_D_FIT = {"a": 0.052688, "r": 0.909470, "b": 1.15207, "s": 0.394237}
 #: Eq. (25): C = a exp(-r x^2) + b exp(-s x^2)
-C_FIT = {"a": 0.346150, "r": 0.235156, "b": 0.366336, "s": 0.0239258}
+OFFSET_C_FIT = {"a": 0.346150, "r": 0.235156, "b": 0.366336, "s": 0.0239258}
 #: Eq. (B-18): G = a U0^r + b U0^s (does not reproduce G; kept for comparison only)
-G_FIT = {"a": -1.86443, "r": 0.508984, "b": 1.86431, "s": -0.193751}
+INTERCEPT_G_FIT = {"a": -1.86443, "r": 0.508984, "b": 1.86431, "s": -0.193751}
 
 _SQRT2 = np.sqrt(2.0)
 
@@ -86,8 +86,8 @@ def _g_exact(U0):
 
 def _d_c_fit(x):
     x = np.asarray(x, dtype=float)
-    D = D_FIT["a"] * D_FIT["r"] ** x + D_FIT["b"] * D_FIT["s"] ** x
-    C = C_FIT["a"] * np.exp(-C_FIT["r"] * x**2) + C_FIT["b"] * np.exp(-C_FIT["s"] * x**2)
+    D = OFFSET_D_FIT["a"] * OFFSET_D_FIT["r"] ** x + OFFSET_D_FIT["b"] * OFFSET_D_FIT["s"] ** x
+    C = OFFSET_C_FIT["a"] * np.exp(-OFFSET_C_FIT["r"] * x**2) + OFFSET_C_FIT["b"] * np.exp(-OFFSET_C_FIT["s"] * x**2)
     return D, C
 
 
@@ -140,7 +140,7 @@ def intercept_time(U0) -> InterceptTimeResult:
     ok = np.isfinite(g)
     with np.errstate(invalid="ignore", divide="ignore"):
         up = np.where(u > 0, u, np.nan)
-        fit = G_FIT["a"] * up ** G_FIT["r"] + G_FIT["b"] * up ** G_FIT["s"]
+        fit = INTERCEPT_G_FIT["a"] * up ** INTERCEPT_G_FIT["r"] + INTERCEPT_G_FIT["b"] * up ** INTERCEPT_G_FIT["s"]
     codes = np.where(ok, 0, 1)
     reason = describe_infeasible(ok, codes, {1: "U0 must exceed -2"}, scalar)
     values = {"G": g, "G_fit": fit, "G_fit_error": fit - g, "feasible": ok}

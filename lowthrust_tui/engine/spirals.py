@@ -22,7 +22,9 @@ reads ``(1 - mu_1)/Gamma`` for ``(1 - mu_1)/T``.
 
 from __future__ import annotations
 
+import csv
 import functools
+import io
 import tomllib
 from dataclasses import dataclass
 from importlib import resources
@@ -43,7 +45,7 @@ __all__ = [
     "spiral_breakwell_rauch",
     "orbit_transfer",
     "zero_payload_limit",
-    "hypothetical_efficiency",
+    "orbit_transfer_table",
     "STEERING_ZETA",
     "MELBOURNE_P",
     "MELBOURNE_P_MATCHED",
@@ -444,6 +446,21 @@ def orbit_transfer(planet, rho_0, rho_1, T, C) -> OrbitTransferResult:
     )
     values = {"mu_1": mu_1, "J": J, "delta_v": dv, "a_0": a_0, "feasible": ok}
     return OrbitTransferResult(reason=reason, **finish(scalar, values))
+
+
+@functools.cache
+def orbit_transfer_table() -> tuple[dict, ...]:
+    """Table IV-4 rows from ``data/table_iv4.csv`` (rho_0 = 1.05 Earth radii).
+
+    Each row: rho_1 [Earth radii], C [km/s] (0 marks the printed "Avg. J" row), and J at
+    T = 5, 15, 30 days as J_T5, J_T15, J_T30 [m^2/s^3].
+
+    >>> orbit_transfer_table()[0]
+    {'rho_1': 4.0, 'C': 20.0, 'J_T5': 32.895, 'J_T15': 10.965, 'J_T30': 5.4826}
+    """
+    path = resources.files("lowthrust_tui.engine").joinpath("data/table_iv4.csv")
+    lines = [ln for ln in io.StringIO(path.read_text("utf-8")) if not ln.startswith("#")]
+    return tuple({k: float(v) for k, v in row.items()} for row in csv.DictReader(lines))
 
 
 @dataclass(frozen=True)

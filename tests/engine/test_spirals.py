@@ -1,9 +1,6 @@
 """Planetocentric spirals: Table IV-3 fits, Melbourne, Breakwell-Rauch, orbit transfer, Eq. 13."""
 
-import csv
-import io
 import math
-from importlib import resources
 
 import numpy as np
 import pytest
@@ -20,7 +17,7 @@ from lowthrust_tui.engine import (
     spiral_requirement,
     zero_payload_limit,
 )
-from lowthrust_tui.engine.spirals import spiral_fits
+from lowthrust_tui.engine.spirals import orbit_transfer_table, spiral_fits
 
 
 def eta_of(C, d):
@@ -329,9 +326,9 @@ def test_gamma_near_0_9_for_advanced_accelerations():
 
 
 def _table_iv4():
-    text = resources.files("lowthrust_tui.engine").joinpath("data/table_iv4.csv").read_text()
-    rows = csv.DictReader(line for line in io.StringIO(text) if not line.startswith("#"))
-    return [{k: float(v) for k, v in row.items()} for row in rows]
+    rows = orbit_transfer_table()
+    assert len(rows) == 40
+    return rows
 
 
 #: Earth surface circular speed that reproduces Table IV-4 (least squares over all 144 numbers);
