@@ -86,8 +86,9 @@ def _g_exact(U0):
 
 def _d_c_fit(x):
     x = np.asarray(x, dtype=float)
-    D = OFFSET_D_FIT["a"] * OFFSET_D_FIT["r"] ** x + OFFSET_D_FIT["b"] * OFFSET_D_FIT["s"] ** x
-    C = OFFSET_C_FIT["a"] * np.exp(-OFFSET_C_FIT["r"] * x**2) + OFFSET_C_FIT["b"] * np.exp(-OFFSET_C_FIT["s"] * x**2)
+    d, c = OFFSET_D_FIT, OFFSET_C_FIT
+    D = d["a"] * d["r"] ** x + d["b"] * d["s"] ** x
+    C = c["a"] * np.exp(-c["r"] * x**2) + c["b"] * np.exp(-c["s"] * x**2)
     return D, C
 
 
@@ -140,7 +141,8 @@ def intercept_time(U0) -> InterceptTimeResult:
     ok = np.isfinite(g)
     with np.errstate(invalid="ignore", divide="ignore"):
         up = np.where(u > 0, u, np.nan)
-        fit = INTERCEPT_G_FIT["a"] * up ** INTERCEPT_G_FIT["r"] + INTERCEPT_G_FIT["b"] * up ** INTERCEPT_G_FIT["s"]
+        g_fit = INTERCEPT_G_FIT
+        fit = g_fit["a"] * up ** g_fit["r"] + g_fit["b"] * up ** g_fit["s"]
     codes = np.where(ok, 0, 1)
     reason = describe_infeasible(ok, codes, {1: "U0 must exceed -2"}, scalar)
     values = {"G": g, "G_fit": fit, "G_fit_error": fit - g, "feasible": ok}
