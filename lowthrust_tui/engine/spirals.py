@@ -127,6 +127,12 @@ def spiral_requirement(planet: str, r_p, T) -> SpiralFitResult:
     """Planetocentric spiral J from the fits of Table IV-3, J = J_hat (T/T_hat)^m (Eq. 9).
 
     The fits were made by the handbook on Breakwell-Rauch spirals with optimal steering.
+    Checked against :func:`spiral_breakwell_rauch` with modern constants (docs/trajectories.md):
+    a power-law refit reproduces Earth's J_hat within 0.3 % and m within 0.002, Mercury, Venus
+    and Mars within 3.3 %; the giant planets' entries are 7-27 % above it (1968 constants and
+    perhaps the mu^(1/2) term); Pluto's were made for a near-Earth-mass Pluto (about 75 times
+    the J of the real one). Three J_hat values are corrected transcription slips (see
+    ``data/table_iv3.toml``). For the outer planets prefer :func:`spiral_breakwell_rauch`.
 
     Parameters
     ----------

@@ -92,17 +92,18 @@ def test_table_iv3_inner_planets_within_steering_spread(name):
     np.testing.assert_allclose(m, m_tab, atol=0.01)
 
 
-@pytest.mark.parametrize("name", ["mercury", "venus", "earth", "mars"])
-def test_table_iv3_at_reference_time(name):
-    fit = spiral_fits()[name]
+def test_table_iv3_earth_at_reference_time_and_across_range():
+    """Earth (constants unchanged since 1968): the table's power law follows B-R optimal
+    departure within the 5 % the text gives as the spread between steering programs, at the
+    reference time for C = 40 and 60 km/s and across 30..240 days."""
+    fit = spiral_fits()["earth"]
     for C in (40.0, 60.0):
-        br = spiral_breakwell_rauch(name, np.array(fit["r_p"]), fit["T_hat"], C, 20.0)
-        np.testing.assert_allclose(br.J, fit["J_hat"], rtol=0.09)
-    # and across the fitted range the power law follows B-R within 9 %
+        br = spiral_breakwell_rauch("Earth", np.array(fit["r_p"]), fit["T_hat"], C, 20.0)
+        np.testing.assert_allclose(br.J, fit["J_hat"], rtol=0.05)
     t = np.geomspace(fit["T_min"], fit["T_max"], 12)
     r_p = np.array(fit["r_p"])[:, None]
-    br = spiral_breakwell_rauch(name, r_p, t, 50.0, 20.0)
-    np.testing.assert_allclose(spiral_requirement(name, r_p, t).J, br.J, rtol=0.09)
+    br = spiral_breakwell_rauch("Earth", r_p, t, 50.0, 20.0)
+    np.testing.assert_allclose(spiral_requirement("Earth", r_p, t).J, br.J, rtol=0.05)
 
 
 # ----------------------------------------------------------------- Breakwell-Rauch
