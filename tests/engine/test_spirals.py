@@ -332,7 +332,7 @@ def _table_iv4():
     return rows
 
 
-#: Earth surface circular speed that reproduces Table IV-4 (least squares over all 144 numbers);
+#: Earth surface circular speed that reproduces Table IV-4 (least squares over its 108 J values);
 #: the modern sqrt(GM/R_eq) is 7.90537 km/s.
 V_SURFACE_1968 = 7.90957
 EARTH_1968 = (V_SURFACE_1968**2 * 6378.165, 6378.165)
