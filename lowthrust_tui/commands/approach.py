@@ -1,0 +1,337 @@
+"""``lowthrust approach``: approach-phase corrective impulses (Friedlander & Harry, TN D-255).
+
+Either the report's normalised inputs (``--E1 --Rp1 --R``) or a dimensional approach
+(``--planet`` or ``--mu-km3-s2``/``--radius-km``, the target perigee, ``--v-inf``, the initial
+perigee and the range of the correction). Prints a table, or one JSON object with ``--json``.
+Bad input gives a one-line message on stderr and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+from lowthrust_tui.engine.approach import (
+    APPROACH_DIRECTIONS,
+    approach_conditions,
+    approach_impulse,
+    approach_minimum_impulse,
+    approach_perigee_correction,
+    circular_orbit_entry,
+    miss_distance_coefficients,
+)
+
+PROG = "lowthrust approach"
+SPEED_UNITS = {"km/s": 1.0, "ft/s": 0.0003048}  # km/s per unit
+DIRECTION_CHOICES = (*APPROACH_DIRECTIONS, "all")
+
+# Fallback until the shared planet table is merged: mu [km^3/s^2] (JPL DE440), equatorial
+# radius [km] (IAU WGCCRE 2015), the same sources as lowthrust_tui.engine.planets.
+_LOCAL_PLANETS = {
+    "Mercury": (22031.868551, 2440.53),
+    "Venus": (324858.592, 6051.8),
+    "Earth": (398600.435507, 6378.1366),
+    "Mars": (42828.375816, 3396.19),
+    "Jupiter": (126712764.1, 71492.0),
+    "Saturn": (37940584.8418, 60268.0),
+    "Uranus": (5794556.4, 25559.0),
+    "Neptune": (6836527.10058, 24764.0),
+}
+
+
+class UsageError(Exception):
+    """Bad command-line input: reported in one line, exit status 2."""
+
+
+def _planet_table() -> dict[str, tuple[float, float]]:
+    try:
+        from lowthrust_tui.engine import PLANETS  # the shared table, once merged
+    except ImportError:
+        return dict(_LOCAL_PLANETS)
+    try:
+        table = {name: (float(PLANETS[name].mu), float(PLANETS[name].radius)) for name in PLANETS}
+    except (AttributeError, KeyError, TypeError, ValueError):
+        return dict(_LOCAL_PLANETS)
+    table.pop("Sun", None)
+    return table or dict(_LOCAL_PLANETS)
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register the ``approach`` subcommand on an argparse ``subparsers`` object."""
+    p = subparsers.add_parser(
+        "approach",
+        help="corrective impulses during the approach to a planet (NASA TN D-255)",
+        description=(
+            "Impulse that moves the perigee of an approach trajectory to the target perigee, "
+            "in the report's normalised variables (lengths / target perigee radius, speeds / "
+            "escape speed there) or dimensionally."
+        ),
+    )
+    p.set_defaults(handler=run)
+    norm = p.add_argument_group("normalised inputs (Friedlander & Harry, Eq. 4)")
+    norm.add_argument("--E1", metavar="E1", help="initial energy, (v_inf / v*)^2")
+    norm.add_argument("--Rp1", metavar="RP1", help="initial perigee / target perigee")
+    norm.add_argument("--R", metavar="R", help="radius of the correction / target perigee")
+    dim = p.add_argument_group("dimensional inputs")
+    dim.add_argument("--planet", metavar="NAME", help="planet name (mu and radius from the table)")
+    dim.add_argument("--mu-km3-s2", metavar="MU", help="gravitational parameter [km^3/s^2]")
+    dim.add_argument("--radius-km", metavar="KM", help="planet radius [km] (with --mu-km3-s2)")
+    dim.add_argument("--perigee-altitude-km", metavar="KM", help="target perigee altitude [km]")
+    dim.add_argument("--perigee-radius-km", metavar="KM", help="target perigee radius [km]")
+    dim.add_argument("--v-inf", metavar="V", help="hyperbolic excess speed [--speed-unit]")
+    dim.add_argument("--initial-perigee-altitude-km", metavar="KM",
+                     help="perigee altitude of the initial trajectory [km]")
+    dim.add_argument("--initial-perigee-radius-km", metavar="KM",
+                     help="perigee radius of the initial trajectory [km]")
+    dim.add_argument("--range-km", metavar="KM",
+                     help="distance from the planet's centre where the impulse is applied [km]")
+    p.add_argument("--speed-unit", default="km/s", metavar="UNIT",
+                   help="km/s (default) or ft/s, for --v-inf and the dimensional output")
+    p.add_argument("--direction", default="minimum", metavar="DIR",
+                   help="minimum (default), tangential, radial, circumferential, zero-energy, all")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    return p
+
+
+def _number(args, name: str, label: str) -> float | None:
+    text = getattr(args, name, None)
+    if text is None:
+        return None
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise UsageError(f"{label} must be a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise UsageError(f"{label} must be finite, got {text!r}")
+    return value
+
+
+def _one_of(a, b, label_a: str, label_b: str, required: bool = True):
+    if a is not None and b is not None:
+        raise UsageError(f"give {label_a} or {label_b}, not both")
+    if required and a is None and b is None:
+        raise UsageError(f"missing {label_a} (or {label_b})")
+    return a, b
+
+
+def _inputs(args) -> dict:
+    """Normalised (E1, Rp1, R) and, for a dimensional approach, its scales."""
+    normalised = {k: _number(args, k, f"--{k}") for k in ("E1", "Rp1", "R")}
+    dim_names = ("planet", "mu_km3_s2", "radius_km", "perigee_altitude_km", "perigee_radius_km",
+                 "v_inf", "initial_perigee_altitude_km", "initial_perigee_radius_km", "range_km")
+    dimensional = any(getattr(args, k, None) is not None for k in dim_names)
+    if any(v is not None for v in normalised.values()):
+        if dimensional:
+            raise UsageError("give either --E1/--Rp1/--R or the dimensional inputs, not both")
+        missing = [f"--{k}" for k, v in normalised.items() if v is None]
+        if missing:
+            raise UsageError(f"missing {', '.join(missing)}")
+        return {**normalised, "dimensional": None}
+    if not dimensional:
+        raise UsageError("give --E1 --Rp1 --R, or --planet (or --mu-km3-s2) with the perigees,"
+                         " --v-inf and --range-km")
+    mu = _number(args, "mu_km3_s2", "--mu-km3-s2")
+    radius = _number(args, "radius_km", "--radius-km")
+    if args.planet is not None:
+        if mu is not None:
+            raise UsageError("give --planet or --mu-km3-s2, not both")
+        table = _planet_table()
+        folded = {name.casefold(): name for name in table}
+        key = folded.get(str(args.planet).strip().casefold())
+        if key is None:
+            raise UsageError(f"unknown planet {args.planet!r}; choose one of {', '.join(table)}")
+        mu, table_radius = table[key]
+        radius = table_radius if radius is None else radius
+        planet = key
+    else:
+        if mu is None:
+            raise UsageError("missing --planet (or --mu-km3-s2)")
+        if not mu > 0:
+            raise UsageError(f"--mu-km3-s2 must be positive, got {mu:g}")
+        planet = None
+    alt2, rad2 = _one_of(_number(args, "perigee_altitude_km", "--perigee-altitude-km"),
+                         _number(args, "perigee_radius_km", "--perigee-radius-km"),
+                         "--perigee-altitude-km", "--perigee-radius-km")
+    alt1, rad1 = _one_of(
+        _number(args, "initial_perigee_altitude_km", "--initial-perigee-altitude-km"),
+        _number(args, "initial_perigee_radius_km", "--initial-perigee-radius-km"),
+        "--initial-perigee-altitude-km", "--initial-perigee-radius-km")
+    if (alt2 is not None or alt1 is not None) and radius is None:
+        raise UsageError("altitudes need the planet radius: give --radius-km")
+    if radius is not None and not radius > 0:
+        raise UsageError(f"--radius-km must be positive, got {radius:g}")
+    rp2 = rad2 if rad2 is not None else radius + alt2
+    rp1 = rad1 if rad1 is not None else radius + alt1
+    v_inf = _number(args, "v_inf", "--v-inf")
+    r = _number(args, "range_km", "--range-km")
+    if v_inf is None:
+        raise UsageError("missing --v-inf")
+    if r is None:
+        raise UsageError("missing --range-km")
+    if v_inf < 0:
+        raise UsageError(f"--v-inf must not be negative, got {v_inf:g}")
+    if not rp2 > 0:
+        raise UsageError(f"the target perigee radius must be positive, got {rp2:g} km")
+    if not rp1 >= 0:
+        raise UsageError(f"the initial perigee radius must not be negative, got {rp1:g} km")
+    if not r > 0:
+        raise UsageError(f"--range-km must be positive, got {r:g}")
+    unit = SPEED_UNITS[args.speed_unit]
+    c = approach_conditions(mu, rp2, v_inf * unit, rp1, r)
+    dims = {
+        "planet": planet,
+        "mu_km3_s2": mu,
+        "planet_radius_km": radius,
+        "target_perigee_radius_km": rp2,
+        "initial_perigee_radius_km": rp1,
+        "range_km": r,
+        "v_inf": v_inf,
+        "speed_unit": args.speed_unit,
+        "escape_speed": c.escape_speed / unit,
+        "circular_speed": c.circular_speed / unit,
+    }
+    return {"E1": c.E1, "Rp1": c.Rp1, "R": c.R, "dimensional": dims}
+
+
+def _clean(value):
+    """JSON-safe: NaN/inf become null."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_clean(v) for v in value]
+    return value
+
+
+def compute(E1: float, Rp1: float, R: float, direction: str = "minimum",
+            dims: dict | None = None) -> dict:
+    """Everything the command reports, as one plain dict."""
+    minimum = approach_minimum_impulse(E1, Rp1, R)
+    directions = [d for d in APPROACH_DIRECTIONS if d != "minimum"]
+    if direction != "all":
+        directions = [d for d in directions if d == direction]
+    out = {
+        "inputs": {"E1": E1, "Rp1": Rp1, "R": R},
+        "minimum": minimum.as_dict(),
+        "impulses": {d: approach_impulse(E1, Rp1, R, d).as_dict() for d in directions},
+        "circular_orbit_entry": circular_orbit_entry(E1, Rp1, R).as_dict(),
+        "miss_distance": miss_distance_coefficients(E1, Rp1, R).as_dict(),
+    }
+    if R == Rp1:
+        out["perigee_correction"] = approach_perigee_correction(E1, R).as_dict()
+    if dims is not None:
+        v_star = dims["escape_speed"]
+        rp2 = dims["target_perigee_radius_km"]
+        miss = out["miss_distance"]
+        out["dimensional"] = {
+            **dims,
+            "dv_min": minimum.dV * v_star,
+            "impulses": {d: out["impulses"][d]["dV"] * v_star for d in directions},
+            "perigee_intersection_dv": out["circular_orbit_entry"]["perigee_intersection_dV"]
+            * v_star,
+            "transfer_ellipse_dv": out["circular_orbit_entry"]["transfer_ellipse_dV"] * v_star,
+            "miss_km_per_speed_unit": miss["dRp_ddV"] * rp2 / v_star,
+            "miss_km_per_deg": miss["dRp_dbeta_deg"] * rp2,
+        }
+    return _clean(out)
+
+
+def _fmt(value, spec: str = ".6g") -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    return format(value, spec)
+
+
+def render_text(result: dict) -> str:
+    """The readable table."""
+    i = result["inputs"]
+    dims = result.get("dimensional")
+    m = result["minimum"]
+    lines = [f"Approach correction (Friedlander & Harry, TN D-255): "
+             f"E1 = {_fmt(i['E1'])}, Rp1 = {_fmt(i['Rp1'])}, R = {_fmt(i['R'])}"]
+    unit = dims["speed_unit"] if dims else None
+    if dims:
+        where = dims["planet"] or f"mu = {dims['mu_km3_s2']:g} km^3/s^2"
+        lines.append(
+            f"  {where}: target perigee {dims['target_perigee_radius_km']:g} km, escape speed "
+            f"there {dims['escape_speed']:.6g} {unit}, circular {dims['circular_speed']:.6g} {unit}"
+        )
+    head = f"  {'direction':<16}{'dV [-]':>12}"
+    if dims:
+        head += f"{'dv [' + unit + ']':>14}"
+    head += f"{'alpha_2 [deg]':>15}{'excess':>10}"
+    lines += ["", head]
+
+    def row(name, dV, alpha, excess, reason=""):
+        if dV is None:
+            return f"  {name:<16}  not possible: {reason}"
+        text = f"  {name:<16}{dV:>12.6g}"
+        if dims:
+            text += f"{dV * dims['escape_speed']:>14.6g}"
+        text += f"{_fmt(alpha, '.4f'):>15}"
+        text += f"{(format(excess, '.2%') if excess is not None else '-'):>10}"
+        return text
+
+    lines.append(row("minimum", m["dV"], m["alpha_2_deg"], None))
+    for name, imp in result["impulses"].items():
+        lines.append(row(name, imp["dV"], imp["alpha_2_deg"], imp["excess_fraction"],
+                         imp["reason"]))
+    lines += [
+        "",
+        f"  minimum impulse: beta = {_fmt(m['beta_deg'], '.4f')} deg from V1 "
+        f"(alpha_1 = {_fmt(m['alpha_1_deg'], '.4f')} deg), E2 = {_fmt(m['E2'])}, "
+        f"{'reverses' if m['reverses_rotation'] else 'keeps'} the sense of rotation",
+        f"  optimum keeping the rotation:  dV = {_fmt(m['dV_prograde'])} at alpha_2 = "
+        f"{_fmt(m['alpha_2_prograde_deg'], '.4f')} deg",
+        f"  optimum reversing it:          dV = {_fmt(m['dV_retrograde'])} at alpha_2 = "
+        f"{_fmt(m['alpha_2_retrograde_deg'], '.4f')} deg",
+    ]
+    if "perigee_correction" in result:
+        p = result["perigee_correction"]
+        which = "B (alpha_2 != 0)" if p["solution_b"] else "A (circumferential)"
+        lines.append(f"  correction at the perigee (Appendix A): solution {which}; "
+                     f"A: {_fmt(p['dV_A'])}, B: {_fmt(p['dV_B'])}")
+    c = result["circular_orbit_entry"]
+    if c["feasible"]:
+        better = "perigee intersection" if c["perigee_intersection_better"] else "transfer ellipse"
+        lines += ["", "  into the circular orbit at the target perigee (Eqs. 19-20):",
+                  f"    perigee intersection  dV = {_fmt(c['perigee_intersection_dV'])}",
+                  f"    transfer ellipse      dV = {_fmt(c['transfer_ellipse_dV'])}"
+                  f"   -> {better} is cheaper"]
+    miss = result["miss_distance"]
+    if miss["feasible"]:
+        lines += ["", "  miss distance of the circumferential correction (Eqs. 26-27):",
+                  f"    dRp2/d(dV) = {_fmt(miss['dRp_ddV'])}, "
+                  f"dRp2/dbeta = {_fmt(miss['dRp_dbeta_deg'])} per deg"]
+        if dims:
+            d = result["dimensional"]
+            lines.append(f"    = {_fmt(d['miss_km_per_speed_unit'])} km per {unit}, "
+                         f"{_fmt(d['miss_km_per_deg'])} km per deg")
+    return "\n".join(lines)
+
+
+def run(args) -> int:
+    """Handle ``lowthrust approach``; 0 on success, 2 on bad input."""
+    try:
+        if args.speed_unit not in SPEED_UNITS:
+            raise UsageError(f"--speed-unit must be one of {', '.join(SPEED_UNITS)}, "
+                             f"got {args.speed_unit!r}")
+        if args.direction not in DIRECTION_CHOICES:
+            raise UsageError(f"--direction must be one of {', '.join(DIRECTION_CHOICES)}, "
+                             f"got {args.direction!r}")
+        inputs = _inputs(args)
+        result = compute(inputs["E1"], inputs["Rp1"], inputs["R"], args.direction,
+                         inputs["dimensional"])
+    except UsageError as exc:
+        print(f"{PROG}: error: {exc}", file=sys.stderr)
+        return 2
+    if not result["minimum"]["feasible"]:
+        print(f"{PROG}: error: {result['minimum']['reason']}", file=sys.stderr)
+        return 2
+    print(json.dumps(result, allow_nan=False) if args.json else render_text(result))
+    return 0
