@@ -33,6 +33,7 @@ from ._common import EngineResult, as_arrays, describe_infeasible, find_root, fi
 __all__ = [
     "APPROACH_DIRECTIONS",
     "ApproachConditions",
+    "ApproachEntry",
     "ApproachImpulse",
     "ApproachImpulseAtAngle",
     "ApproachMinimumImpulse",
@@ -41,6 +42,7 @@ __all__ = [
     "MissDistanceCoefficients",
     "PerigeeCorrection",
     "approach_conditions",
+    "approach_entry_angle",
     "approach_impulse",
     "approach_impulse_at_angle",
     "approach_minimum_impulse",
@@ -672,6 +674,127 @@ def entry_angle(E, Rp, R_entry):
     messages = {1: "radii must be positive", 2: "the trajectory does not reach R_entry (no entry)"}
     reason = describe_infeasible(feasible, code, messages, scalar)
     return EntryAngle(**finish(scalar, dict(alpha_deg=alpha, feasible=feasible)), reason=reason)
+
+
+def _perigee(H, E):
+    """Perigee from H^2 = Rp^2 E + Rp (Eq. 7), in the stable form 2 H^2/(1 + sqrt(1 + 4 E H^2))."""
+    return 2.0 * H**2 / (1.0 + np.sqrt(1.0 + 4.0 * E * H**2))
+
+
+@dataclass(frozen=True)
+class ApproachEntry(EngineResult):
+    """Atmospheric entry after an imperfect circumferential correction (Eqs. 8, 21-27, Fig. 9).
+
+    Attributes (normalised, degrees)
+    ----------
+    alpha_deg : entry angle with the errors, from the exact perturbed orbit
+    alpha_linear_deg : the same from the linear miss distance (Eqs. 26-27) at energy E2
+    alpha_on_course_deg : entry angle of the exact correction
+    Rp2, Rp2_linear : the perigee reached, exactly and to first order
+    nonentry_dV_error : the magnitude error that lifts the perigee to R_entry (linear)
+    nonentry_beta_error_deg : the alignment error that does (linear)
+    nonentry_dV_error_exact : the magnitude error that does, exactly
+    nonentry_beta_error_exact_plus_deg, nonentry_beta_error_exact_minus_deg : the alignment
+        errors either side that do, exactly (NaN where none does)
+    feasible, reason : feasible False when the perturbed orbit misses the atmosphere
+    """
+
+    alpha_deg: object
+    alpha_linear_deg: object
+    alpha_on_course_deg: object
+    Rp2: object
+    Rp2_linear: object
+    nonentry_dV_error: object
+    nonentry_beta_error_deg: object
+    nonentry_dV_error_exact: object
+    nonentry_beta_error_exact_plus_deg: object
+    nonentry_beta_error_exact_minus_deg: object
+    feasible: object
+    reason: str
+
+
+def approach_entry_angle(E1, Rp1, R, R_entry, dV_error=0.0, beta_error_deg=0.0):
+    """Entry angle after a circumferential correction with cutoff errors (Fig. 9).
+
+    E1, Rp1, R : as :func:`approach_minimum_impulse` [-]
+    R_entry : radius of the top of the atmosphere / target perigee [-] (>= 1)
+    dV_error : error of the impulse magnitude [-] (speed / v*)
+    beta_error_deg : alignment error [deg], positive turning the impulse in the sense alpha
+        increases (the opposite of the report's sign)
+
+    The perturbed orbit is computed exactly (the impulse vector with its errors, then the
+    perigee from Eq. 7) beside the report's first-order miss distance (Eqs. 26-27). The
+    alignment coefficient is first order only for a fraction of a degree: the loss of the
+    horizontal component, (1 - cos beta) dV, raises the perigee at second order and soon
+    dominates. The report's example: Earth, parabolic, Rp1 = 5, R = 50, target perigee
+    4040 mi, entry at 4050 mi: on course 2.85 deg (printed 2.86); no entry (linear) below
+    -0.88 ft/s or beyond 21.3 deg of misalignment; exactly, beyond +2.41 / -2.72 deg.
+
+    >>> e = approach_entry_angle(0.0, 5.0, 50.0, 4050.0 / 4040.0)
+    >>> round(e.alpha_on_course_deg, 2), round(e.nonentry_beta_error_deg, 1)
+    (2.85, 21.3)
+    >>> round(e.nonentry_beta_error_exact_plus_deg, 2)
+    2.41
+    >>> round(e.nonentry_beta_error_exact_minus_deg, 2)
+    -2.72
+    """
+    (E1, Rp1, R, Re, err, berr), scalar = as_arrays(E1, Rp1, R, R_entry, dV_error,
+                                                     beta_error_deg)
+    coeff = miss_distance_coefficients(E1, Rp1, R)
+    E1, Rp1, R, V1, H1, u1, w1, alpha_1, code = _initial(E1, Rp1, R)
+    code = np.where((code == 0) & ~np.asarray(coeff.feasible), 12, code)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        c_dv = np.asarray(coeff.dRp_ddV, dtype=float)
+        c_b = np.asarray(coeff.dRp_dbeta, dtype=float)
+        dV = np.asarray(coeff.dV, dtype=float)
+        E2 = np.asarray(coeff.E2, dtype=float)
+        psi0 = np.where(c_dv > 0, 0.0, np.pi)  # prograde when the perigee must rise
+
+        def perturbed(err, beta):
+            """Exact perigee and energy with the errors (beta in radians)."""
+            u2 = u1 + (dV + err) * np.cos(psi0 + beta)
+            w2 = w1 + (dV + err) * np.sin(psi0 + beta)
+            E = u2**2 + w2**2 - 1.0 / R
+            return _perigee(R * u2, E), E
+
+        rp_exact, E = perturbed(err, np.radians(berr))
+        rp_lin = 1.0 + c_dv * err + c_b * np.radians(berr)
+
+        def angle(E, rp):
+            cos2 = (rp**2 * E + rp) / (Re**2 * E + Re)
+            return _deg(np.arccos(np.sqrt(np.where((cos2 >= 0) & (cos2 <= 1), cos2, np.nan))))
+
+        def miss(err, beta):
+            return perturbed(err, beta)[0] - Re
+
+        span = 10.0 * (dV + V1)
+        err_lim = np.where(c_dv < 0, find_root(lambda x: miss(x, 0.0), -dV, 0.0),
+                           find_root(lambda x: miss(x, 0.0), 0.0, span))
+        b_plus = find_root(lambda b: miss(0.0, b), 0.0, np.pi)
+        b_minus = find_root(lambda b: miss(0.0, b), -np.pi, 0.0)
+        alpha = angle(E, rp_exact)
+        code = np.where((code == 0) & ~(Re >= 1.0), 20, code)
+        code = np.where((code == 0) & ~np.isfinite(alpha), 21, code)
+    feasible = code == 0
+    ok = np.where(np.isin(code, [0, 21]), 1.0, np.nan)
+    messages = {**_INITIAL_MESSAGES, **_DIRECTION_MESSAGES,
+                20: "R_entry must be at least the target perigee (R_entry >= 1)",
+                21: "the perturbed trajectory misses the atmosphere (perigee above R_entry)"}
+    values = dict(
+        alpha_deg=alpha * ok,
+        alpha_linear_deg=angle(E2, rp_lin) * ok,
+        alpha_on_course_deg=angle(E2, np.ones_like(E2)) * ok,
+        Rp2=rp_exact * ok,
+        Rp2_linear=rp_lin * ok,
+        nonentry_dV_error=(Re - 1.0) / c_dv * ok,
+        nonentry_beta_error_deg=(Re - 1.0) / np.radians(c_b) * ok,
+        nonentry_dV_error_exact=err_lim * ok,
+        nonentry_beta_error_exact_plus_deg=_deg(b_plus) * ok,
+        nonentry_beta_error_exact_minus_deg=_deg(b_minus) * ok,
+        feasible=feasible,
+    )
+    reason = describe_infeasible(feasible, code, messages, scalar)
+    return ApproachEntry(**finish(scalar, values), reason=reason)
 
 
 @dataclass(frozen=True)

@@ -531,3 +531,42 @@ def test_broadcasting_and_as_dict():
     d = approach_minimum_impulse(0.0, 5.0, 50.0).as_dict()
     assert set(d) >= {"dV", "alpha_2_deg", "beta_deg", "feasible", "reason"}
     assert isinstance(d["dV"], float)
+
+
+def test_entry_angle_with_cutoff_errors_fig_9():
+    """Fig. 9's example (Earth, parabolic, Rp1 = 5, R = 50, target perigee 4040 mi, entry
+    at 4050 mi). The magnitude limit agrees with the report (-0.88 ft/s); its alignment
+    limit (-21.3 deg, from the linear coefficient) does not survive the exact orbit: the
+    perigee rises at second order, (1 - cos beta) dV of horizontal braking lost, and the
+    atmosphere is missed beyond about +2.4 / -2.7 deg."""
+    from lowthrust_tui.engine.approach import approach_entry_angle
+
+    v_star_ft_s = 6.95 * math.sqrt(3960.0 / 4040.0) * 5280.0
+    Re = 4050.0 / 4040.0
+    e = approach_entry_angle(0.0, 5.0, 50.0, Re)
+    # at the corrected energy E2 = -0.0016 (the report takes the parabola: 2.848, printed 2.86)
+    assert e.feasible and e.alpha_on_course_deg == pytest.approx(2.846, abs=1e-3)
+    assert e.nonentry_dV_error * v_star_ft_s == pytest.approx(-0.88, abs=0.02)
+    assert e.nonentry_dV_error_exact * v_star_ft_s == pytest.approx(-0.897, abs=2e-3)
+    assert abs(e.nonentry_beta_error_deg) == pytest.approx(21.3, abs=0.05)
+
+    # independent: the impulse vector rotated by beta, perigee from the vectors
+    E1, Rp1, R = 0.0, 5.0, 50.0
+    r, v1 = initial_state(E1, Rp1, R)
+    dv = approach_impulse(E1, Rp1, R, "circumferential").dV * V_STAR
+
+    def rise(beta_deg):
+        psi = math.pi + math.radians(beta_deg)  # retrograde horizontal, turned like alpha
+        return apsides(r, v1 + dv * np.array([-math.sin(psi), math.cos(psi)]))[0] - Re
+
+    plus = brentq(rise, 0.0, 90.0, xtol=1e-12)
+    minus = brentq(rise, -90.0, 0.0, xtol=1e-12)
+    assert e.nonentry_beta_error_exact_plus_deg == pytest.approx(plus, abs=1e-7)
+    assert e.nonentry_beta_error_exact_minus_deg == pytest.approx(minus, abs=1e-7)
+    assert 2.0 < plus < 3.0 and -3.0 < minus < -2.0
+    # inside the limits the exact and the linear entry angles agree for small errors only
+    small = approach_entry_angle(0.0, 5.0, 50.0, Re, -0.2 / v_star_ft_s, 0.0)
+    assert small.alpha_deg == pytest.approx(small.alpha_linear_deg, abs=0.01)
+    big = approach_entry_angle(0.0, 5.0, 50.0, Re, 0.0, 5.0)
+    assert not big.feasible and "misses the atmosphere" in big.reason
+    assert np.isfinite(big.alpha_linear_deg)  # the linear model still claims an entry
