@@ -16,6 +16,7 @@ import sys
 from lowthrust_tui.engine.approach import (
     APPROACH_DIRECTIONS,
     approach_conditions,
+    approach_entry_angle,
     approach_impulse,
     approach_minimum_impulse,
     approach_perigee_correction,
@@ -87,6 +88,10 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                      help="perigee radius of the initial trajectory [km]")
     dim.add_argument("--range-km", metavar="KM",
                      help="distance from the planet's centre where the impulse is applied [km]")
+    entry = p.add_argument_group("atmospheric entry (Fig. 9)")
+    entry.add_argument("--R-entry", metavar="R", help="entry radius / target perigee (>= 1)")
+    entry.add_argument("--entry-altitude-km", metavar="KM",
+                       help="altitude of the top of the atmosphere [km] (dimensional inputs)")
     p.add_argument("--speed-unit", default="km/s", metavar="UNIT",
                    help="km/s (default) or ft/s, for --v-inf and the dimensional output")
     p.add_argument("--direction", default="minimum", metavar="DIR",
@@ -128,7 +133,10 @@ def _inputs(args) -> dict:
         missing = [f"--{k}" for k, v in normalised.items() if v is None]
         if missing:
             raise UsageError(f"missing {', '.join(missing)}")
-        return {**normalised, "dimensional": None}
+        if getattr(args, "entry_altitude_km", None) is not None:
+            raise UsageError("--entry-altitude-km needs the dimensional inputs; use --R-entry")
+        return {**normalised, "R_entry": _entry(_number(args, "R_entry", "--R-entry")),
+                "dimensional": None}
     if not dimensional:
         raise UsageError("give --E1 --Rp1 --R, or --planet (or --mu-km3-s2) with the perigees,"
                          " --v-inf and --range-km")
@@ -192,7 +200,22 @@ def _inputs(args) -> dict:
         "escape_speed": c.escape_speed / unit,
         "circular_speed": c.circular_speed / unit,
     }
-    return {"E1": c.E1, "Rp1": c.Rp1, "R": c.R, "dimensional": dims}
+    r_entry = _number(args, "R_entry", "--R-entry")
+    entry_alt = _number(args, "entry_altitude_km", "--entry-altitude-km")
+    if r_entry is not None and entry_alt is not None:
+        raise UsageError("give --R-entry or --entry-altitude-km, not both")
+    if entry_alt is not None:
+        if radius is None:
+            raise UsageError("--entry-altitude-km needs the planet radius: give --radius-km")
+        r_entry = (radius + entry_alt) / rp2
+    return {"E1": c.E1, "Rp1": c.Rp1, "R": c.R, "R_entry": _entry(r_entry), "dimensional": dims}
+
+
+def _entry(r_entry):
+    if r_entry is not None and not r_entry >= 1.0:
+        raise UsageError(f"the entry radius must be at least the target perigee (R_entry = "
+                         f"{r_entry:g} < 1)")
+    return r_entry
 
 
 def _clean(value):
@@ -207,7 +230,7 @@ def _clean(value):
 
 
 def compute(E1: float, Rp1: float, R: float, direction: str = "minimum",
-            dims: dict | None = None) -> dict:
+            dims: dict | None = None, R_entry: float | None = None) -> dict:
     """Everything the command reports, as one plain dict."""
     minimum = approach_minimum_impulse(E1, Rp1, R)
     directions = [d for d in APPROACH_DIRECTIONS if d != "minimum"]
@@ -220,6 +243,9 @@ def compute(E1: float, Rp1: float, R: float, direction: str = "minimum",
         "circular_orbit_entry": circular_orbit_entry(E1, Rp1, R).as_dict(),
         "miss_distance": miss_distance_coefficients(E1, Rp1, R).as_dict(),
     }
+    if R_entry is not None:
+        out["entry"] = {"R_entry": R_entry,
+                        **approach_entry_angle(E1, Rp1, R, R_entry).as_dict()}
     if R == Rp1:
         out["perigee_correction"] = approach_perigee_correction(E1, R).as_dict()
     if dims is not None:
@@ -236,6 +262,11 @@ def compute(E1: float, Rp1: float, R: float, direction: str = "minimum",
             "miss_km_per_speed_unit": miss["dRp_ddV"] * rp2 / v_star,
             "miss_km_per_deg": miss["dRp_dbeta_deg"] * rp2,
         }
+        if "entry" in out:
+            e = out["entry"]
+            out["dimensional"]["entry_radius_km"] = R_entry * rp2
+            out["dimensional"]["nonentry_dv_error"] = e["nonentry_dV_error"] * v_star
+            out["dimensional"]["nonentry_dv_error_exact"] = e["nonentry_dV_error_exact"] * v_star
     return _clean(out)
 
 
@@ -312,6 +343,18 @@ def render_text(result: dict) -> str:
             d = result["dimensional"]
             lines.append(f"    = {_fmt(d['miss_km_per_speed_unit'])} km per {unit}, "
                          f"{_fmt(d['miss_km_per_deg'])} km per deg")
+    if "entry" in result and result["entry"]["alpha_on_course_deg"] is not None:
+        e = result["entry"]
+        lines += ["", f"  atmospheric entry at R = {_fmt(e['R_entry'])} (beta counted like alpha):",
+                  f"    entry angle on course {_fmt(e['alpha_on_course_deg'], '.4f')} deg",
+                  f"    no entry if the magnitude error passes {_fmt(e['nonentry_dV_error_exact'])}"
+                  f" (linear {_fmt(e['nonentry_dV_error'])})"
+                  + (f" = {_fmt(result['dimensional']['nonentry_dv_error_exact'])} {unit}"
+                     if dims else ""),
+                  "    or the alignment error passes "
+                  f"{_fmt(e['nonentry_beta_error_exact_plus_deg'], '.3f')}"
+                  f" / {_fmt(e['nonentry_beta_error_exact_minus_deg'], '.3f')} deg"
+                  f" (linear {_fmt(e['nonentry_beta_error_deg'], '.3f')} deg)"]
     return "\n".join(lines)
 
 
@@ -326,7 +369,7 @@ def run(args) -> int:
                              f"got {args.direction!r}")
         inputs = _inputs(args)
         result = compute(inputs["E1"], inputs["Rp1"], inputs["R"], args.direction,
-                         inputs["dimensional"])
+                         inputs["dimensional"], inputs["R_entry"])
     except UsageError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)
         return 2

@@ -154,3 +154,30 @@ def test_planet_table_fallback_has_the_planets():
     table = cmd._planet_table()
     assert {"Venus", "Earth", "Mars"} <= set(table)
     assert all(mu > 0 and r > 0 for mu, r in table.values())
+
+
+def test_entry_section_earth_example(parser, capsys):
+    """Fig. 9's example dimensionally: Earth from Table I (3960 mi, 6.95 mi/s at the surface),
+    target perigee 4040 mi, entry at 4050 mi (the report's 40 and 50 mi over a 4000-mi
+    Earth), Rp1 = 5, R = 50, parabolic."""
+    radius = 3960.0 * MILE_KM
+    mu = (6.95 * MILE_KM) ** 2 * radius / 2.0
+    rp2 = 4040.0 * MILE_KM
+    argv = ["--mu-km3-s2", repr(mu), "--radius-km", repr(radius),
+            "--perigee-radius-km", repr(rp2), "--initial-perigee-radius-km", repr(5 * rp2),
+            "--range-km", repr(50 * rp2), "--v-inf", "0", "--speed-unit", "ft/s",
+            "--entry-altitude-km", repr(90.0 * MILE_KM)]
+    code, out, err = call(parser, capsys, *argv, "--json")
+    assert code == 0 and err == ""
+    d = json.loads(out)
+    assert d["entry"]["R_entry"] == pytest.approx(4050.0 / 4040.0, rel=1e-12)
+    assert d["dimensional"]["nonentry_dv_error"] == pytest.approx(-0.88, abs=0.02)
+    assert d["dimensional"]["miss_km_per_speed_unit"] / MILE_KM == pytest.approx(-11.2, abs=0.1)
+    code, out, _ = call(parser, capsys, *argv)
+    assert code == 0 and "atmospheric entry" in out and "ft/s" in out
+
+
+def test_entry_radius_below_the_target_perigee_is_bad_input(parser, capsys):
+    code, out, err = call(parser, capsys, "--E1", "0", "--Rp1", "5", "--R", "50",
+                          "--R-entry", "0.9")
+    assert code == 2 and out == "" and "entry radius" in err
