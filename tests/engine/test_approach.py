@@ -41,8 +41,10 @@ def apsides(r, v):
     rn = np.hypot(*r)
     e_vec = ((v @ v - MU / rn) * r - (r @ v) * v) / MU
     e = np.hypot(*e_vec)
-    p = h * h / MU
-    return p / (1.0 + e), (p / (1.0 - e) if e < 1 else np.inf)
+    periapsis = h * h / MU / (1.0 + e)
+    energy = v @ v / 2.0 - MU / rn
+    # apoapsis = 2a - periapsis (stable near e = 1, unlike p/(1 - e))
+    return periapsis, (-MU / energy - periapsis if energy < 0 else np.inf)
 
 
 def initial_state(E1, Rp1, R):
