@@ -1,0 +1,363 @@
+"""Whole-mission analysis: a validated mission (nested dict, see :mod:`.schema`) in, a report out.
+
+The same path serves the CLI, the app and scripts, as deck F668 did: the optimum split of
+the mission time (Section V), the total J and powered time, then the propulsion system for
+every system variation the inputs allow (A always; B with a powerplant mass; C with a gross
+mass too; D with a net mass). Pure: no Textual.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from . import engine
+from .engine.mission import PowerLaw
+from .schema import cross_check, defaults
+
+#: (section, quantity) -> (symbol, label, unit, format) for result cells and exports.
+QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
+    ("trajectory", "T_D_days"): ("T_D", "departure spiral time", "days", ".2f"),
+    ("trajectory", "T_H_days"): ("T_H", "heliocentric travel time", "days", ".2f"),
+    ("trajectory", "T_C_days"): ("T_C", "capture spiral time", "days", ".2f"),
+    ("trajectory", "T_HP_days"): ("T_HP", "heliocentric powered time", "days", ".2f"),
+    ("trajectory", "T_p_days"): ("T_p", "total powered time", "days", ".2f"),
+    ("trajectory", "J_D"): ("J_D", "departure J", "m²/s³", ".4f"),
+    ("trajectory", "J_H"): ("J_H", "heliocentric J", "m²/s³", ".4f"),
+    ("trajectory", "J_C"): ("J_C", "capture J", "m²/s³", ".4f"),
+    ("trajectory", "J"): ("J", "total J", "m²/s³", ".4f"),
+}
+_SYSTEM_QUANTITIES = {
+    "C_km_s": ("C", "optimum exhaust velocity", "km/s", ".3f"),
+    "isp_s": ("Isp", "specific impulse", "s", ".0f"),
+    "eta": ("η", "thruster efficiency", "", ".5f"),
+    "mu_w": ("μw", "powerplant fraction", "", ".5f"),
+    "mu_1": ("μ1", "terminal mass fraction", "", ".5f"),
+    "mu_L": ("μL", "net (payload) fraction", "", ".5f"),
+    "alpha_w_max": ("αw,max", "zero-payload specific mass", "kg/kW", ".3f"),
+    "m_0_kg": ("m0", "gross mass", "kg", ",.0f"),
+    "m_L_kg": ("mL", "net mass", "kg", ",.0f"),
+}
+VARIATION_QUANTITIES = {
+    "A": ("C_km_s", "isp_s", "eta", "mu_w", "mu_1", "mu_L", "alpha_w_max", "m_0_kg", "m_L_kg"),
+    "B": ("C_km_s", "isp_s", "eta", "m_0_kg", "m_L_kg", "mu_w", "mu_1", "mu_L"),
+    "C": ("C_km_s", "isp_s", "eta", "mu_w", "mu_1", "mu_L", "m_L_kg"),
+    "D": ("C_km_s", "isp_s", "eta", "m_0_kg", "mu_w", "mu_1", "mu_L"),
+}
+VARIATION_TITLES = {
+    "A": "A. Maximum net mass fraction",
+    "B": "B. Fixed power system (optimum C and gross mass)",
+    "C": "C. Fixed power system and gross mass (optimum C)",
+    "D": "D. Given powerplant and net mass (minimum gross mass)",
+}
+for _variation, _keys in VARIATION_QUANTITIES.items():
+    for _key in _keys:
+        QUANTITIES[(_variation, _key)] = _SYSTEM_QUANTITIES[_key]
+
+
+class MissionError(ValueError):
+    """A mission that cannot be analysed at all (inputs inconsistent with each other)."""
+
+    def __init__(self, path: str, message: str):
+        self.path = path
+        self.message = message
+        super().__init__(f"{path}: {message}")
+
+
+@dataclass
+class Report:
+    """Results of one mission: trajectory, variations, warnings (see :meth:`to_dict`)."""
+
+    mission: dict
+    trajectory: dict
+    variations: dict[str, dict] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        """The ``lowthrust solve --json`` object."""
+        out: dict[str, Any] = {"mission": self.mission, "trajectory": self.trajectory}
+        out.update(self.variations)
+        out["warnings"] = list(self.warnings)
+        return out
+
+
+def _merged(mission: dict) -> dict:
+    full = defaults()
+    for section, values in mission.items():
+        full.setdefault(section, {}).update(values)
+    return full
+
+
+def _fit(section: dict) -> PowerLaw | None:
+    if section.get("J_ref") is None:
+        return None
+    return PowerLaw(section["J_ref"], section["T_ref_days"], section["m"])
+
+
+def _phase_curves(m: dict, warnings: list[str]):
+    """J(T) callables for each phase: the file's own fit constants or the built-in tables."""
+    target = m["mission"]["target"]
+    kind = m["mission"]["heliocentric"]
+    helio = m.get("heliocentric", {})
+    if helio.get("J_ref") is not None:
+        J_H = PowerLaw(helio["J_ref"], helio["T_ref_days"], helio["m"])
+        T_HP = PowerLaw(helio["Tp_ref_days"], helio["T_ref_days"], helio["m_p"])
+        helio_check = None
+    else:
+        def J_H(t):
+            return engine.heliocentric_requirement(target, kind, t).J_H
+
+        def T_HP(t):
+            return engine.heliocentric_requirement(target, kind, t).T_HP
+
+        def helio_check(t):
+            return engine.heliocentric_requirement(target, kind, t)
+
+    def spiral(section: str, planet: str):
+        own = _fit(m[section])
+        if own is not None:
+            return own, None
+        r_p = m[section]["parking_radius"]
+        return (lambda t: engine.spiral_requirement(planet, r_p, t).J,
+                lambda t: engine.spiral_requirement(planet, r_p, t))
+
+    J_D = check_D = J_C = check_C = None
+    if m["departure"]["mode"] == "spiral":
+        J_D, check_D = spiral("departure", m["departure"]["planet"])
+    if m["arrival"]["mode"] == "spiral":
+        J_C, check_C = spiral("arrival", target)
+    return J_H, T_HP, J_D, J_C, (helio_check, check_D, check_C)
+
+
+def _range_warnings(split, checks, warnings: list[str]) -> None:
+    helio_check, check_D, check_C = checks
+    if helio_check is not None:
+        r = helio_check(split.T_H_days)
+        if not r.in_range:
+            warnings.append(f"heliocentric fit extrapolated: T_H = {split.T_H_days:.1f} d "
+                            f"outside the fitted {r.T_min:g}-{r.T_max:g} d (Table IV-1)")
+    for name, check, t in (("departure", check_D, split.T_D_days),
+                           ("capture", check_C, split.T_C_days)):
+        if check is None:
+            continue
+        r = check(t)
+        if bool(r.interpolated):
+            warnings.append(f"{name} spiral fit interpolated between Table IV-3 radii")
+        if not bool(r.in_range):
+            warnings.append(f"{name} spiral fit extrapolated: T = {t:.1f} d outside the "
+                            "fitted time range (Table IV-3)")
+
+
+def _interplanetary(m: dict, warnings: list[str]) -> dict:
+    J_H, T_HP, J_D, J_C, checks = _phase_curves(m, warnings)
+    split = engine.optimum_time_split(m["mission"]["duration_days"], J_H, T_HP, J_D, J_C)
+    if split.feasible:
+        _range_warnings(split, checks, warnings)
+    profile = {
+        ("spiral", "none"): "spiral departure + flyby" if m["mission"]["heliocentric"] ==
+        "flyby" else "spiral departure + rendezvous",
+        ("spiral", "spiral"): "spiral departure + rendezvous + capture spiral",
+        ("spiral", "escape"): "spiral departure + rendezvous + high-thrust capture",
+        ("escape", "spiral"): "high-thrust escape + rendezvous + capture spiral",
+        ("escape", "none"): "high-thrust escape + " + m["mission"]["heliocentric"],
+        ("escape", "escape"): "high-thrust escape + rendezvous + high-thrust capture",
+    }[(m["departure"]["mode"], m["arrival"]["mode"])]
+    out = split.as_dict()
+    out.pop("feasible")
+    reason = out.pop("reason")
+    out["profile"] = profile
+    if not split.feasible:
+        warnings.append(reason)
+    return out
+
+
+def _orbit_transfer(m: dict, warnings: list[str], size: Callable) -> dict:
+    """Planetocentric orbit raising/lowering (Eqs. 10-11): J at the self-consistent C."""
+    planet = m["departure"]["planet"]
+    rho_0, rho_1 = m["departure"]["parking_radius"], m["arrival"]["parking_radius"]
+    T = m["mission"]["duration_days"]
+    C = 40.0  # the handbook's representative exhaust velocity (Table IV-4 discussion)
+    J = math.nan
+    for _ in range(8):  # J depends only weakly on C: a few substitutions settle it
+        J = float(engine.orbit_transfer(planet, rho_0, rho_1, T, C).J)
+        C_new = size(J, T)
+        if not math.isfinite(C_new):
+            break
+        if abs(C_new - C) <= 1e-9 * C:
+            break
+        C = C_new
+    return {"T_D_days": T, "T_H_days": 0.0, "T_C_days": 0.0, "T_HP_days": 0.0, "T_p_days": T,
+            "J_D": J, "J_H": 0.0, "J_C": 0.0, "J": J,
+            "profile": f"orbit transfer {rho_0:g} -> {rho_1:g} {planet} radii"}
+
+
+def _sizing_options(m: dict) -> dict:
+    vehicle, thruster = m["vehicle"], m["thruster"]
+    model = thruster.get("specific_mass_model", "none")
+    return dict(rho=vehicle.get("tank_fraction", 1.0), sigma=vehicle.get("structure_factor", 0.0),
+                thruster_mass=None if model in (None, "none") else model)
+
+
+def _variation_a(m: dict, J: float, T_p: float):
+    alpha_w = m["powerplant"]["specific_mass_kg_per_kw"]
+    d = m["thruster"]["efficiency_parameter_km_s"]
+    mean = m["options"]["mean"]
+    options = _sizing_options(m)
+    simplified = options["rho"] == 1.0 and options["sigma"] == 0.0 and not options["thruster_mass"]
+    if mean == "GM" and simplified:
+        return engine.constant_thrust_optimum(alpha_w, J, T_p, d)
+    return engine.constant_thrust_optimum_iterative(alpha_w, J, T_c=T_p, mean=mean, d=d,
+                                                    **options)
+
+
+def _system_dict(result, keys, mean: str) -> dict:
+    data = result.as_dict()
+    out: dict[str, Any] = {"mean": mean, "feasible": bool(data["feasible"]),
+                           "reason": data["reason"]}
+    renames = {"C": "C_km_s"}
+    for key, value in data.items():
+        name = renames.get(key, key)
+        if name in keys:
+            out[name] = value
+    return out
+
+
+def solve(mission: dict) -> Report:
+    """Analyse a validated mission: time split, J, and every system variation it allows.
+
+    Raises :class:`MissionError` only when the inputs contradict each other
+    (:func:`lowthrust_tui.schema.cross_check`); infeasible missions are reported.
+    """
+    problems = cross_check(mission)
+    if problems:
+        raise MissionError(*problems[0])
+    m = _merged(mission)
+    warnings: list[str] = []
+    alpha_w = m["powerplant"]["specific_mass_kg_per_kw"]
+    d = m["thruster"]["efficiency_parameter_km_s"]
+    mean = m["options"]["mean"]
+
+    if m["mission"]["kind"] == "orbit-transfer":
+        def size(J, T):
+            r = _variation_a(m, J, T)
+            return float(r.C) if r.feasible else math.nan
+
+        trajectory = _orbit_transfer(m, warnings, size)
+    else:
+        trajectory = _interplanetary(m, warnings)
+    J, T_p = trajectory["J"], trajectory["T_p_days"]
+    report = Report(mission=_echo(m), trajectory=trajectory, warnings=warnings)
+    if not (math.isfinite(J) and math.isfinite(T_p)):
+        report.variations["A"] = {"mean": mean, "feasible": False,
+                                  "reason": "no trajectory: the time split failed"}
+        return report
+
+    power = m["powerplant"]
+    m_w = power.get("mass_kg")
+    if m_w is None and power.get("power_kw") is not None:
+        m_w = alpha_w * power["power_kw"]
+    if power.get("mass_kg") is not None and power.get("power_kw") is not None:
+        ratio = power["mass_kg"] / power["power_kw"]
+        if abs(ratio - alpha_w) > 0.005 * alpha_w:
+            warnings.append(f"αw = {alpha_w:g} kg/kW is used; the power system's mass/power "
+                            f"is {ratio:.3g} kg/kW")
+
+    a = _variation_a(m, J, T_p)
+    A = _system_dict(a, VARIATION_QUANTITIES["A"], a.mean)
+    A["alpha_w_max"] = float(a.alpha_w_max)
+    if m_w is not None and A["feasible"]:
+        A["m_0_kg"] = m_w / A["mu_w"]
+        A["m_L_kg"] = A["mu_L"] * A["m_0_kg"]
+    report.variations["A"] = A
+
+    simplified = _sizing_options(m)["thruster_mass"] is None and \
+        m["vehicle"]["tank_fraction"] == 1.0 and m["vehicle"]["structure_factor"] == 0.0
+    if m_w is None:
+        return report
+    if not simplified:
+        warnings.append("variations B-D use the simplified payload definition (Eq. 2)")
+    timing = {"T_p": T_p} if mean == "GM" else {"a_bar": _am_average(m, J, T_p)}
+    b = engine.fixed_power_system(alpha_w, J, m_w, d, mean=mean, **timing)
+    report.variations["B"] = _system_dict(b, VARIATION_QUANTITIES["B"], mean)
+    report.variations["B"]["isp_s"] = _isp(report.variations["B"].get("C_km_s"))
+    gross = m["vehicle"].get("gross_mass_kg")
+    if gross is not None:
+        c = engine.fixed_power_and_gross_mass(alpha_w, J, m_w, gross, d, mean=mean, **timing)
+        report.variations["C"] = _system_dict(c, VARIATION_QUANTITIES["C"], mean)
+        report.variations["C"]["isp_s"] = _isp(report.variations["C"].get("C_km_s"))
+        b_gross = report.variations["B"].get("m_0_kg")
+        if b_gross is not None and math.isfinite(b_gross) and gross < b_gross:
+            warnings.append(f"the gross-mass limit {gross:,.0f} kg is below the fixed power "
+                            f"system's optimum {b_gross:,.0f} kg (variation B)")
+    net = m["vehicle"].get("net_mass_kg")
+    if net is not None:
+        dd = engine.given_powerplant_and_net_mass(alpha_w, J, m_w, net, d, mean=mean, **timing)
+        report.variations["D"] = _system_dict(dd, VARIATION_QUANTITIES["D"], mean)
+        report.variations["D"]["isp_s"] = _isp(report.variations["D"].get("C_km_s"))
+    return report
+
+
+def _isp(C_km_s):
+    if C_km_s is None or not math.isfinite(C_km_s):
+        return math.nan
+    return C_km_s * 1000.0 / engine._common.STANDARD_GRAVITY_M_S2
+
+
+def _am_average(m: dict, J: float, T_p: float) -> float:
+    """a_bar for the AM variations: that of the variation-A AM optimum."""
+    r = engine.constant_thrust_optimum_iterative(
+        m["powerplant"]["specific_mass_kg_per_kw"], J, T_c=T_p, mean="AM",
+        d=m["thruster"]["efficiency_parameter_km_s"])
+    value = float(r.a_bar_m_s2)
+    if math.isfinite(value):
+        return value
+    return float(engine.average_acceleration(J, T_p))
+
+
+def _echo(m: dict) -> dict:
+    out = {"name": m["mission"].get("name", ""), "kind": m["mission"]["kind"]}
+    for section, values in m.items():
+        for key, value in values.items():
+            if f"{section}.{key}" not in ("mission.name", "mission.kind"):
+                out[f"{section}.{key}"] = value
+    return out
+
+
+def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
+    """Variation A's C [km/s], mu_w, mu_L, mu_1 and J [m^2/s^3] as one field varies.
+
+    ``path`` is a mission-file key path (e.g. ``powerplant.specific_mass_kg_per_kw`` for
+    Figs. VI-3/VI-4, or ``mission.duration_days``). The time split does not depend on
+    alpha_w, so that sweep is one vectorised sizing call; other fields re-solve per value.
+    """
+    values = np.asarray(values, dtype=float)
+    section, key = path.split(".", 1)
+    out = {name: np.full(values.shape, np.nan) for name in ("C_km_s", "mu_w", "mu_L", "mu_1", "J")}
+    if path == "powerplant.specific_mass_kg_per_kw" and mission.get("mission", {}).get(
+            "kind", "interplanetary") != "orbit-transfer":
+        base = solve(mission)
+        J, T_p = base.trajectory["J"], base.trajectory["T_p_days"]
+        m = _merged(mission)
+        m["powerplant"]["specific_mass_kg_per_kw"] = values
+        r = _variation_a(m, J, T_p)
+        out.update(C_km_s=np.asarray(r.C, dtype=float), mu_w=np.asarray(r.mu_w, dtype=float),
+                   mu_L=np.asarray(r.mu_L, dtype=float), mu_1=np.asarray(r.mu_1, dtype=float),
+                   J=np.full(values.shape, J))
+        return out
+    for i, value in enumerate(values):
+        trial = {s: dict(v) for s, v in mission.items()}
+        trial.setdefault(section, {})[key] = float(value)
+        try:
+            report = solve(trial)
+        except MissionError:
+            continue
+        A = report.variations.get("A", {})
+        if A.get("feasible"):
+            for name in ("C_km_s", "mu_w", "mu_L", "mu_1"):
+                out[name][i] = A[name]
+        out["J"][i] = report.trajectory["J"]
+    return out
