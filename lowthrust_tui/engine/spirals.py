@@ -31,8 +31,17 @@ from importlib import resources
 
 import numpy as np
 
-from ._common import JT_TO_KM2_S2, EngineResult, as_arrays, describe_infeasible, find_root, finish
+from ._common import (
+    JT_TO_KM2_S2,
+    SECONDS_PER_DAY,
+    EngineResult,
+    as_arrays,
+    describe_infeasible,
+    find_root,
+    finish,
+)
 from .planets import planet_mu_radius
+from .thrusters import thruster_efficiency
 
 __all__ = [
     "SpiralFitResult",
@@ -59,20 +68,6 @@ MELBOURNE_P = 0.76382
 MELBOURNE_P_MATCHED = 1.76382
 MELBOURNE_Q = 0.24323
 _DIRECTIONS = ("departure", "capture")
-_SECONDS_PER_DAY = 86400.0
-
-
-def hypothetical_efficiency(C, d):
-    """The handbook's hypothetical thruster efficiency eta = 1/(1 + (d/C)^2) (Section II).
-
-    C, d : exhaust velocity and efficiency parameter [km/s].
-
-    >>> round(float(hypothetical_efficiency(56.268, 20.0)), 5)
-    0.88783
-    """
-    C = np.asarray(C, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return 1.0 / (1.0 + (np.asarray(d, dtype=float) / C) ** 2)
 
 
 # --------------------------------------------------------------------------- Table IV-3
@@ -262,7 +257,7 @@ def _spiral_outputs(mu_1, T, C, eta, A_parking, Gamma, ok, codes, scalar, method
     with np.errstate(invalid="ignore", divide="ignore"):
         mw = C**2 * (1.0 - mu_1) / (172.8 * eta * T)
         J = 2000.0 * eta * mw * (1.0 - mu_1) / mu_1
-        a_0 = 1000.0 * C * (1.0 - mu_1) / (T * _SECONDS_PER_DAY)
+        a_0 = 1000.0 * C * (1.0 - mu_1) / (T * SECONDS_PER_DAY)
         a_1 = a_0 / mu_1
         values = {
             "mu_1": mu_1,
@@ -318,7 +313,7 @@ def spiral_melbourne(
     vc, g = _parking(planet, r)
     ok = (r > 0) & (t > 0) & (c > 0) & (dd >= 0)
     ok &= np.isfinite(r) & np.isfinite(t) & np.isfinite(c) & np.isfinite(dd)
-    e = hypothetical_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
+    e = thruster_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
     ok &= np.isfinite(e) & (e > 0)
     safe = np.where(ok, 1.0, np.nan)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -380,10 +375,10 @@ def spiral_breakwell_rauch(
     vc, g = _parking(planet, r)
     ok = (r > 0) & (t > 0) & (c > 0) & (dd >= 0)
     ok &= np.isfinite(r) & np.isfinite(t) & np.isfinite(c) & np.isfinite(dd)
-    e = hypothetical_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
+    e = thruster_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
     ok &= np.isfinite(e) & (e > 0)
     s = 1.0 if key == "departure" else 0.0
-    scale = np.where(ok, c / (_SECONDS_PER_DAY * t * g), np.nan)  # A_0 = scale (1 - mu_1)
+    scale = np.where(ok, c / (SECONDS_PER_DAY * t * g), np.nan)  # A_0 = scale (1 - mu_1)
     ratio = np.where(ok, vc / c, np.nan)
 
     def h(u):  # u = ln mu_1 <= 0
@@ -445,7 +440,7 @@ def orbit_transfer(planet, rho_0, rho_1, T, C) -> OrbitTransferResult:
         dv = np.where(ok, dv, np.nan)
         mu_1 = np.exp(-dv / c)
         J = c**2 * (-np.expm1(-dv / c)) ** 2 / (JT_TO_KM2_S2 * t * mu_1)
-        a_0 = 1000.0 * c * (1.0 - mu_1) / (_SECONDS_PER_DAY * t)
+        a_0 = 1000.0 * c * (1.0 - mu_1) / (SECONDS_PER_DAY * t)
     codes = np.where(ok, 0, 1)
     reason = describe_infeasible(
         ok, codes, {1: "radii, thrusting time and exhaust velocity must be positive"}, scalar
