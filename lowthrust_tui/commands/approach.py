@@ -28,35 +28,15 @@ PROG = "lowthrust approach"
 SPEED_UNITS = {"km/s": 1.0, "ft/s": 0.0003048}  # km/s per unit
 DIRECTION_CHOICES = (*APPROACH_DIRECTIONS, "all")
 
-# Fallback until the shared planet table is merged: mu [km^3/s^2] (JPL DE440), equatorial
-# radius [km] (IAU WGCCRE 2015), the same sources as lowthrust_tui.engine.planets.
-_LOCAL_PLANETS = {
-    "Mercury": (22031.868551, 2440.53),
-    "Venus": (324858.592, 6051.8),
-    "Earth": (398600.435507, 6378.1366),
-    "Mars": (42828.375816, 3396.19),
-    "Jupiter": (126712764.1, 71492.0),
-    "Saturn": (37940584.8418, 60268.0),
-    "Uranus": (5794556.4, 25559.0),
-    "Neptune": (6836527.10058, 24764.0),
-}
-
-
 class UsageError(Exception):
     """Bad command-line input: reported in one line, exit status 2."""
 
 
 def _planet_table() -> dict[str, tuple[float, float]]:
-    try:
-        from lowthrust_tui.engine import PLANETS  # the shared table, once merged
-    except ImportError:
-        return dict(_LOCAL_PLANETS)
-    try:
-        table = {name: (float(PLANETS[name].mu), float(PLANETS[name].radius)) for name in PLANETS}
-    except (AttributeError, KeyError, TypeError, ValueError):
-        return dict(_LOCAL_PLANETS)
-    table.pop("Sun", None)
-    return table or dict(_LOCAL_PLANETS)
+    """Planet name -> (mu [km^3/s^2], equatorial radius [km]) from the shared table."""
+    from lowthrust_tui.engine import PLANETS
+
+    return {name: (PLANETS[name].mu, PLANETS[name].radius) for name in PLANETS if name != "Sun"}
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:

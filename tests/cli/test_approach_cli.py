@@ -150,7 +150,7 @@ def test_bad_input_with_json_is_still_an_error(parser, capsys):
     assert code == 2 and out == "" and "apogee" in err
 
 
-def test_planet_table_fallback_has_the_planets():
+def test_planet_table_has_the_planets():
     table = cmd._planet_table()
     assert {"Venus", "Earth", "Mars"} <= set(table)
     assert all(mu > 0 and r > 0 for mu, r in table.values())
