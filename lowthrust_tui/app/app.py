@@ -138,7 +138,12 @@ class LowThrustApp(App):
         return self.values != self.saved_values
 
     def _update_title(self) -> None:
-        name = self.path.name if self.path else f"{bridge.PRESET_NAME} (preset, not saved)"
+        if self.path is not None:
+            name = self.path.name
+        elif bridge.preset_path() is not None:
+            name = f"{bridge.PRESET_NAME} (preset, not saved)"
+        else:
+            name = "new mission (not saved)"
         self.sub_title = f"{name}{' ●' if self.dirty else ''}"
 
     def mission(self) -> dict:

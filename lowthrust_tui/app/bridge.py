@@ -2,8 +2,8 @@
 
 No textual here and no physics: the app asks :mod:`lowthrust_tui.analysis` for numbers,
 :mod:`lowthrust_tui.missionfile` for files and :mod:`lowthrust_tui.report` for exports.
-Where one of those modules is not merged yet, a small stand-in keeps the app usable; each
-stand-in says so and goes away once the real module is present.
+Where the file or report module is not merged yet, a small stand-in keeps the app usable;
+each stand-in says so and goes away once the real module is present.
 """
 
 from __future__ import annotations
@@ -16,34 +16,13 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from lowthrust_tui import schema
+from lowthrust_tui import analysis, schema
+from lowthrust_tui.analysis import VARIATION_TITLES  # noqa: F401 (re-exported)
 
 PRESET_NAME = "saturn-flyby-snap50.toml"
 
 #: Variations in display order; "trajectory" is the shared trajectory block.
 VARIATIONS = ("A", "B", "C", "D")
-
-#: (variation, key) -> (symbol, label, unit, format); used when analysis has no QUANTITIES.
-_FALLBACK_QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
-    ("trajectory", "T_D_days"): ("T_D", "departure (spiral) time", "days", ".2f"),
-    ("trajectory", "T_H_days"): ("T_H", "heliocentric time", "days", ".2f"),
-    ("trajectory", "T_C_days"): ("T_C", "capture (spiral) time", "days", ".2f"),
-    ("trajectory", "T_HP_days"): ("T_HP", "heliocentric powered time", "days", ".2f"),
-    ("trajectory", "T_p_days"): ("T_p", "total powered time", "days", ".2f"),
-    ("trajectory", "J_D"): ("J_D", "departure J", "m²/s³", ".4f"),
-    ("trajectory", "J_H"): ("J_H", "heliocentric J", "m²/s³", ".4f"),
-    ("trajectory", "J_C"): ("J_C", "capture J", "m²/s³", ".4f"),
-    ("trajectory", "J"): ("J", "total J", "m²/s³", ".4f"),
-    ("A", "C_km_s"): ("C", "exhaust velocity", "km/s", ".3f"),
-    ("A", "isp_s"): ("Isp", "specific impulse", "s", ".0f"),
-    ("A", "eta"): ("η", "thruster efficiency", "", ".5f"),
-    ("A", "mu_w"): ("μw", "powerplant fraction", "", ".5f"),
-    ("A", "mu_1"): ("μ1", "terminal mass fraction", "", ".5f"),
-    ("A", "mu_L"): ("μL", "payload fraction", "", ".5f"),
-    ("A", "alpha_w_max"): ("αw,max", "zero-payload specific mass", "kg/kW", ".3f"),
-    ("A", "m_0_kg"): ("m0", "gross mass", "kg", ".1f"),
-    ("A", "m_L_kg"): ("mL", "net mass", "kg", ".1f"),
-}
 
 #: One line per result quantity for the help screen (handbook terms, equation numbers).
 RESULT_HELP: dict[str, str] = {
@@ -68,14 +47,6 @@ RESULT_HELP: dict[str, str] = {
     "m_L_kg": "Net spacecraft mass m_L = μL m_0 [kg], when a mass is given (Sec. V B-D).",
 }
 
-VARIATION_TITLES = {
-    "A": "A: given αw",
-    "B": "B: fixed power plant",
-    "C": "C: given gross mass",
-    "D": "D: given net mass",
-}
-
-
 class MissionProblem(Exception):
     """The mission can't be analysed at all (a cross-check failed): names the field."""
 
@@ -91,13 +62,7 @@ class MissionProblem(Exception):
 
 def quantities() -> dict[tuple[str, str], tuple[str, str, str, str]]:
     """Result labels (symbol, label, unit, format) keyed by (variation, key)."""
-    try:
-        from lowthrust_tui.analysis import QUANTITIES
-    except ImportError:
-        return dict(_FALLBACK_QUANTITIES)
-    merged = dict(_FALLBACK_QUANTITIES)
-    merged.update(QUANTITIES)
-    return merged
+    return dict(analysis.QUANTITIES)
 
 
 def quantity(variation: str, key: str, table=None):
@@ -255,35 +220,11 @@ def solve(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
     if problems:
         raise MissionProblem(*problems[0])
     try:
-        from lowthrust_tui import analysis
-    except ImportError:
-        return _placeholder_solve(mission)
-    try:
         report = analysis.solve(mission)
     except analysis.MissionError as error:
         raise MissionProblem(getattr(error, "path", ""),
                              getattr(error, "message", str(error))) from error
     return report.to_dict() if hasattr(report, "to_dict") else dict(report)
-
-
-def _placeholder_solve(mission):
-    # TEMPORARY stand-in until lowthrust_tui.analysis lands on main (the lead's module).
-    # It is not the mission model: it sizes variation A on the Section VI-A 1000-day Saturn
-    # flyby trajectory (J = 17.645 m^2/s^3, T_p = 568.47 days) whatever the mission says.
-    from lowthrust_tui.engine.sizing import constant_thrust_optimum
-
-    alpha_w = mission["powerplant"]["specific_mass_kg_per_kw"]
-    d = mission.get("thruster", {}).get("efficiency_parameter_km_s", 0.0)
-    r = constant_thrust_optimum(alpha_w, 17.645, 568.47, d)
-    variation = {"mean": "GM", "feasible": bool(r.feasible), "reason": r.reason,
-                 "C_km_s": r.C, "isp_s": r.isp_s, "eta": r.eta, "mu_w": r.mu_w,
-                 "mu_1": r.mu_1, "mu_L": r.mu_L, "alpha_w_max": r.alpha_w_max}
-    return {"mission": mission.get("mission", {}),
-            "trajectory": {"T_D_days": 0.0, "T_H_days": 1000.0, "T_C_days": 0.0,
-                           "T_HP_days": 568.47, "T_p_days": 568.47, "J_D": 0.0,
-                           "J_H": 17.645, "J_C": 0.0, "J": 17.645, "profile": "placeholder"},
-            "A": variation,
-            "warnings": ["placeholder numbers: lowthrust_tui.analysis is not merged yet"]}
 
 
 # --------------------------------------------------------------------------------------
