@@ -28,7 +28,7 @@ from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
 
 #: Solves faster than this (seconds) run on every keystroke; slower ones are debounced.
 FAST_SOLVE_S = 0.03
-DEBOUNCE_S = 0.12
+DEBOUNCE_S = 0.06
 
 
 @dataclass(eq=False)
@@ -57,7 +57,7 @@ def _screen_bindings() -> list[Binding]:
 class LowThrustApp(App):
     """Size an electric-propulsion spacecraft by typing into handbook-style forms."""
 
-    CSS_PATH = "app.tcss"
+    CSS_PATH = str(Path(__file__).with_name("app.tcss"))
     TITLE = "lowthrust"
     MODES = {e.name: (lambda e=e: e.load()()) for e in SCREENS}
 
@@ -130,7 +130,8 @@ class LowThrustApp(App):
         self.switch_mode("sizing")
         for severity, text in self._startup_notes:
             self.notify(text, severity=severity, timeout=10)
-        self.solve_now()
+        # first paint the form, then solve (the first solve imports scipy)
+        self.call_after_refresh(self.solve_now)
 
     @property
     def dirty(self) -> bool:
@@ -211,6 +212,12 @@ class LowThrustApp(App):
             label = field.label if field else self.problem.path
             return f"{label}: {self.problem.message}"
         return ""
+
+    @property
+    def solving(self) -> bool:
+        """A solve is waiting (debounce) or running."""
+        return self._debounce is not None or any(
+            w.group == "solve" and not w.is_finished for w in self.workers)
 
     def _changed(self) -> None:
         self.revision += 1

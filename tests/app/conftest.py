@@ -28,13 +28,19 @@ def pilot_test(test):
 
 async def settle(pilot) -> None:
     """Let pending solves finish and their messages repaint the screen."""
+    from textual.worker import WorkerCancelled
+
     app = pilot.app
     for _ in range(50):
         await pilot.pause()
-        await app.workers.wait_for_complete()
+        try:
+            await app.workers.wait_for_complete()
+        except WorkerCancelled:  # superseded by a newer solve: fine
+            pass
         await pilot.pause()
-        if not app.workers._workers:
+        if not app.workers._workers and not getattr(app, "solving", False):
             break
+        await asyncio.sleep(0.02)
 
 
 async def type_into(pilot, widget_id: str, text: str, enter: bool = True) -> None:

@@ -35,6 +35,10 @@ class SizingScreen(Screen):
 
     HELP = HELP
 
+    def __init__(self) -> None:
+        super().__init__()
+        self._marked: dict[str, str] = {}
+
     def compose(self) -> ComposeResult:
         yield Header()
         with Horizontal(id="sizing-body"):
@@ -54,19 +58,24 @@ class SizingScreen(Screen):
     def _show_results(self, *_):
         self.query_one(ResultsPanel).show(self.app.report, self.app.stale, self.app.stale_why())
         problem = self.app.problem
-        for f in schema.FIELDS:
-            cell = self.query_one(MissionForm).cell(f)
-            why = self.app.invalid.get(f.path, "")
-            if not why and problem is not None and problem.path == f.path:
-                why = problem.message
-            cell.show_problem(why)
+        marks = dict(self.app.invalid)
+        if problem is not None and problem.path in schema.FIELDS_BY_PATH:
+            marks.setdefault(problem.path, problem.message)
+        form = self.query_one(MissionForm)
+        for path in set(marks) | set(self._marked):
+            if marks.get(path) != self._marked.get(path):
+                form.cell(schema.FIELDS_BY_PATH[path]).show_problem(marks.get(path, ""))
+        self._marked = marks
 
     def _reload(self, *_):
         self.query_one(MissionForm).show_values(self.app.values)
+        self._marked = {}
         self._show_results()
 
     def say(self, text: str) -> None:
-        self.query_one("#message-line", Static).update(text)
+        if text != getattr(self, "_said", None):
+            self._said = text
+            self.query_one("#message-line", Static).update(text)
 
     # --- what the user does --------------------------------------------------------------
 

@@ -14,6 +14,7 @@ from typing import Any
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, VerticalScroll
+from textual.geometry import Size
 from textual.message import Message
 from textual.validation import ValidationResult, Validator
 from textual.widgets import Input, Label, Select
@@ -97,6 +98,21 @@ class CellInput(Input):
         self.field = field
         self.tooltip = field.help
 
+    def on_mount(self) -> None:
+        self.call_after_refresh(self._show_start)
+
+    def _watch_value(self, value: str) -> None:
+        # Input sets virtual_size (the text's width) on every change, which asks for a
+        # layout of the whole screen: ~30 ms a keystroke with this many widgets. A cell has
+        # a fixed size, so the new virtual size needs no layout: set it quietly first, and
+        # Input's own assignment is then a no-op. (Textual is pinned: 8.2.8.)
+        self.set_reactive(Input.virtual_size, Size(self.content_width, 1))
+        super()._watch_value(value)
+
+    def _show_start(self) -> None:
+        if not self.has_focus:
+            self.cursor_position = 0
+
     def action_revert(self) -> None:
         self.post_message(CellReverted(self.field))
 
@@ -114,6 +130,7 @@ class CellInput(Input):
 
     def on_input_blurred(self, event: Input.Blurred) -> None:
         event.stop()
+        self.cursor_position = 0
         self._report(CellCommitted)
 
     def show_problem(self, why: str) -> None:

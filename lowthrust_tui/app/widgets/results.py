@@ -60,53 +60,74 @@ class ResultsPanel(VerticalScroll, can_focus=False):
     def on_mount(self) -> None:
         for variation in bridge.VARIATIONS[1:]:
             self.query_one(f"#variation-{variation}").display = False
+        # widget lookups once: show() runs on every keystroke
+        self._by_id = {w.id: w for w in self.query("*") if w.id}
+        self._rows = {key: list(self.query(f".q-{key}")) for key in self.variation_keys}
+        self._trajectory_rows = {key: self.query_one(f".row-trajectory-{key}")
+                                 for key in self.trajectory_keys}
+        self._text: dict[str, str] = {}
+
+    def _put(self, widget_id: str, text: str, layout: bool = True) -> Static:
+        widget = self._by_id[widget_id]
+        if self._text.get(widget_id) != text:
+            self._text[widget_id] = text
+            widget.update(text, layout=layout)
+        return widget
+
+    @staticmethod
+    def _display(widget, shown: bool) -> None:
+        if widget.display != shown:
+            widget.display = shown
 
     def show(self, report: dict[str, Any] | None, stale: bool, why: str = "") -> None:
         """Display ``report`` (None: nothing yet); ``stale`` greys it and says why."""
-        status = self.query_one("#results-status", Label)
         self.set_class(stale, "-stale")
         if stale:
-            status.update("Results [b]STALE[/]: " + escape(why or "an input is invalid"))
+            self._put("results-status",
+                      "Results [b]STALE[/]: " + escape(why or "an input is invalid"))
         else:
-            status.update("Results")
+            self._put("results-status", "Results")
         if report is None:
             return
         trajectory = report.get("trajectory", {})
         for key in self.trajectory_keys:
             fmt = bridge.quantity("trajectory", key, self.table)[3]
-            self.query_one(f"#result-trajectory-{key}", Static).update(
-                bridge.format_number(trajectory.get(key), fmt))
-            row = self.query_one(f".row-trajectory-{key}")
-            row.display = key in trajectory
+            self._put(f"result-trajectory-{key}", bridge.format_number(trajectory.get(key), fmt),
+                      layout=False)
+            self._display(self._trajectory_rows[key], key in trajectory)
         profile = trajectory.get("profile", "")
-        self.query_one("#result-trajectory-profile", Static).update(
-            f"profile: {profile}" if profile else "")
+        self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
+        shown = [v for v in bridge.VARIATIONS if report.get(v)]
+        width = max(42, 19 + 11 * len(shown))
+        if self.styles.width is None or self.styles.width.value != width:
+            self.styles.width = width
         present = set()
         reasons = []
         for variation in bridge.VARIATIONS:
             block = report.get(variation)
-            column = self.query_one(f"#variation-{variation}")
-            column.display = bool(block)
+            column = self._by_id[f"variation-{variation}"]
+            self._display(column, bool(block))
             if not block:
                 continue
             feasible = bool(block.get("feasible", True))
-            head = self.query_one(f"#result-{variation}-head", Label)
-            head.update(variation if feasible else f"{variation} ✗")
+            head = self._put(f"result-{variation}-head",
+                             variation if feasible else f"{variation} ✗")
             head.set_class(not feasible, "-infeasible")
             reason = block.get("reason", "")
             if not feasible:
                 reasons.append(f"[b]{variation}[/] infeasible: {escape(reason)}")
             for key in self.variation_keys:
-                cell = self.query_one(f"#result-{variation}-{key}", Static)
                 if key in block:
                     present.add(key)
                 fmt = bridge.quantity(variation, key, self.table)[3]
-                cell.update(bridge.format_number(block.get(key), fmt))
-                cell.tooltip = reason if not feasible else None
+                cell = self._put(f"result-{variation}-{key}",
+                                 bridge.format_number(block.get(key), fmt), layout=False)
+                tip = reason if not feasible else None
+                if cell.tooltip != tip:
+                    cell.tooltip = tip
         for key in self.variation_keys:
-            for widget in self.query(f".q-{key}"):
-                widget.display = key in present
-        self.query_one("#results-reasons", Static).update("\n".join(reasons))
+            for widget in self._rows[key]:
+                self._display(widget, key in present)
+        self._put("results-reasons", "\n".join(reasons))
         warnings = report.get("warnings", [])
-        self.query_one("#results-warnings", Static).update(
-            "\n".join(f"[b]⚠[/] {escape(w)}" for w in warnings))
+        self._put("results-warnings", "\n".join(f"[b]⚠[/] {escape(w)}" for w in warnings))

@@ -1,0 +1,72 @@
+"""Keys, command palette and help."""
+
+from __future__ import annotations
+
+from textual.binding import Binding
+from textual.widgets import Markdown
+
+from lowthrust_tui import schema
+from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.screens import SCREENS
+from lowthrust_tui.app.screens.help import HelpScreen, inputs_markdown, results_markdown
+
+from .conftest import SATURN, SIZE, pilot_test, settle
+
+
+def test_bindings_have_ids_and_tooltips():
+    ids = {b.id: b for b in LowThrustApp.BINDINGS if isinstance(b, Binding)}
+    for needed in ("help", "save", "save-as", "open", "export", "copy-results"):
+        assert needed in ids and ids[needed].tooltip
+    for entry in SCREENS:
+        assert f"screen-{entry.name}" in ids
+
+
+def test_help_is_generated_from_the_schema():
+    text = inputs_markdown()
+    for field in schema.FIELDS:
+        assert field.label in text
+        if field.kind == "float":
+            assert field.range_text() in text
+    results = results_markdown()
+    for key in ("mu_L", "C_km_s", "alpha_w_max", "T_H_days", "J"):
+        assert f"`{key}`" in results
+
+
+@pilot_test
+async def test_every_action_is_in_the_command_palette():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        titles = {c.title for c in app.get_system_commands(app.screen)}
+        for title in ("Open mission", "Save mission", "Save mission as", "Copy results",
+                      "Export results as Markdown", "Export results as CSV",
+                      "Export results as JSON", "Help", "Quit", "Theme"):
+            assert title in titles
+        for entry in SCREENS:
+            assert f"Show {entry.title}" in titles
+
+
+@pilot_test
+async def test_f1_opens_and_closes_help():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await pilot.press("f1")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        assert "Sizing screen" in app.screen.query_one(Markdown).source
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+
+
+@pilot_test
+async def test_screen_keys_switch_views():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        for entry in SCREENS:
+            await pilot.press(entry.key.split(",")[0])
+            await settle(pilot)
+            assert app.current_mode == entry.name
+            assert type(app.screen) is entry.load()

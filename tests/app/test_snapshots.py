@@ -1,0 +1,89 @@
+"""SVG snapshots (pytest-textual-snapshot) of each screen at 120x40.
+
+Deterministic: a fixed mission file (tests/app/data/saturn.toml), no clock in the header,
+no notifications on screen. Update with ``pytest tests/app --snapshot-update`` and read the
+SVGs in tests/app/__snapshots__ before committing.
+"""
+
+from __future__ import annotations
+
+from textual.widgets import Input
+
+from lowthrust_tui.app import LowThrustApp
+
+from .conftest import SATURN, SIZE
+from .conftest import settle as _settle
+
+
+async def settle(pilot):
+    """Finish solving, and stop cursor blinking so the picture is the same every run."""
+    await _settle(pilot)
+    for screen in pilot.app.screen_stack:
+        for widget in screen.query(Input):
+            widget.cursor_blink = False
+    await pilot.pause()
+
+
+def _app():
+    return LowThrustApp(SATURN)
+
+
+async def _type(pilot, widget_id, text, enter=True):
+    cell = pilot.app.screen.query_one(f"#{widget_id}")
+    cell.focus()
+    await pilot.pause()
+    cell.value = ""
+    await pilot.press(*list(text))
+    if enter:
+        await pilot.press("enter")
+    await settle(pilot)
+
+
+def test_sizing_screen(snap_compare):
+    assert snap_compare(_app(), terminal_size=SIZE, run_before=settle)
+
+
+def test_sizing_invalid_cell_and_stale_results(snap_compare):
+    async def run_before(pilot):
+        await settle(pilot)
+        await _type(pilot, "powerplant-specific_mass_kg_per_kw", "-5", enter=False)
+
+    assert snap_compare(_app(), terminal_size=SIZE, run_before=run_before)
+
+
+def test_sizing_all_variations(snap_compare):
+    async def run_before(pilot):
+        await settle(pilot)
+        await _type(pilot, "powerplant-mass_kg", "1000")
+        await _type(pilot, "vehicle-gross_mass_kg", "4000")
+        await _type(pilot, "vehicle-net_mass_kg", "1200")
+
+    assert snap_compare(_app(), terminal_size=SIZE, run_before=run_before)
+
+
+def test_help_screen(snap_compare):
+    async def run_before(pilot):
+        await settle(pilot)
+        await pilot.press("f1")
+        await settle(pilot)
+
+    assert snap_compare(_app(), terminal_size=SIZE, run_before=run_before)
+
+
+def test_plots_screen(snap_compare):
+    async def run_before(pilot):
+        await settle(pilot)
+        await pilot.press("f6")
+        await settle(pilot)
+
+    assert snap_compare(_app(), terminal_size=SIZE, run_before=run_before)
+
+
+def test_unsaved_dialog(snap_compare):
+    async def run_before(pilot):
+        await settle(pilot)
+        await _type(pilot, "mission-duration_days", "1100")
+        await pilot.press("ctrl+q")
+        await settle(pilot)
+
+    assert snap_compare(_app(), terminal_size=SIZE, run_before=run_before)
