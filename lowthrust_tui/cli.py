@@ -1,12 +1,247 @@
-"""The ``lowthrust`` command (filled in by the mission-analysis work)."""
+"""The ``lowthrust`` command.
+
+::
+
+    lowthrust                      open the app on the Saturn preset
+    lowthrust FILE                 open the app on a mission file (or a preset by name)
+    lowthrust solve FILE [--json | --markdown | --csv]
+    lowthrust presets              list the presets
+    lowthrust fields [--markdown]  the mission-file fields, from the schema
+
+plus the calculator subcommands (``approach``, ``escape``) when their modules are present.
+A bad file or bad arguments exit with status 2 and a one-line message on stderr; an
+infeasible mission is an answer (reported, status 0).
+"""
 
 from __future__ import annotations
 
+import argparse
+import importlib
 import sys
 
+from lowthrust_tui import __version__, missionfile, schema
+
+__all__ = ["main", "build_parser", "fields_table", "fields_markdown", "CALCULATOR_MODULES"]
+
+CALCULATOR_MODULES = ("lowthrust_tui.commands.approach", "lowthrust_tui.commands.escape")
+_COMMANDS = {"solve", "presets", "fields", "open"}
+
+
+class UsageError(Exception):
+    """A command-line mistake: printed as one line, exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line on stderr, never argparse's usage block
+        raise UsageError(f"{message} (try '{self.prog} --help')")
+
+
+def _calculators() -> list:
+    """The calculator modules that exist (other helpers' ``commands.*``)."""
+    found = []
+    for name in CALCULATOR_MODULES:
+        try:
+            found.append(importlib.import_module(name))
+        except ModuleNotFoundError as exc:
+            if exc.name not in (name, name.rpartition(".")[0]):
+                raise
+    return found
+
+
+def build_parser(calculators=()) -> argparse.ArgumentParser:
+    """The argument parser (subcommands: open, solve, presets, fields, calculators)."""
+    parser = _Parser(
+        prog="lowthrust",
+        description="Size power-limited (electric-propulsion) spacecraft after NASA "
+                    "CR-121086 (1968). 'lowthrust FILE' opens the app on FILE.",
+    )
+    parser.add_argument("--version", action="version", version=f"lowthrust {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    opener = sub.add_parser("open", help="open the app on a mission file (the default)")
+    opener.add_argument("file", nargs="?", default=None,
+                        help=f"mission file or preset name (default: {missionfile.DEFAULT_PRESET})")
+
+    solve = sub.add_parser("solve", help="analyse a mission file and print the results")
+    solve.add_argument("file", help="mission file (TOML) or preset name")
+    fmt = solve.add_mutually_exclusive_group()
+    fmt.add_argument("--json", dest="format", action="store_const", const="json",
+                     help="one JSON object (NaN as null)")
+    fmt.add_argument("--markdown", dest="format", action="store_const", const="markdown",
+                     help="Markdown tables")
+    fmt.add_argument("--csv", dest="format", action="store_const", const="csv",
+                     help="CSV rows: section, quantity, value, unit")
+    solve.set_defaults(format="text")
+
+    sub.add_parser("presets", help="list the shipped mission presets")
+
+    fields = sub.add_parser("fields", help="the mission-file fields (from the schema)")
+    fields.add_argument("--markdown", action="store_true",
+                        help="as the Markdown reference docs/mission-file.md")
+
+    parser.calculator_commands = {}
+    for module in calculators:
+        before = set(sub.choices)
+        module.add_parser(sub)
+        for name in set(sub.choices) - before:
+            parser.calculator_commands[name] = module
+    return parser
+
+
+# --- subcommands ------------------------------------------------------------------------------
+
+def _load(name: str | None) -> tuple[str, dict]:
+    path = missionfile.resolve(name if name is not None else missionfile.DEFAULT_PRESET)
+    if not path.exists():
+        names = [p.name for p in missionfile.presets()]
+        starts = [n for n in names if n.startswith(path.stem)]
+        hint = (f" (did you mean {starts[0]!r}?)" if starts else schema.suggest(path.stem, names)) \
+            or " (see 'lowthrust presets')"
+        raise missionfile.MissionFileError(path, message="no such file or preset" + hint)
+    return str(path), missionfile.load(path)
+
+
+def _solve(mission: dict, source: str) -> dict:
+    try:
+        from lowthrust_tui import analysis
+    except ImportError as exc:
+        raise UsageError(f"the mission analysis is not available ({exc})") from None
+    try:
+        result = analysis.solve(mission)
+    except analysis.MissionError as exc:
+        raise missionfile.MissionFileError(
+            source, getattr(exc, "path", None), message=getattr(exc, "message", str(exc))
+        ) from None
+    return result.to_dict() if hasattr(result, "to_dict") else result
+
+
+def _cmd_solve(args) -> int:
+    from lowthrust_tui import report
+
+    source, mission = _load(args.file)
+    sys.stdout.write(report.render(_solve(mission, source), args.format))
+    return 0
+
+
+def _cmd_open(args) -> int:
+    source, mission = _load(args.file)  # a bad file is refused before anything opens
+    try:
+        from lowthrust_tui.app import LowThrustApp
+    except ImportError:
+        from lowthrust_tui import report
+
+        sys.stdout.write(report.render(_solve(mission, source), "text"))
+        return 0
+    LowThrustApp(mission_path=source).run()
+    return 0
+
+
+def _cmd_presets(args) -> int:
+    items = missionfile.presets()
+    width = max((len(p.name) for p in items), default=0)
+    for preset in items:
+        print(f"{preset.name:<{width}}  {preset.title}")
+    return 0
+
+
+_COLUMNS = ("key", "symbol", "unit", "range", "default", "help")
+
+
+def _field_row(field: schema.Field) -> tuple[str, ...]:
+    if field.required:
+        default = "required"
+    elif field.default is not None:
+        default = repr(field.default) if isinstance(field.default, str) else f"{field.default:g}"
+    else:
+        default = "(optional)"
+    help_text = field.help + (f" [{field.reference}]" if field.reference else "")
+    return (field.path, field.symbol, field.unit, field.range_text(), default, help_text)
+
+
+def fields_table() -> str:
+    """The schema as an aligned text table: key, symbol, unit, range, default, help."""
+    rows = [_COLUMNS] + [_field_row(f) for f in schema.FIELDS]
+    widths = [min(max(len(r[i]) for r in rows), 40) for i in range(len(_COLUMNS) - 1)]
+    lines = []
+    for row in rows:
+        cells = [f"{c:<{w}}" for c, w in zip(row, widths)] + [row[-1]]
+        lines.append("  ".join(cells).rstrip())
+    return "\n".join(lines) + "\n"
+
+
+def fields_markdown() -> str:
+    """``docs/mission-file.md``: the mission-file reference generated from the schema."""
+    esc = lambda text: str(text).replace("|", "\\|")  # noqa: E731
+    out = [
+        "# Mission files",
+        "",
+        "<!-- Generated by `python -m lowthrust_tui.cli fields --markdown > docs/mission-file.md`"
+        " from lowthrust_tui/schema.py: do not edit by hand. -->",
+        "",
+        "A mission file is TOML with one table per section below. Values are validated "
+        "against the ranges given; unknown sections or keys are errors (with a suggestion). "
+        "Absent fields take their default; optional fields without a default switch a "
+        "feature off when absent (e.g. a system variation). Required fields must be given. "
+        "The presets (`lowthrust presets`) are worked examples.",
+        "",
+        "```toml",
+        "[mission]",
+        "duration_days = 1000.0",
+        "target = \"saturn\"",
+        "",
+        "[powerplant]",
+        "specific_mass_kg_per_kw = 20.0",
+        "```",
+    ]
+    for section in schema.SECTIONS:
+        out += ["", f"## [{section}]: {schema.SECTION_TITLES.get(section, section)}", "",
+                "| key | symbol | unit | range | default | help |",
+                "|---|---|---|---|---|---|"]
+        for field in schema.section_fields(section):
+            key, symbol, unit, rng, default, help_text = _field_row(field)
+            out.append("| " + " | ".join(esc(c) for c in (
+                f"`{field.key}`", symbol, unit, rng, default, help_text)) + " |")
+    return "\n".join(out) + "\n"
+
+
+def _cmd_fields(args) -> int:
+    sys.stdout.write(fields_markdown() if args.markdown else fields_table())
+    return 0
+
+
+_HANDLERS = {"solve": _cmd_solve, "open": _cmd_open, "presets": _cmd_presets,
+             "fields": _cmd_fields}
+
+
+# --- entry point ------------------------------------------------------------------------------
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``lowthrust`` console script."""
-    argv = sys.argv[1:] if argv is None else argv
-    print("lowthrust: under construction")
-    return 0
+    """Entry point of the ``lowthrust`` console script; returns the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(_calculators())
+    calculators = parser.calculator_commands
+    if not argv or (argv[0] not in _COMMANDS | set(calculators) and not argv[0].startswith("-")):
+        argv = ["open", *argv]
+    try:
+        args = parser.parse_args(argv)
+        if args.command in _HANDLERS:
+            return _HANDLERS[args.command](args)
+        if args.command in calculators:
+            return int(calculators[args.command].run(args) or 0)
+        parser.print_help(sys.stderr)
+        return 2
+    except SystemExit as exc:  # --help, --version
+        return exc.code if isinstance(exc.code, int) else 0
+    except (UsageError, missionfile.MissionFileError) as exc:
+        print(f"lowthrust: error: {_one_line(exc)}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+def _one_line(exc: Exception) -> str:
+    return " ".join(str(exc).split())
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,460 @@
+"""Mission files: TOML in, validated mission out, and back, built on :mod:`lowthrust_tui.schema`.
+
+A mission file has one TOML table per schema section (``[mission]``, ``[departure]``, ...).
+:func:`load` returns a complete mission (a nested dict of validated values, the schema's
+defaults filled in for absent fields that have one) or raises :class:`MissionFileError`;
+nothing is ever half-loaded. :func:`save` writes only what the user gave (plus the required
+fields), keeps the file's comments, and replaces the file atomically.
+
+>>> mission = loads('''
+... [mission]
+... duration_days = 1000
+... [powerplant]
+... specific_mass_kg_per_kw = 20
+... ''')
+>>> mission["mission"]["duration_days"], mission["thruster"]["efficiency_parameter_km_s"]
+(1000.0, 20.0)
+>>> print(dumps(mission), end="")
+[mission]
+duration_days = 1000.0
+<BLANKLINE>
+[powerplant]
+specific_mass_kg_per_kw = 20.0
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+import re
+import stat
+import tempfile
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from lowthrust_tui import schema
+
+__all__ = [
+    "MissionFileError",
+    "Preset",
+    "PRESET_DIR",
+    "DEFAULT_PRESET",
+    "load",
+    "loads",
+    "validate",
+    "save",
+    "dumps",
+    "given_values",
+    "presets",
+    "preset_path",
+    "resolve",
+    "header_of",
+]
+
+PRESET_DIR = Path(__file__).resolve().parent / "presets"
+DEFAULT_PRESET = "saturn-flyby-snap50"
+
+_NO_VALUE = object()
+
+
+class MissionFileError(ValueError):
+    """A mission file (or mission dict) that can't be used.
+
+    ``path`` is the file (or the source name given to :func:`loads`), ``key`` the dotted key
+    (None for whole-file problems), ``value`` the refused value (None when there is none),
+    ``message`` the reason; ``line`` the line of a TOML syntax error. ``problems`` lists every
+    problem found (this one first); ``str()`` is a one-line message naming the first.
+
+    >>> str(MissionFileError("saturn.toml", "mission.duration_days", -1, "must be positive"))
+    'saturn.toml: mission.duration_days = -1: must be positive'
+    """
+
+    def __init__(self, path, key: str | None = None, value: Any = _NO_VALUE, message: str = "",
+                 *, line: int | None = None, section: bool = False):
+        self.path = str(path)
+        self.key = key
+        self.has_value = value is not _NO_VALUE
+        self.value = value if self.has_value else None
+        self.message = message
+        self.line = line
+        self._shown_key = f"[{key}]" if section else key
+        self.problems: list[MissionFileError] = [self]
+        super().__init__(self._text())
+
+    def _text(self) -> str:
+        where = self.path if self.line is None else f"{self.path}, line {self.line}"
+        if self.key is None:
+            return f"{where}: {self.message}"
+        if not self.has_value:
+            return f"{where}: {self._shown_key}: {self.message}"
+        return f"{where}: {self._shown_key} = {_toml_repr(self.value)}: {self.message}"
+
+
+def _toml_repr(value: Any) -> str:
+    """A value as it would be written in TOML (short)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, int | float):
+        return repr(value) if not isinstance(value, float) or math.isfinite(value) else str(value)
+    if isinstance(value, dict):
+        return "{...}"
+    if isinstance(value, list):
+        return "[...]"
+    return repr(value)
+
+
+# --- reading and validating -----------------------------------------------------------------
+
+_LINE_RE = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
+_EOF_RE = re.compile(r"\s*\(at end of document\)\s*$")
+
+
+def load(path) -> dict[str, dict[str, Any]]:
+    """Read and validate a mission file; the complete mission or :class:`MissionFileError`."""
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise MissionFileError(path, message=f"cannot read: {exc.strerror or exc}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise MissionFileError(path, message=f"not UTF-8 text ({exc.reason} at byte "
+                                             f"{exc.start})") from None
+    return loads(text, source=str(path))
+
+
+def loads(text: str, source: str = "<string>") -> dict[str, dict[str, Any]]:
+    """Parse and validate mission-file text; ``source`` names it in error messages.
+
+    >>> loads('[mission]\\nduration_days = 1000\\n[powerplant]\\nspecific_mas = 5', "x.toml")
+    Traceback (most recent call last):
+    ...
+    lowthrust_tui.missionfile.MissionFileError: x.toml: powerplant.specific_mas = 5: unknown key \
+(did you mean 'specific_mass_kg_per_kw'?)
+    """
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        message = str(exc)
+        line = None
+        found = _LINE_RE.search(message)
+        if found:
+            line = int(found.group(1))
+            message = _LINE_RE.sub("", message) + f" (column {found.group(2)})"
+        elif _EOF_RE.search(message):
+            line = text.count("\n") + 1
+            message = _EOF_RE.sub("", message) + " (at end of file)"
+        raise MissionFileError(source, message=f"invalid TOML: {message}", line=line) from None
+    return validate(data, source)
+
+
+def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]:
+    """Check a nested dict against the schema; the complete validated mission.
+
+    Unknown sections and keys, wrong types, out-of-range values, missing required fields and
+    :func:`lowthrust_tui.schema.cross_check` problems all raise :class:`MissionFileError`
+    (carrying every problem in ``.problems``). The result is a fresh dict with the defaults
+    filled in.
+    """
+    problems: list[MissionFileError] = []
+    given: dict[str, dict[str, Any]] = {}
+    if not isinstance(data, dict):
+        raise MissionFileError(source, message="a mission must be a table of sections")
+    for section, body in data.items():
+        if section not in schema.SECTIONS:
+            problems.append(_unknown_top_level(source, section, body))
+            continue
+        if not isinstance(body, dict):
+            problems.append(MissionFileError(
+                source, section, body, f"must be a section: write [{section}] and its keys"))
+            continue
+        given[section] = {}
+        for key, value in body.items():
+            path = f"{section}.{key}"
+            field = schema.FIELDS_BY_PATH.get(path)
+            if field is None:
+                problems.append(MissionFileError(source, path, value,
+                                                 "unknown key" + _suggest_key(section, key)))
+                continue
+            try:
+                given[section][key] = _check_value(field, value)
+            except schema.FieldError as exc:
+                problems.append(_field_problem(source, field, value, exc.message))
+    for field in schema.FIELDS:
+        if field.required and field.key not in given.get(field.section, {}) and \
+                field.section in schema.SECTIONS:
+            example = f" (e.g. {field.key} = {_toml_repr(field.default)})" \
+                if field.default is not None else ""
+            problems.append(MissionFileError(
+                source, field.path,
+                message=f"missing: required in [{field.section}]{example}"))
+    if problems:
+        _raise(problems)
+    mission = schema.defaults()
+    for section, body in given.items():
+        mission.setdefault(section, {}).update(body)
+    for path, message in schema.cross_check(mission):
+        section, _, key = path.partition(".")
+        value = mission.get(section, {}).get(key, _NO_VALUE)
+        problems.append(MissionFileError(source, path, value, message))
+    if problems:
+        _raise(problems)
+    return mission
+
+
+def _raise(problems: list[MissionFileError]):
+    first = problems[0]
+    first.problems = list(problems)
+    raise first
+
+
+def _check_value(field: schema.Field, value: Any) -> Any:
+    """Type check (TOML types are strict: no numbers as text) then the schema's validator."""
+    if field.kind == "float":
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise schema.FieldError(field, value, f"must be a number, not {_type_name(value)}")
+    elif not isinstance(value, str):
+        what = f"one of {', '.join(repr(c) for c in field.choices)}" \
+            if field.kind == "choice" else "text"
+        raise schema.FieldError(field, value, f"must be {what} (a quoted string), "
+                                              f"not {_type_name(value)}")
+    return field.validate(value)
+
+
+def _type_name(value: Any) -> str:
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, str):
+        return "text"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list):
+        return "an array"
+    return "a date/time" if hasattr(value, "isoformat") else type(value).__name__
+
+
+def _field_problem(source, field: schema.Field, value, message: str) -> MissionFileError:
+    if message.startswith("out of range") and field.unit and field.kind == "float":
+        message = f"{message} {field.unit}"
+    return MissionFileError(source, field.path, value, message)
+
+
+def _suggest_key(section: str, key: str) -> str:
+    hint = schema.suggest(key, [f.key for f in schema.section_fields(section)])
+    elsewhere = [f.path for f in schema.FIELDS if f.key == key]
+    if elsewhere and not hint:
+        return f" (did you mean {elsewhere[0]!r}?)"
+    if elsewhere:
+        return f"{hint[:-1]} or {elsewhere[0]!r}?)"
+    if hint:
+        return hint
+    return f"; [{section}] keys are: " + ", ".join(f.key for f in schema.section_fields(section))
+
+
+def _unknown_top_level(source, name: str, body: Any) -> MissionFileError:
+    if not isinstance(body, dict):
+        homes = [f.path for f in schema.FIELDS if f.key == name]
+        hint = f" (did you mean {homes[0]!r}?)" if homes else ""
+        return MissionFileError(source, name, body,
+                                f"keys belong in a section such as [mission]{hint}")
+    hint = schema.suggest(name, schema.SECTIONS) or \
+        "; sections are: " + ", ".join(schema.SECTIONS)
+    return MissionFileError(source, name, message="unknown section" + hint, section=True)
+
+
+# --- writing ----------------------------------------------------------------------------------
+
+def given_values(mission: dict) -> dict[str, dict[str, Any]]:
+    """The part of a complete mission worth writing: required fields and non-defaults."""
+    out: dict[str, dict[str, Any]] = {}
+    for field in schema.FIELDS:
+        if field.key not in mission.get(field.section, {}):
+            continue
+        value = mission[field.section][field.key]
+        if field.required or value != field.default:
+            out.setdefault(field.section, {})[field.key] = value
+    return out
+
+
+def dumps(mission: dict, header: str | None = None) -> str:
+    """TOML text for a mission (validated first): required fields and values that differ
+    from the defaults, sections in schema order; ``header`` becomes leading comment lines."""
+    import tomlkit
+
+    mission = validate(mission)
+    doc = tomlkit.document()
+    if header:
+        for line in header.strip("\n").splitlines():
+            doc.add(tomlkit.comment(line.strip().removeprefix("#").removeprefix(" ")))
+        doc.add(tomlkit.nl())
+    for section, body in given_values(mission).items():
+        table = tomlkit.table()
+        for key, value in body.items():
+            table.add(key, value)
+        doc.add(section, table)
+    return _tidy(tomlkit.dumps(doc))
+
+
+def _tidy(text: str) -> str:
+    text = re.sub(r"^#\s*$", "#", text, flags=re.M)
+    return text.rstrip("\n") + "\n"
+
+
+def header_of(text: str) -> str:
+    """The comment lines at the top of a TOML text (the preset's description), or ''."""
+    lines = []
+    for line in text.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("#"):
+            lines.append(stripped)
+        elif stripped:
+            break
+        elif lines:
+            lines.append("")
+    return "\n".join(lines).strip("\n")
+
+
+def save(mission: dict, path, header: str | None = None) -> None:
+    """Write a mission to ``path`` atomically (temp file + ``os.replace``).
+
+    The mission is validated first, so an invalid mission never reaches the disk. If ``path``
+    is an existing TOML file its comments and layout are kept (tomlkit): known keys are
+    updated in place, keys the mission no longer has are removed, new non-default values are
+    added. Otherwise a new file is written with ``header`` (or the old file's comment header)
+    as leading comments. The written text is re-read and must give the same mission.
+    """
+    mission = validate(mission, str(path))
+    target = Path(os.path.realpath(path))
+    old_text = None
+    with contextlib.suppress(OSError, UnicodeDecodeError):
+        old_text = target.read_text(encoding="utf-8")
+    text = None
+    if old_text is not None and header is None:
+        text = _update_existing(old_text, mission)
+    if text is None:
+        keep = header if header is not None else (header_of(old_text) if old_text else None)
+        text = dumps(mission, header=keep)
+    _atomic_write(target, text)
+
+
+def _update_existing(old_text: str, mission: dict) -> str | None:
+    """The old document with the mission's values, or None if that can't be done cleanly."""
+    import tomlkit
+
+    try:
+        doc = tomlkit.parse(old_text)
+        wanted = given_values(mission)
+        for section in list(doc.keys()):
+            body = doc[section]
+            if section not in schema.SECTIONS or not isinstance(body, dict):
+                del doc[section]
+                continue
+            for key in list(body.keys()):
+                field = schema.FIELDS_BY_PATH.get(f"{section}.{key}")
+                if field is None or key not in mission.get(section, {}):
+                    del body[key]
+                    if not body and not _has_comments(body):
+                        del doc[section]
+                elif _current(body[key]) != mission[section][key]:
+                    body[key] = mission[section][key]
+        for section in schema.SECTIONS:
+            for key, value in wanted.get(section, {}).items():
+                if section not in doc:
+                    doc.add(section, tomlkit.table())
+                if key not in doc[section]:
+                    doc[section][key] = value
+        text = _tidy(tomlkit.dumps(doc))
+        if validate(tomllib.loads(text)) != mission:
+            return None
+        return text
+    except Exception:  # noqa: BLE001 - any oddity of the old layout: write afresh instead
+        return None
+
+
+def _has_comments(table: Any) -> bool:
+    return "#" in (table.as_string() if hasattr(table, "as_string") else "")
+
+
+def _current(item: Any) -> Any:
+    value = item.unwrap() if hasattr(item, "unwrap") else item
+    return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
+
+
+def _atomic_write(target: Path, text: str) -> None:
+    directory = target.parent
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        try:
+            mode = stat.S_IMODE(os.stat(target).st_mode)
+        except OSError:
+            umask = os.umask(0)
+            os.umask(umask)
+            mode = 0o666 & ~umask
+        os.chmod(tmp, mode)
+        os.replace(tmp, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+# --- presets ----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Preset:
+    """A mission file shipped with the program: ``name`` (file stem), ``path``, ``title``
+    (the first line of its comment header)."""
+
+    name: str
+    path: Path
+    title: str
+
+
+def presets() -> list[Preset]:
+    """The shipped presets, sorted by name.
+
+    >>> DEFAULT_PRESET in [p.name for p in presets()]
+    True
+    """
+    out = []
+    for path in sorted(PRESET_DIR.glob("*.toml")):
+        header = header_of(path.read_text(encoding="utf-8"))
+        title = header.splitlines()[0].lstrip("#").strip() if header else ""
+        out.append(Preset(path.stem, path, title))
+    return out
+
+
+def preset_path(name: str) -> Path:
+    """The file of a preset by name (with or without ``.toml``); ``KeyError`` if none."""
+    stem = name[:-5] if name.endswith(".toml") else name
+    path = PRESET_DIR / f"{stem}.toml"
+    if "/" in stem or not path.is_file():
+        raise KeyError(f"no preset {name!r}" + schema.suggest(stem, [p.name for p in presets()]))
+    return path
+
+
+def resolve(path_or_name) -> Path:
+    """A mission file path: an existing file as given, else a preset of that name.
+
+    >>> resolve("saturn-flyby-snap50").name
+    'saturn-flyby-snap50.toml'
+    """
+    path = Path(path_or_name)
+    if path.exists():
+        return path
+    try:
+        return preset_path(str(path_or_name))
+    except KeyError:
+        return path
