@@ -164,6 +164,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
     """
     problems: list[MissionFileError] = []
     given: dict[str, dict[str, Any]] = {}
+    present: set[str] = set()
     if not isinstance(data, dict):
         raise MissionFileError(source, message="a mission must be a table of sections")
     for section, body in data.items():
@@ -177,6 +178,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
         given[section] = {}
         for key, value in body.items():
             path = f"{section}.{key}"
+            present.add(path)
             field = schema.FIELDS_BY_PATH.get(path)
             if field is None:
                 problems.append(MissionFileError(source, path, value,
@@ -187,8 +189,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
             except schema.FieldError as exc:
                 problems.append(_field_problem(source, field, value, exc.message))
     for field in schema.FIELDS:
-        if field.required and field.key not in given.get(field.section, {}) and \
-                field.section in schema.SECTIONS:
+        if field.required and field.path not in present:
             example = f" (e.g. {field.key} = {_toml_repr(field.default)})" \
                 if field.default is not None else ""
             problems.append(MissionFileError(
