@@ -8,7 +8,8 @@
     lowthrust presets              list the presets
     lowthrust fields [--markdown]  the mission-file fields, from the schema
 
-plus the calculator subcommands (``approach``, ``escape``) when their modules are present.
+plus the calculator subcommands (``approach``, ``escape``, ``staging``) when their modules
+are present.
 A bad file or bad arguments exit with status 2 and a one-line message on stderr; an
 infeasible mission is an answer (reported, status 0).
 """
@@ -23,7 +24,11 @@ from lowthrust_tui import __version__, missionfile, schema
 
 __all__ = ["main", "build_parser", "fields_table", "fields_markdown", "CALCULATOR_MODULES"]
 
-CALCULATOR_MODULES = ("lowthrust_tui.commands.approach", "lowthrust_tui.commands.escape")
+CALCULATOR_MODULES = (
+    "lowthrust_tui.commands.approach",
+    "lowthrust_tui.commands.escape",
+    "lowthrust_tui.commands.staging",
+)
 _COMMANDS = {"solve", "presets", "fields", "open"}
 
 

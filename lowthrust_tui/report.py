@@ -2,9 +2,9 @@
 
 The report dict has a ``mission`` echo, a ``trajectory`` section, one section per system
 variation (``A`` .. ``D``, and any others the analysis adds), and ``warnings``. Result cells are
-labelled from :data:`lowthrust_tui.analysis.QUANTITIES` when it exists, else from this module's
-own table (:data:`FALLBACK_QUANTITIES`). An infeasible variation prints its reason instead of
-numbers.
+labelled from :data:`lowthrust_tui.analysis.QUANTITIES` (symbol, label, unit, format), the
+variations titled from ``analysis.VARIATION_TITLES``; keys they don't know are shown by name.
+An infeasible variation prints its reason instead of numbers; NaN prints as an em dash.
 
 >>> report = {"mission": {"name": "Demo"}, "trajectory": {"J": 17.645, "T_H_days": 884.73},
 ...           "A": {"mean": "GM", "feasible": True, "reason": "", "mu_L": 0.30279},
@@ -15,12 +15,12 @@ Demo
 <BLANKLINE>
 Trajectory
   T_H  heliocentric travel time   884.73  days
-  J    total J                    17.645  m²/s³
+  J    total J                   17.6450  m²/s³
 <BLANKLINE>
-A  Maximum net mass fraction (GM)
-  μL   payload fraction          0.30279
+A. Maximum net mass fraction (GM)
+  μL   net (payload) fraction    0.30279
 <BLANKLINE>
-B  Fixed power system (GM)
+B. Fixed power system (optimum C and gross mass) (GM)
   infeasible: no real root
 """
 
@@ -35,9 +35,9 @@ from typing import Any
 from lowthrust_tui import schema
 
 __all__ = [
-    "FALLBACK_QUANTITIES",
     "SECTION_TITLES",
     "quantities",
+    "section_titles",
     "format_value",
     "to_text",
     "to_markdown",
@@ -48,60 +48,33 @@ __all__ = [
     "render",
 ]
 
-#: Titles of the report's sections (variations by letter, Section V "System Variations").
+#: Titles of the report's non-variation sections (variations come from the analysis).
 SECTION_TITLES = {
     "mission": "Mission",
     "trajectory": "Trajectory",
-    "A": "Maximum net mass fraction",
-    "B": "Fixed power system",
-    "C": "Fixed power system and gross mass",
-    "D": "Given power system and net mass: minimum gross mass",
-    "mixed": "Mixed high- and low-thrust staging",
 }
 
 _META_KEYS = ("mean", "feasible", "reason", "profile")
 
-_TRAJECTORY = {
-    "T_D_days": ("T_D", "departure spiral time", "days", ".2f"),
-    "T_H_days": ("T_H", "heliocentric travel time", "days", ".2f"),
-    "T_C_days": ("T_C", "capture spiral time", "days", ".2f"),
-    "T_HP_days": ("T_HP", "heliocentric powered time", "days", ".2f"),
-    "T_p_days": ("T_p", "total powered time", "days", ".2f"),
-    "J_D": ("J_D", "departure spiral J", "m²/s³", ".5g"),
-    "J_H": ("J_H", "heliocentric J", "m²/s³", ".5g"),
-    "J_C": ("J_C", "capture spiral J", "m²/s³", ".5g"),
-    "J": ("J", "total J", "m²/s³", ".5g"),
-}
-
-_SYSTEM = {
-    "C_km_s": ("C", "exhaust velocity", "km/s", ".3f"),
-    "isp_s": ("Isp", "specific impulse", "s", ".0f"),
-    "eta": ("η", "thruster efficiency", "", ".5f"),
-    "mu_w": ("μw", "powerplant fraction", "", ".5f"),
-    "mu_1": ("μ1", "terminal mass fraction", "", ".5f"),
-    "mu_L": ("μL", "payload fraction", "", ".5f"),
-    "alpha_w_max": ("αw,max", "zero-payload specific mass", "kg/kW", ".3f"),
-    "m_0_kg": ("m0", "gross mass", "kg", ",.0f"),
-    "m_w_kg": ("mw", "powerplant mass", "kg", ",.0f"),
-    "m_L_kg": ("mL", "net mass", "kg", ",.0f"),
-    "m_p_kg": ("mp", "propellant mass", "kg", ",.0f"),
-    "power_kw": ("P", "power", "kW", ",.1f"),
-}
-
-#: (section, key) -> (symbol, label, unit, format): used until ``analysis.QUANTITIES`` exists.
-FALLBACK_QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
-    **{("trajectory", key): spec for key, spec in _TRAJECTORY.items()},
-    **{(variation, key): spec for variation in "ABCD" for key, spec in _SYSTEM.items()},
-}
-
 
 def quantities() -> dict[tuple[str, str], tuple[str, str, str, str]]:
-    """Labels for result cells: the analysis's own table if it has one, else the fallback."""
+    """Labels for result cells, ``analysis.QUANTITIES``: (section, key) -> (symbol, label,
+    unit, format). Empty if the analysis can't be imported (cells are then labelled by key)."""
     try:
         from lowthrust_tui.analysis import QUANTITIES
     except ImportError:
-        return FALLBACK_QUANTITIES
-    return {**FALLBACK_QUANTITIES, **dict(QUANTITIES)}
+        return {}
+    return dict(QUANTITIES)
+
+
+def section_titles() -> dict[str, str]:
+    """Section headings: ours for trajectory/mission, ``analysis.VARIATION_TITLES`` for the
+    variations (e.g. ``"A. Maximum net mass fraction"``)."""
+    try:
+        from lowthrust_tui.analysis import VARIATION_TITLES
+    except ImportError:
+        VARIATION_TITLES = {}
+    return {**SECTION_TITLES, **VARIATION_TITLES}
 
 
 def _spec(table, section: str, key: str) -> tuple[str, str, str, str]:
@@ -140,8 +113,8 @@ def _result_sections(report: dict) -> list[str]:
             if k not in ("mission", "warnings") and isinstance(v, dict)]
 
 
-def _section_title(name: str, body: dict) -> str:
-    title = SECTION_TITLES.get(name, name)
+def _section_title(name: str, body: dict, titles: dict[str, str]) -> str:
+    title = titles.get(name, name)
     if body.get("mean"):
         title += f" ({body['mean']})"
     if name == "trajectory" and body.get("profile"):
@@ -179,9 +152,16 @@ def _mission_lines(mission: dict) -> list[tuple[str, str, str]]:
                 field = schema.FIELDS_BY_PATH.get(f"{key}.{sub}")
                 lines.append(_echo(field, f"{key}.{sub}", item))
         else:
-            homes = [f for f in schema.FIELDS if f.key == key]
-            lines.append(_echo(homes[0] if len(homes) == 1 else None, key, value))
+            lines.append(_echo(_field_for(key), key, value))
     return lines
+
+
+def _field_for(key: str):
+    """The schema field of an echoed input: a dotted path, or a key unique in the schema."""
+    if key in schema.FIELDS_BY_PATH:
+        return schema.FIELDS_BY_PATH[key]
+    homes = [f for f in schema.FIELDS if f.key == key]
+    return homes[0] if len(homes) == 1 else None
 
 
 def _echo(field, name: str, value) -> tuple[str, str, str]:
@@ -202,7 +182,7 @@ def _name(report: dict) -> str:
 
 def to_text(report: dict, inputs: bool = False) -> str:
     """A readable, aligned report; ``inputs=True`` also lists the echoed inputs."""
-    table = quantities()
+    table, titles = quantities(), section_titles()
     out = [_name(report)]
     if inputs and report.get("mission"):
         lines = _mission_lines(report["mission"])
@@ -218,8 +198,7 @@ def to_text(report: dict, inputs: bool = False) -> str:
     every = [r for _, body, rows in sections if _infeasible(body) is None for r in rows]
     ws, wl, wv = (max((len(r[i]) for r in every), default=0) for i in range(3))
     for name, body, rows in sections:
-        heading = _section_title(name, body)
-        out += ["", heading if len(name) > 1 else f"{name}  {heading}"]
+        out += ["", _section_title(name, body, titles)]
         reason = _infeasible(body)
         if reason is not None:
             out.append(f"  infeasible: {reason}")
@@ -237,12 +216,11 @@ def _md(text: str) -> str:
 
 def to_markdown(report: dict) -> str:
     """The report as Markdown: a heading and a table per section, warnings as a list."""
-    table = quantities()
+    table, titles = quantities(), section_titles()
     out = [f"# {_md(_name(report))}"]
     for name in _result_sections(report):
         body = report[name]
-        heading = _section_title(name, body)
-        out += ["", f"## {heading}" if len(name) > 1 else f"## {name}. {heading}", ""]
+        out += ["", f"## {_section_title(name, body, titles)}", ""]
         reason = _infeasible(body)
         if reason is not None:
             out.append(f"**Infeasible:** {_md(reason)}")
@@ -283,7 +261,9 @@ def to_csv(report: dict) -> str:
                 unit = field.unit if field is not None and field.kind == "float" else ""
                 writer.writerow(["mission", f"{key}.{sub}", _csv_value(item), unit])
         else:
-            writer.writerow(["mission", key, _csv_value(value), ""])
+            field = _field_for(key)
+            unit = field.unit if field is not None and field.kind == "float" else ""
+            writer.writerow(["mission", key, _csv_value(value), unit])
     for name in _result_sections(report):
         body = report[name]
         for key in _META_KEYS:

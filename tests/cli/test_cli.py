@@ -39,7 +39,7 @@ def test_solve_text(capsys, fake_analysis):
                for line in lines)
     assert any(line.strip().startswith("μL") and "0.30279" in line for line in lines)
     assert any("19,606" in line and line.endswith("kg") for line in lines)
-    assert "B  Fixed power system (GM)" in lines
+    assert "B. Fixed power system (optimum C and gross mass) (GM)" in lines
     assert "  infeasible: no real root: beyond the limit" in lines
     assert "Warnings" in lines and any("19.17" in line for line in lines)
 
@@ -72,8 +72,8 @@ def test_solve_markdown(capsys, fake_analysis):
     assert status == 0
     assert out.startswith("# Saturn flyby, SNAP-50-type power system\n")
     assert "## A. Maximum net mass fraction (GM)" in out
-    assert "| payload fraction | μL | 0.30279 |  |" in out
-    assert "| total J | J | 17.645 | m²/s³ |" in out
+    assert "| net (payload) fraction | μL | 0.30279 |  |" in out
+    assert "| total J | J | 17.6450 | m²/s³ |" in out
     assert "**Infeasible:** no real root: beyond the limit" in out
     assert "## Warnings" in out
 
@@ -267,6 +267,10 @@ def test_python_dash_m_entry(tmp_path):
     done = subprocess.run([sys.executable, "-m", "lowthrust_tui", "presets"], cwd=tmp_path,
                           env=env, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0 and "saturn-flyby-snap50" in done.stdout
+    done = subprocess.run([sys.executable, "-m", "lowthrust_tui", "solve", SATURN, "--json"],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert round(json.loads(done.stdout)["A"]["mu_L"], 5) == 0.30279
     bad = tmp_path / "bad.toml"
     bad.write_text("[mission]\nduration_days = 'soon'\n")
     done = subprocess.run([sys.executable, "-m", "lowthrust_tui", "solve", str(bad)],
