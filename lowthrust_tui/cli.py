@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import io
+import os
 import sys
 
 from lowthrust_tui import __version__, missionfile, schema
@@ -240,7 +242,11 @@ def main(argv: list[str] | None = None) -> int:
     except (UsageError, missionfile.MissionFileError) as exc:
         print(f"lowthrust: error: {_one_line(exc)}", file=sys.stderr)
         return 2
-    except BrokenPipeError:
+    except BrokenPipeError:  # e.g. `lowthrust fields | head`: stop quietly
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError, io.UnsupportedOperation):
+            pass
         return 0
 
 

@@ -177,6 +177,8 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
             continue
         given[section] = {}
         for key, value in body.items():
+            if value is None:  # a dict from code may say None for "absent" (TOML can't)
+                continue
             path = f"{section}.{key}"
             present.add(path)
             field = schema.FIELDS_BY_PATH.get(path)

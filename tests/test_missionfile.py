@@ -409,3 +409,10 @@ def test_preset_lookup():
     with pytest.raises(KeyError, match="did you mean 'uranus-flyby'"):
         missionfile.preset_path("uranus-flyb")
     assert missionfile.resolve("no/such/file.toml").name == "file.toml"
+
+
+def test_none_in_a_mission_dict_means_absent():
+    mission = missionfile.loads(MINIMAL)
+    mission["powerplant"]["mass_kg"] = None
+    assert "mass_kg" not in missionfile.validate(mission)["powerplant"]
+    assert "\nmass_kg" not in missionfile.dumps(mission)
