@@ -1,3 +1,934 @@
-"""(to be written)"""
+"""Low-thrust escape and capture spirals (Auelmann & Lane, NAS8-20150, 1966).
 
-__all__: list[str] = []
+Normalised units throughout (Section 3.1): radius rho = r/r0 and speed v = V/sqrt(mu/r0)
+on the circular orbit r0 (the initial orbit for escape, the desired final orbit for capture),
+time tau = t sqrt(mu/r0^3) (radians of the circular orbit), thrust acceleration
+alpha = f r0^2/mu (thrust over the gravity of the circular orbit), energy
+E = v^2/2 - 1/rho (-1/2 on the circular orbit, 0 at escape/capture), angular momentum
+k = rho v sin(phi). The velocity heading phi is measured from the outward radial, the thrust
+direction beta from the velocity and psi = phi - beta from the outward radial
+(Eqs. 3-4 ... 3-7). alpha*tau is the characteristic velocity in units of the circular speed.
+
+What is here:
+
+* :func:`escape_spiral` - numerical integration of Eqs. (3-4)-(3-7) from the circular orbit
+  to zero energy (the reference), tangential, circumferential or fixed-angle steering;
+* the analytic approximations beside it: :func:`series_char_velocity` (Anthony/Benney/Lawden,
+  Eqs. 3-16 ... 3-18), :func:`johnson_stumpf_char_velocity` (Eq. 3-33), :func:`zee_spiral`
+  (Eqs. 3-50 ... 3-54), and :func:`escape_comparison` with their errors;
+* :func:`escape_sensitivities` (Eqs. 4-1 ... 4-5, measured by finite differences),
+  :func:`coast_time` (Eq. 4-6) and :func:`coast_corrected_escape` (the coast simulated);
+* :func:`capture_guidance` - the capture steering laws (Eqs. 4-9 ... 4-14) with the
+  constraint (4-10), :func:`capture_contours` (Fig. 4-8), :func:`capture_trajectory`;
+* :func:`hohmann_char_velocity` (Eq. 2-9) and :func:`linear_constant_steering`
+  (Eqs. 2-23 ... 2-26, corrected; see ``docs/escape.md``).
+
+The integrations loop over the distinct scalar inputs and are cached (``functools.lru_cache``);
+the closed forms broadcast over numpy arrays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from ._common import EngineResult, as_arrays, describe_infeasible, find_root, finish
+
+__all__ = [
+    "STEERINGS",
+    "CAPTURE_GAINS",
+    "EscapeSpiral",
+    "escape_spiral",
+    "EscapeTrajectory",
+    "escape_trajectory",
+    "series_char_velocity",
+    "johnson_stumpf_char_velocity",
+    "ZeeSpiral",
+    "zee_spiral",
+    "EscapeComparison",
+    "escape_comparison",
+    "EscapeSensitivity",
+    "escape_sensitivities",
+    "coast_time",
+    "CoastCorrection",
+    "coast_corrected_escape",
+    "CaptureResult",
+    "capture_guidance",
+    "CaptureTrajectory",
+    "capture_trajectory",
+    "CaptureContours",
+    "capture_contours",
+    "hohmann_char_velocity",
+    "LinearSolution",
+    "linear_constant_steering",
+]
+
+#: escape steering programs: thrust along the velocity, perpendicular to the radius, or at a
+#: fixed angle psi from the outward radial
+STEERINGS = ("tangential", "circumferential", "fixed-angle")
+#: capture gain laws: K constant (4-9), K_1/2 (|E|-E)^1/2 (4-11), K1 (|E|-E) (4-12, 4-14),
+#: K2 (|E|-E)^2 (4-13)
+CAPTURE_GAINS = ("constant", "sqrt", "linear", "quadratic")
+
+_RTOL = 1e-10
+_ATOL = 1e-12
+_HALF_PI = 0.5 * math.pi
+
+
+def _check_steering(steering: str) -> str:
+    if steering not in STEERINGS:
+        raise ValueError(f"unknown steering {steering!r}; expected one of {', '.join(STEERINGS)}")
+    return steering
+
+
+def _check_gain(gain: str) -> str:
+    if gain not in CAPTURE_GAINS:
+        raise ValueError(f"unknown gain law {gain!r}; expected one of {', '.join(CAPTURE_GAINS)}")
+    return gain
+
+
+def _psi_of(steering: str, psi_deg: float) -> float | None:
+    """Fixed thrust angle from the radial [rad], or None for tangential thrust."""
+    if steering == "tangential":
+        return None
+    if steering == "circumferential":
+        return _HALF_PI
+    return math.radians(psi_deg)
+
+
+# --------------------------------------------------------------------------------------------
+# equations of motion (3-4)-(3-7) in (v, phi, rho, theta)
+# --------------------------------------------------------------------------------------------
+
+
+def _polar_rhs(alpha: float, psi: float | None):
+    """Right-hand side of Eqs. (3-4)-(3-7); psi None = tangential (beta = 0)."""
+    sin, cos = math.sin, math.cos
+
+    def rhs(_t, y):
+        v, phi, rho, _theta = y
+        beta = 0.0 if psi is None else phi - psi
+        sp, cp = sin(phi), cos(phi)
+        return [
+            -cp / rho**2 + alpha * cos(beta),
+            (1.0 / rho**2 - v * v / rho) * sp / v - alpha * sin(beta) / v,
+            v * cp,
+            v * sp / rho,
+        ]
+
+    return rhs
+
+
+def _energy(y) -> float:
+    return 0.5 * y[0] ** 2 - 1.0 / y[2]
+
+
+def _escape_event(_t, y):
+    return 0.5 * y[0] ** 2 - 1.0 / y[2]
+
+
+_escape_event.terminal = True
+_escape_event.direction = 1.0
+
+
+def _asymptote_deg(v, phi, rho, theta) -> float:
+    """Direction of the escape asymptote Phi [deg, 0-360) of the parabola at E = 0.
+
+    The asymptote points away from periapsis: Phi = argument of (-e_vec), where
+    e_vec = v x h - r_hat (mu = 1).
+    """
+    vr, vt = v * math.cos(phi), v * math.sin(phi)
+    k = rho * vt
+    # components in the (r_hat, theta_hat) frame: v x h = (vt k, -vr k)
+    er_r, er_t = vt * k - 1.0, -vr * k
+    angle = theta + math.atan2(-er_t, -er_r)
+    return math.degrees(angle) % 360.0
+
+
+def _hit(sol, index=0):
+    if sol.t_events and len(sol.t_events[index]):
+        return float(sol.t_events[index][0]), np.asarray(sol.y_events[index][0], dtype=float)
+    return None, None
+
+
+@lru_cache(maxsize=512)
+def _escape_point(alpha: float, psi: float | None, max_char_velocity: float):
+    """(tau, v, phi, rho, theta, asymptote_deg, code) at zero energy; code 0 = escaped."""
+    nan = math.nan
+    if not (alpha > 0.0 and math.isfinite(alpha)):
+        return (nan,) * 6 + (1,)
+    from scipy.integrate import solve_ivp
+
+    tau_max = max_char_velocity / alpha
+    sol = solve_ivp(
+        _polar_rhs(alpha, psi),
+        (0.0, tau_max),
+        [1.0, _HALF_PI, 1.0, 0.0],
+        method="DOP853",
+        rtol=_RTOL,
+        atol=_ATOL,
+        events=_escape_event,
+    )
+    tau, y = _hit(sol)
+    if tau is None:
+        return (nan,) * 6 + (2,)
+    v, phi, rho, theta = y
+    return (tau, v, phi, rho, theta, _asymptote_deg(v, phi, rho, theta), 0)
+
+
+_ESCAPE_REASONS = {
+    1: "the thrust acceleration alpha must be positive and finite",
+    2: "no escape (zero energy not reached within the characteristic-velocity limit)",
+}
+
+
+@dataclass(frozen=True)
+class EscapeSpiral(EngineResult):
+    """Conditions at escape (zero energy) from a circular orbit, by integration."""
+
+    tau: object  #: escape time [circular-orbit radians, 1/n0]
+    rho: object  #: escape radius [r0]
+    v: object  #: escape speed [circular speed of r0]
+    phi_deg: object  #: velocity heading from the outward radial at escape [deg]
+    revolutions: object  #: polar angle travelled / 2 pi [rev]
+    char_velocity: object  #: alpha tau [circular speed of r0]
+    local_accel: object  #: alpha rho^2 at escape (thrust/local gravity) [-]
+    v_scaled: object  #: alpha^-1/4 v at escape [-]
+    asymptote_deg: object  #: direction of the escape asymptote from the start radius [deg]
+    feasible: object
+    reason: str
+
+
+def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_velocity=5.0):
+    """Escape from a circular orbit under constant thrust acceleration (Eqs. 3-4 ... 3-7).
+
+    Integrates the planar equations of motion (DOP853, rtol 1e-10) from the circular orbit
+    (rho = 1, v = 1, phi = 90 deg) to zero energy E = v^2/2 - 1/rho = 0.
+
+    Parameters
+    ----------
+    alpha : thrust acceleration / gravity of the circular orbit [-]
+    steering : "tangential" (beta = 0), "circumferential" (psi = 90 deg) or "fixed-angle"
+        (psi = psi_deg from the outward radial)
+    psi_deg : thrust angle from the outward radial for "fixed-angle" [deg]
+    max_char_velocity : give up (infeasible) when alpha tau exceeds this [-]
+
+    Returns
+    -------
+    EscapeSpiral with tau, rho, v, phi_deg, revolutions, char_velocity (alpha tau),
+    local_accel (alpha rho^2), v_scaled (alpha^-1/4 v), asymptote_deg, feasible, reason.
+
+    >>> r = escape_spiral(1e-3)
+    >>> round(r.rho, 1), round(180 - r.phi_deg, 1)   # the printed nominal capture point
+    (27.8, 129.2)
+    >>> round(escape_spiral(1e-2, "circumferential").tau)   # "escape occurs near tau = 75"
+    76
+    """
+    _check_steering(steering)
+    (alpha, psi_deg), scalar = as_arrays(alpha, psi_deg)
+    names = [f for f in EscapeSpiral.__dataclass_fields__ if f not in ("feasible", "reason")]
+    out = {name: np.full(alpha.shape, np.nan) for name in names}
+    codes = np.zeros(alpha.shape, dtype=int)
+    for idx in np.ndindex(alpha.shape):
+        a = float(alpha[idx])
+        psi = _psi_of(steering, float(psi_deg[idx]))
+        tau, v, phi, rho, theta, asym, code = _escape_point(a, psi, float(max_char_velocity))
+        codes[idx] = code
+        if code:
+            continue
+        row = dict(
+            tau=tau,
+            rho=rho,
+            v=v,
+            phi_deg=math.degrees(phi),
+            revolutions=theta / (2.0 * math.pi),
+            char_velocity=a * tau,
+            local_accel=a * rho * rho,
+            v_scaled=v * a**-0.25,
+            asymptote_deg=asym,
+        )
+        for name in names:
+            out[name][idx] = row[name]
+    feasible = codes == 0
+    reason = describe_infeasible(feasible, codes, _ESCAPE_REASONS, scalar)
+    return EscapeSpiral(**finish(scalar, {**out, "feasible": feasible}), reason=reason)
+
+
+@dataclass(frozen=True)
+class EscapeTrajectory(EngineResult):
+    """Samples of an escape spiral (for plots: the spiral and its E-h trace)."""
+
+    tau: object  #: time [1/n0]
+    rho: object  #: radius [r0]
+    theta_deg: object  #: polar angle [deg]
+    v: object  #: speed [circular speed of r0]
+    phi_deg: object  #: heading from the outward radial [deg]
+    energy: object  #: E = v^2/2 - 1/rho [-]
+    momentum: object  #: k = rho v sin(phi) [-]
+    x: object  #: rho cos(theta) [r0]
+    y: object  #: rho sin(theta) [r0]
+
+
+def _trajectory_fields(sol, t_end, n_points):
+    t = np.linspace(0.0, t_end, int(n_points))
+    v, phi, rho, theta = sol.sol(t)
+    return dict(
+        tau=t,
+        rho=rho,
+        theta_deg=np.degrees(theta),
+        v=v,
+        phi_deg=np.degrees(phi),
+        energy=0.5 * v * v - 1.0 / rho,
+        momentum=rho * v * np.sin(phi),
+        x=rho * np.cos(theta),
+        y=rho * np.sin(theta),
+    )
+
+
+def escape_trajectory(alpha: float, steering: str = "tangential", psi_deg: float = 90.0,
+                      n_points: int = 2000, max_char_velocity: float = 5.0):
+    """Samples of the escape spiral of :func:`escape_spiral` (scalar alpha), to zero energy.
+
+    alpha : thrust acceleration / circular-orbit gravity [-]; returns ``n_points`` samples
+    equally spaced in tau (arrays of an :class:`EscapeTrajectory`), or None when the
+    spiral does not escape.
+
+    >>> tr = escape_trajectory(0.1, n_points=5)
+    >>> round(float(tr.energy[0]), 3), abs(float(tr.energy[-1])) < 1e-9
+    (-0.5, True)
+    """
+    from scipy.integrate import solve_ivp
+
+    _check_steering(steering)
+    alpha = float(alpha)
+    psi = _psi_of(steering, float(psi_deg))
+    if not alpha > 0:
+        return None
+    sol = solve_ivp(_polar_rhs(alpha, psi), (0.0, max_char_velocity / alpha),
+                    [1.0, _HALF_PI, 1.0, 0.0], method="DOP853", rtol=_RTOL, atol=_ATOL,
+                    events=_escape_event, dense_output=True)
+    tau, _ = _hit(sol)
+    if tau is None:
+        return None
+    return EscapeTrajectory(**_trajectory_fields(sol, tau, n_points))
+
+
+# --------------------------------------------------------------------------------------------
+# analytic approximations
+# --------------------------------------------------------------------------------------------
+
+#: (a0, a2, a4) of alpha tau_E = a0 + a2/alpha^2 + a4/alpha^4 (Eqs. 3-16, 3-17, 3-18)
+_SERIES = {
+    "circumferential": (0.414214, 0.002349, -0.000014),  # Anthony, Eq. (3-16)
+    # Benney/Anthony, Eq. (3-17); printed a4 = -0.000064 does not reproduce the integration,
+    # whose expansion gives a4 = -0.0000151 (a2 = 0.001615 confirmed): see docs/escape.md
+    "tangential": (0.414214, 0.001615, -0.0000151),
+    "optimum": (0.414214, 0.001481, 0.0),  # Lawden, optimum steering, Eq. (3-18)
+}
+
+
+def series_char_velocity(alpha, steering: str = "tangential"):
+    """Characteristic velocity to escape from the series in powers of 1/alpha (Eqs. 3-16 ... 3-18).
+
+    alpha tau_E = sqrt(2) - 1 + a2/alpha^2 + a4/alpha^4 with (a2, a4) = (0.002349, -0.000014)
+    for circumferential thrust (Anthony, 3-16), (0.001615, -0.0000151) for tangential thrust
+    (Benney, 3-17) and (0.001481, 0) for Lawden's optimum steering (3-18). The leading term is
+    the impulsive escape speed increment sqrt(2) - 1. Valid for alpha > 0.2 only.
+    The tangential a4 is printed as -0.000064; the expansion of the integrated escape gives
+    -0.0000151 (it reproduces both printed digits of 3-16 and a2 of 3-17), used here.
+
+    alpha : thrust acceleration / circular-orbit gravity [-]; steering : "tangential",
+    "circumferential" or "optimum"; returns alpha tau_E [circular speed].
+
+    >>> round(series_char_velocity(1.0, "circumferential"), 6)
+    0.416549
+    """
+    if steering not in _SERIES:
+        raise ValueError(f"unknown steering {steering!r}; expected one of {', '.join(_SERIES)}")
+    (alpha,), scalar = as_arrays(alpha)
+    a0, a2, a4 = _SERIES[steering]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv2 = np.where(alpha > 0, 1.0 / alpha**2, np.nan)
+    value = a0 + a2 * inv2 + a4 * inv2**2
+    return finish(scalar, {"v": value})["v"]
+
+
+def johnson_stumpf_char_velocity(alpha):
+    """Characteristic velocity to escape from Johnson & Stumpf's second-order solution (Eq. 3-33).
+
+    Circumferential thrust. Zero energy of the second-order series (3-32),
+    alpha^2 [2(1 - cos tau) - tau^2/2] + alpha tau - 1/2 = 0, has the root
+    alpha = (tau - 2 sqrt(1 - cos tau)) / (tau^2 - 4(1 - cos tau)) = 1/(tau + 2 sqrt(1 - cos tau)),
+    which is solved here for the first (smallest) tau_E; returns alpha tau_E [circular speed].
+    As alpha -> infinity it tends to sqrt(2) - 1; it is accurate only for alpha > 0.2.
+
+    >>> round(johnson_stumpf_char_velocity(1.0), 4)
+    0.416
+    """
+    (alpha,), scalar = as_arrays(alpha)
+    good = np.isfinite(alpha) & (alpha > 0)
+    target = np.where(good, 1.0 / np.where(good, alpha, 1.0), 1.0)
+
+    def g(tau):
+        return tau + 2.0 * np.sqrt(np.maximum(1.0 - np.cos(tau), 0.0)) - target
+
+    # g + target rises on [2 pi m, 2 pi m + 3 pi/2] (to 2 pi m + 3 pi/2 + 2) and falls after:
+    # the first crossing lies in the first rising segment whose top reaches the target.
+    m = np.maximum(np.ceil((target - 1.5 * math.pi - 2.0) / (2.0 * math.pi)), 0.0)
+    lo = 2.0 * math.pi * m
+    hi = lo + 1.5 * math.pi
+    tau = find_root(g, lo, hi)
+    value = np.where(good, alpha * tau, np.nan)
+    return finish(scalar, {"v": value})["v"]
+
+
+@dataclass(frozen=True)
+class ZeeSpiral(EngineResult):
+    """Zee's asymptotic tangential-thrust spiral at a polar angle (Eqs. 3-50 ... 3-54)."""
+
+    rho: object  #: radius with the oscillation, 1/rho = sqrt(1-4 alpha theta)(1 + e sin theta)
+    rho_mean: object  #: mean radius 1/sqrt(1 - 4 alpha theta) (3-52) = 1/(1 - alpha tau)^2 (3-54)
+    tau: object  #: time (3-53) [1/n0]
+    eccentricity: object  #: amplitude e = 2 alpha (1 - 4 alpha theta)^1/4 (3-51) [-]
+    local_accel: object  #: alpha rho_mean^2 [-]
+    feasible: object
+    reason: str
+
+
+def zee_spiral(alpha, theta):
+    """Zee's asymptotic solution for constant tangential thrust (Eqs. 3-50 ... 3-54).
+
+    From the averaged equations <dw/dtheta> = 2 alpha w^3 (3-47) and
+    <dA/dtheta> = -3 alpha A w^2 (3-48, printed A^2; w = k^2, e = A w), with a circular start:
+    1/rho = sqrt(1 - 4 alpha theta)(1 + e sin theta), e = 2 alpha (1 - 4 alpha theta)^1/4,
+    tau = [1 - (1 - 4 alpha theta)^1/4]/alpha, rho_mean = 1/(1 - alpha tau)^2.
+    Defined for 4 alpha theta < 1 (it reaches infinite radius at alpha tau = 1, never zero
+    energy: it does not describe escape).
+
+    alpha : thrust acceleration [-]; theta : polar angle from the start [rad].
+
+    >>> z = zee_spiral(1e-3, 100.0)
+    >>> round(z.rho_mean, 4), round(z.tau, 3)
+    (1.291, 119.888)
+    """
+    (alpha, theta), scalar = as_arrays(alpha, theta)
+    s = 1.0 - 4.0 * alpha * theta
+    good = (alpha > 0) & (theta >= 0) & (s > 0)
+    s = np.where(good, s, np.nan)
+    e = 2.0 * alpha * s**0.25
+    rho = 1.0 / (np.sqrt(s) * (1.0 + e * np.sin(theta)))
+    rho_mean = 1.0 / np.sqrt(s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau = (1.0 - s**0.25) / alpha
+    codes = np.where(good, 0, 1)
+    reason = describe_infeasible(
+        good, codes, {1: "outside Zee's solution (needs alpha > 0, 0 <= 4 alpha theta < 1)"},
+        scalar)
+    values = dict(rho=rho, rho_mean=rho_mean, tau=tau, eccentricity=e,
+                  local_accel=alpha * rho_mean**2, feasible=good)
+    return ZeeSpiral(**finish(scalar, values), reason=reason)
+
+
+@dataclass(frozen=True)
+class EscapeComparison(EngineResult):
+    """Integrated escape characteristic velocity beside the analytic approximations."""
+
+    char_velocity: object  #: alpha tau_E by integration [circular speed]
+    series: object  #: Anthony/Benney series (3-16)/(3-17) for this steering [circular speed]
+    series_error: object  #: series - integration [circular speed]
+    lawden_optimum: object  #: Lawden's optimum-steering series (3-18) [circular speed]
+    johnson_stumpf: object  #: Johnson-Stumpf (3-33), circumferential only, else NaN
+    johnson_stumpf_error: object  #: Johnson-Stumpf - integration [circular speed]
+    zee_rho_at_escape: object  #: Zee's mean radius (3-54) at the integrated tau_E [r0]
+    zee_rho_error: object  #: relative error of that radius [-]
+    zee_zero_energy: object  #: alpha tau where Zee's spiral has zero energy, 1 - (2 alpha)^1/4
+    zee_zero_energy_error: object  #: that minus integration [circular speed]
+
+
+def escape_comparison(alpha, steering: str = "tangential"):
+    """The integration (reference) beside the analytic escape approximations, with errors.
+
+    alpha : thrust acceleration [-]; steering : "tangential" or "circumferential".
+    Zee's spiral is for tangential thrust; ``zee_zero_energy`` evaluates the energy of Zee's
+    mean spiral with its own radial speed (E = 2 alpha^2 rho^3 - 1/(2 rho), zero at
+    alpha rho^2 = 1/2): this escape estimate is ours, not the report's.
+
+    >>> c = escape_comparison(0.5, "circumferential")
+    >>> abs(c.series_error) < 2e-3, abs(c.johnson_stumpf_error) < 2e-2
+    (True, True)
+    """
+    if steering not in ("tangential", "circumferential"):
+        raise ValueError("escape_comparison: steering must be 'tangential' or 'circumferential'")
+    (alpha,), scalar = as_arrays(alpha)
+    exact = np.asarray(escape_spiral(alpha, steering).char_velocity, dtype=float)
+    tau = exact / alpha
+    series = np.asarray(series_char_velocity(alpha, steering), dtype=float)
+    lawden = np.asarray(series_char_velocity(alpha, "optimum"), dtype=float)
+    if steering == "circumferential":
+        js = np.asarray(johnson_stumpf_char_velocity(alpha), dtype=float)
+    else:
+        js = np.full(alpha.shape, np.nan)
+    rho_exact = np.asarray(escape_spiral(alpha, steering).rho, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zee_rho = np.where(alpha * tau < 1.0, 1.0 / (1.0 - alpha * tau) ** 2, np.nan)
+        zee_e0 = np.where(alpha > 0, 1.0 - (2.0 * alpha) ** 0.25, np.nan)
+    values = dict(
+        char_velocity=exact,
+        series=series,
+        series_error=series - exact,
+        lawden_optimum=lawden,
+        johnson_stumpf=js,
+        johnson_stumpf_error=js - exact,
+        zee_rho_at_escape=zee_rho,
+        zee_rho_error=zee_rho / rho_exact - 1.0,
+        zee_zero_energy=zee_e0,
+        zee_zero_energy_error=zee_e0 - exact,
+    )
+    return EscapeComparison(**finish(scalar, values))
+
+
+# --------------------------------------------------------------------------------------------
+# escape errors and the coast correction (Section 4.1)
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class EscapeSensitivity(EngineResult):
+    """Logarithmic sensitivities d ln X / d ln alpha of the escape conditions (Eqs. 4-1 ... 4-5)."""
+
+    d_tau: object  #: d ln tau_E / d ln alpha (printed 4-1 reads -4/3) [-]
+    d_rho: object  #: d ln rho_E / d ln alpha (similarity: -1/2; printed 4-2 reads -2) [-]
+    d_v: object  #: d ln v_E / d ln alpha (similarity: +1/4; printed 4-3 reads 4) [-]
+    d_phi: object  #: d ln phi_E / d ln alpha (4-4: 0) [-]
+    d_theta: object  #: d ln theta_E / d ln alpha (from 3-53: -1; printed 4-5 reads -4) [-]
+    revolutions_per_percent: object  #: change of the revolutions for +1 % alpha [rev]
+    asymptote_shift_deg_per_percent: object  #: asymptote rotation for +1 % alpha, (-180, 180]
+
+
+def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9):
+    """Escape-condition sensitivities to a thrust-acceleration error (Eqs. 4-1 ... 4-5).
+
+    The escape point moves round the last revolution as alpha changes, so rho_E, v_E, phi_E
+    carry a small ripple of period d ln alpha ~ 1/N (N = revolutions to escape). The
+    sensitivities here are the trend: least-squares slopes of ln X against ln alpha over
+    ``n_samples`` integrations spanning one ripple period either side (+-1 % when N < 1).
+    Perkins' similarity (alpha rho_E^2, alpha^-1/4 v_E and phi_E nearly independent of alpha
+    for alpha < 1e-2) gives d ln rho = -1/2, d ln v = 1/4, d ln phi = 0, and Eq. (3-53)
+    gives d ln theta ~ -1. The printed coefficients read -4/3, -2, 4, 0, -4 (fraction bars
+    lost in the scan; see docs/escape.md). The asymptote shift for a +1 % alpha error is
+    integrated directly.
+
+    alpha : thrust acceleration [-].
+
+    >>> s = escape_sensitivities(1e-3)
+    >>> round(s.d_rho, 1), round(s.d_v, 2), round(s.d_theta, 2)
+    (-0.5, 0.25, -1.0)
+    """
+    _check_steering(steering)
+    (alpha,), scalar = as_arrays(alpha)
+    mid = escape_spiral(alpha, steering)
+    one = escape_spiral(alpha * 1.01, steering)
+    revolutions = np.asarray(mid.revolutions, dtype=float)
+    half_width = np.where(revolutions > 1.0, 1.0 / np.where(revolutions > 1.0, revolutions, 1.0),
+                          0.01)
+    offsets = np.linspace(-1.0, 1.0, int(n_samples))
+    samples = [escape_spiral(alpha * np.exp(o * half_width), steering) for o in offsets]
+    x = offsets[:, None] * np.ravel(half_width)[None, :]
+
+    def slope(name):
+        y = np.log(np.array([np.ravel(getattr(s, name)) for s in samples], dtype=float))
+        xm, ym = x - x.mean(axis=0), y - y.mean(axis=0)
+        return ((xm * ym).sum(axis=0) / (xm * xm).sum(axis=0)).reshape(alpha.shape)
+
+    shift = (np.asarray(one.asymptote_deg, dtype=float)
+             - np.asarray(mid.asymptote_deg, dtype=float) + 180.0) % 360.0 - 180.0
+    values = dict(
+        d_tau=slope("tau"),
+        d_rho=slope("rho"),
+        d_v=slope("v"),
+        d_phi=slope("phi_deg"),
+        d_theta=slope("revolutions"),
+        revolutions_per_percent=np.asarray(one.revolutions, dtype=float) - revolutions,
+        asymptote_shift_deg_per_percent=np.where(shift == -180.0, 180.0, shift),
+    )
+    return EscapeSensitivity(**finish(scalar, values))
+
+
+def coast_time(delta_theta_deg, rho):
+    """Coast duration that turns the escape asymptote by delta_theta (Eq. 4-6).
+
+    Delta tau = rho^3/2 Delta theta: a coast on a near-circular orbit of mean radius rho
+    (mean motion rho^-3/2) delays the rest of the spiral, rotated by Delta theta.
+
+    delta_theta_deg : wanted rotation [deg]; rho : mean radius of the coast orbit [r0];
+    returns Delta tau [1/n0].
+
+    >>> round(coast_time(216.0, 5.58), 1)   # printed: "Delta tau would be 41.5" (see docs)
+    49.7
+    """
+    (delta_theta_deg, rho), scalar = as_arrays(delta_theta_deg, rho)
+    value = np.where(rho > 0, np.abs(rho) ** 1.5 * np.radians(delta_theta_deg), np.nan)
+    return finish(scalar, {"v": value})["v"]
+
+
+@dataclass(frozen=True)
+class CoastCorrection(EngineResult):
+    """A coast inserted into the escape spiral, simulated (Eq. 4-6 checked)."""
+
+    rho_at_coast: object  #: radius where the coast starts [r0]
+    semi_major_axis: object  #: semi-major axis of the coast orbit (its mean radius) [r0]
+    eccentricity: object  #: eccentricity of the coast orbit [-]
+    coast_tau: object  #: coast duration from Eq. (4-6) with the semi-major axis [1/n0]
+    rotation_deg: object  #: asymptote rotation achieved, (0, 360) [deg]
+    rotation_error_deg: object  #: achieved - wanted, (-180, 180] [deg]
+    escape_delay: object  #: escape time with coast - nominal escape time [1/n0]
+    delay_fraction: object  #: escape_delay / nominal escape time [-]
+
+
+@lru_cache(maxsize=64)
+def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
+    from scipy.integrate import solve_ivp
+
+    nominal = _escape_point(alpha, psi, 5.0)
+    if nominal[-1]:
+        return (math.nan,) * 8
+    target = 2.0 * math.pi * coast_at_rev
+
+    def at_angle(_t, y):
+        return y[3] - target
+
+    at_angle.terminal = True
+    at_angle.direction = 1.0
+    opts = dict(method="DOP853", rtol=_RTOL, atol=_ATOL)
+    first = solve_ivp(_polar_rhs(alpha, psi), (0.0, nominal[0]), [1.0, _HALF_PI, 1.0, 0.0],
+                      events=[_escape_event, at_angle], **opts)
+    t1, y1 = _hit(first, 1)
+    if t1 is None:
+        return (math.nan,) * 8
+    energy = _energy(y1)
+    a = -0.5 / energy
+    k = y1[2] * y1[0] * math.sin(y1[1])
+    ecc = math.sqrt(max(0.0, 1.0 + 2.0 * energy * k * k))
+    dtau = a**1.5 * math.radians(delta_theta_deg)
+    coast = solve_ivp(_polar_rhs(0.0, None), (t1, t1 + dtau), y1, **opts)
+    y2 = coast.y[:, -1]
+    last = solve_ivp(_polar_rhs(alpha, psi), (t1 + dtau, t1 + dtau + 5.0 / alpha), y2,
+                     events=_escape_event, **opts)
+    t3, y3 = _hit(last)
+    if t3 is None:
+        return (math.nan,) * 8
+    rotation = (_asymptote_deg(*y3) - nominal[5]) % 360.0
+    error = (rotation - delta_theta_deg + 180.0) % 360.0 - 180.0
+    return (float(y1[2]), a, ecc, dtau, rotation, error, t3 - nominal[0],
+            (t3 - nominal[0]) / nominal[0])
+
+
+def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str = "tangential"):
+    """Simulate the asymptote correction by a coast (Section 4.1, Eq. 4-6).
+
+    Thrust to the polar angle coast_at_rev x 360 deg, coast for Delta tau = a^3/2 Delta theta
+    (a = semi-major axis of the osculating orbit there, its mean radius), thrust again to
+    zero energy; compare the asymptote with the uncorrected escape.
+
+    alpha : thrust acceleration [-]; delta_theta_deg : wanted rotation [deg];
+    coast_at_rev : where the coast starts [revolutions from the start].
+
+    >>> c = coast_corrected_escape(1e-3, 216.0, 30)
+    >>> abs(c.rotation_error_deg) < 2.0
+    True
+    """
+    _check_steering(steering)
+    (alpha, delta_theta_deg, coast_at_rev), scalar = as_arrays(alpha, delta_theta_deg,
+                                                               coast_at_rev)
+    psi = _psi_of(steering, 90.0)
+    names = list(CoastCorrection.__dataclass_fields__)
+    out = {name: np.full(alpha.shape, np.nan) for name in names}
+    for idx in np.ndindex(alpha.shape):
+        row = _coast_point(float(alpha[idx]), psi, float(coast_at_rev[idx]),
+                           float(delta_theta_deg[idx]))
+        for name, value in zip(names, row):
+            out[name][idx] = value
+    return CoastCorrection(**finish(scalar, out))
+
+
+# --------------------------------------------------------------------------------------------
+# capture guidance (Sections 4.2, 4.3)
+# --------------------------------------------------------------------------------------------
+
+
+def _capture_rhs(alpha: float, gain: str, K: float):
+    """Eqs. (3-4)-(3-7) with the steering law beta = pi + K(E) (pi/2 - phi), (4-9)-(4-14).
+
+    K(E) = K (constant, 4-9), K (|E| - E)^1/2 (4-11), K (|E| - E) (4-12, 4-14) or
+    K (|E| - E)^2 (4-13); beta is held in [pi/2, 3 pi/2] (4-10).
+    """
+    sin, cos, pi = math.sin, math.cos, math.pi
+    power = {"constant": 0.0, "sqrt": 0.5, "linear": 1.0, "quadratic": 2.0}[gain]
+
+    def rhs(_t, y):
+        v, phi, rho, _theta = y
+        energy = 0.5 * v * v - 1.0 / rho
+        s = abs(energy) - energy
+        gain_now = K if power == 0.0 else K * s**power
+        beta = pi + gain_now * (_HALF_PI - phi)
+        beta = min(max(beta, _HALF_PI), 1.5 * pi)
+        sp, cp = sin(phi), cos(phi)
+        return [
+            -cp / rho**2 + alpha * cos(beta),
+            (1.0 / rho**2 - v * v / rho) * sp / v - alpha * sin(beta) / v,
+            v * cp,
+            v * sp / rho,
+        ]
+
+    return rhs
+
+
+def _circular_event(_t, y):
+    return 0.5 * y[0] ** 2 - 1.0 / y[2] + 0.5
+
+
+_circular_event.terminal = True
+_circular_event.direction = -1.0
+
+
+def _stall_event(_t, y):
+    # the speed has (nearly) vanished: the thrust exceeds gravity and "pinwheels"
+    return y[0] - 1e-3 / math.sqrt(y[2])
+
+
+_stall_event.terminal = True
+_stall_event.direction = -1.0
+
+
+def _capture_start(rho_c: float, phi_c_deg: float):
+    """Initial state at capture (E = 0, Eq. 4-8); a retrograde heading is mirrored."""
+    phi = math.radians(phi_c_deg % 360.0)
+    if phi > math.pi:  # retrograde: the mirror image (theta -> -theta) has the same cost
+        phi = 2.0 * math.pi - phi
+    return [math.sqrt(2.0 / rho_c), phi, rho_c, 0.0]
+
+
+def _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity, dense=False):
+    from scipy.integrate import solve_ivp
+
+    return solve_ivp(_capture_rhs(alpha, gain, K), (0.0, max_char_velocity / alpha),
+                     _capture_start(rho_c, phi_c_deg), method="DOP853", rtol=_RTOL,
+                     atol=_ATOL, events=[_circular_event, _stall_event], dense_output=dense)
+
+
+@lru_cache(maxsize=4096)
+def _capture_point(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity):
+    """(tau, rho, eccentricity, code) at E = -1/2; code 0 = reached."""
+    nan = math.nan
+    if not (alpha > 0 and math.isfinite(alpha) and rho_c > 0 and math.isfinite(rho_c)
+            and math.isfinite(phi_c_deg) and math.isfinite(K)):
+        return (nan, nan, nan, 1)
+    sol = _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity)
+    tau, y = _hit(sol, 0)
+    if tau is None:
+        return (nan, nan, nan, 2 if len(sol.t_events[1]) else 3)
+    v, phi, rho, _theta = y
+    k = rho * v * math.sin(phi)
+    ecc = math.sqrt(max(0.0, 1.0 - k * k))  # e = sqrt(1 + 2 E k^2) at E = -1/2
+    return (tau, rho, ecc, 0)
+
+
+_CAPTURE_REASONS = {
+    1: "alpha and rho_c must be positive and finite",
+    2: "no convergence: the speed fell to zero where the thrust exceeds gravity",
+    3: "no convergence: E = -1/2 not reached within the characteristic-velocity limit",
+}
+
+
+@dataclass(frozen=True)
+class CaptureResult(EngineResult):
+    """Guided capture from (rho_c, phi_c) at zero energy to the circular orbit (E = -1/2)."""
+
+    char_velocity: object  #: alpha tau [circular speed of the final orbit]
+    tau: object  #: time from capture to E = -1/2 [1/n of the final orbit]
+    eccentricity: object  #: eccentricity of the orbit at E = -1/2 [-]
+    rho_final: object  #: radius at E = -1/2 [r of the final orbit]
+    feasible: object
+    reason: str
+
+
+def capture_guidance(alpha, rho_c, phi_c_deg, K1, gain: str = "linear",
+                     max_char_velocity: float = 3.0):
+    """Capture with the terminal guidance law (Eqs. 4-14 and 4-10), by integration.
+
+    Starts at zero energy (4-8) at radius rho_c with heading phi_c from the outward radial
+    (v_c = sqrt(2/rho_c)), steers beta = pi + K1 (|E| - E)(pi/2 - phi) held in
+    [pi/2, 3 pi/2], and stops at E = -1/2, the energy of the circular orbit rho = 1.
+    ``gain`` picks the law: "linear" (4-14; default), "constant" (4-9, K = K1),
+    "sqrt" (4-11) or "quadratic" (4-13). K1 = 0 is pure negative-tangential thrust
+    (beta = pi), the nominal capture: the time reverse of the tangential escape, which
+    starts at (rho_E, 180 deg - phi_E). A heading above 180 deg (retrograde) is the mirror image
+    of 360 deg - phi_c and costs the same (the symmetry of Fig. 4-8).
+
+    alpha : thrust acceleration / gravity of the final circular orbit [-];
+    rho_c : capture radius [final-orbit radii]; phi_c_deg : heading at capture [deg];
+    K1 : gain coefficient [-].
+
+    >>> r = capture_guidance(1e-3, 40.0, 147.0, 30.0)
+    >>> r.eccentricity < 3e-3, round(r.char_velocity, 3)
+    (True, 0.955)
+    """
+    _check_gain(gain)
+    (alpha, rho_c, phi_c_deg, K1), scalar = as_arrays(alpha, rho_c, phi_c_deg, K1)
+    names = ["tau", "rho_final", "eccentricity"]
+    out = {name: np.full(alpha.shape, np.nan) for name in names}
+    codes = np.zeros(alpha.shape, dtype=int)
+    for idx in np.ndindex(alpha.shape):
+        tau, rho, ecc, code = _capture_point(float(alpha[idx]), float(rho_c[idx]),
+                                             float(phi_c_deg[idx]), float(K1[idx]), gain,
+                                             float(max_char_velocity))
+        out["tau"][idx], out["rho_final"][idx], out["eccentricity"][idx] = tau, rho, ecc
+        codes[idx] = code
+    feasible = codes == 0
+    values = dict(char_velocity=alpha * out["tau"], **out, feasible=feasible)
+    reason = describe_infeasible(feasible, codes, _CAPTURE_REASONS, scalar)
+    return CaptureResult(**finish(scalar, values), reason=reason)
+
+
+@dataclass(frozen=True)
+class CaptureTrajectory(EngineResult):
+    """Samples of a guided capture (the capture path and its E-h trace)."""
+
+    tau: object  #: time from capture [1/n]
+    rho: object  #: radius [final-orbit radii]
+    theta_deg: object  #: polar angle from the capture point [deg]
+    v: object  #: speed [-]
+    phi_deg: object  #: heading [deg]
+    energy: object  #: E [-]
+    momentum: object  #: k [-]
+    x: object  #: rho cos(theta)
+    y: object  #: rho sin(theta)
+
+
+def capture_trajectory(alpha: float, rho_c: float, phi_c_deg: float, K1: float,
+                       gain: str = "linear", n_points: int = 2000,
+                       max_char_velocity: float = 3.0):
+    """Samples of the guided capture of :func:`capture_guidance` (scalar inputs).
+
+    Returns a :class:`CaptureTrajectory` sampled evenly in tau up to E = -1/2 (or up to
+    where the run stopped).
+
+    >>> tr = capture_trajectory(1e-2, 8.78, 128.9, 30.0, n_points=3)
+    >>> round(float(tr.energy[0]), 6), round(float(tr.energy[-1]), 6)
+    (0.0, -0.5)
+    """
+    _check_gain(gain)
+    sol = _capture_solve(float(alpha), float(rho_c), float(phi_c_deg), float(K1), gain,
+                         float(max_char_velocity), dense=True)
+    return CaptureTrajectory(**_trajectory_fields(sol, sol.t[-1], n_points))
+
+
+@dataclass(frozen=True)
+class CaptureContours(EngineResult):
+    """Capture cost over a grid of capture conditions (Fig. 4-8)."""
+
+    rho_c: object  #: capture radii, 1-D [final-orbit radii]
+    phi_c_deg: object  #: capture headings, 1-D [deg]
+    char_velocity: object  #: alpha tau, shape (len(phi_c_deg), len(rho_c)) [-]
+    eccentricity: object  #: final eccentricity, same shape [-]
+    feasible: object  #: converged, same shape
+
+
+def capture_contours(alpha: float, rho_c, phi_c_deg, K1: float = 30.0, gain: str = "linear"):
+    """Characteristic velocity of the guided capture over a (rho_c, phi_c) grid (Fig. 4-8).
+
+    alpha : thrust acceleration [-]; rho_c, phi_c_deg : 1-D grids [radii], [deg];
+    K1 : gain. Rows follow phi_c_deg, columns rho_c (ready for a contour plot).
+
+    >>> c = capture_contours(1e-2, [8.0, 10.0], [120.0, 240.0])
+    >>> c.char_velocity.shape, bool(abs(c.char_velocity[0, 0] - c.char_velocity[1, 0]) < 1e-9)
+    ((2, 2), True)
+    """
+    rho_c = np.atleast_1d(np.asarray(rho_c, dtype=float))
+    phi_c_deg = np.atleast_1d(np.asarray(phi_c_deg, dtype=float))
+    rr, pp = np.meshgrid(rho_c, phi_c_deg)
+    res = capture_guidance(alpha, rr, pp, K1, gain)
+    return CaptureContours(rho_c=rho_c, phi_c_deg=phi_c_deg,
+                           char_velocity=np.asarray(res.char_velocity),
+                           eccentricity=np.asarray(res.eccentricity),
+                           feasible=np.asarray(res.feasible))
+
+
+# --------------------------------------------------------------------------------------------
+# Section 2: Hohmann transfer and the linearised constant-steering solutions
+# --------------------------------------------------------------------------------------------
+
+
+def hohmann_char_velocity(rho2):
+    """Characteristic velocity of the Hohmann transfer between circular orbits (Eq. 2-9).
+
+    alpha tau_p = [sqrt(2 rho2/(1 + rho2)) - 1] + rho2^-1/2 [1 - sqrt(2/(1 + rho2))], the two
+    tangential impulses in units of the inner orbit's circular speed. For rho2 < 1 (inward
+    transfer) the magnitudes of the two impulses are added, in units of the starting orbit.
+
+    rho2 : final/initial orbit radius [-].
+
+    >>> round(hohmann_char_velocity(1.5), 4)
+    0.1816
+    """
+    (rho2,), scalar = as_arrays(rho2)
+    good = rho2 > 0
+    r = np.where(good, rho2, 1.0)
+    dv1 = np.abs(np.sqrt(2.0 * r / (1.0 + r)) - 1.0)
+    dv2 = np.abs(1.0 - np.sqrt(2.0 / (1.0 + r))) / np.sqrt(r)
+    return finish(scalar, {"v": np.where(good, dv1 + dv2, np.nan)})["v"]
+
+
+@dataclass(frozen=True)
+class LinearSolution(EngineResult):
+    """Linearised (Hill) motion near a circular orbit under constant thrust (Eqs. 2-23 ... 2-26)."""
+
+    xi: object  #: radial offset x / r_i [-]
+    eta: object  #: along-track offset y / r_i [-]
+    dxi: object  #: d xi / d tau [-]
+    deta: object  #: d eta / d tau [-]
+    energy: object  #: E / (n r_i)^2 (2-21), -1/2 on the circular orbit [-]
+    momentum: object  #: h / (n r_i^2) (2-22) [-]
+
+
+def linear_constant_steering(tau, alpha, psi_deg, xi0=0.0, eta0=0.0, dxi0=0.0, deta0=0.0):
+    """Linearised solution for thrust at a constant angle in the rotating frame (2-23 ... 2-26).
+
+    Solves xi'' - 2 eta' - 3 xi = alpha cos psi*, eta'' + 2 xi' = alpha sin psi* (2-20):
+
+    xi  = xi0 + 3 xi0 (1 - cos t) + xi0' sin t + 2 eta0' (1 - cos t)
+          + alpha [cos psi* (1 - cos t) + 2 sin psi* (t - sin t)]
+    eta = eta0 - 6 xi0 (t - sin t) - 2 xi0' (1 - cos t) - 3 eta0' t + 4 eta0' sin t
+          + alpha [4 sin psi* (1 - cos t) - 3/2 sin psi* t^2 - 2 cos psi* (t - sin t)]
+
+    and their derivatives. The cos psi* terms and the 2 eta0' sin t of xi' are corrected from
+    the scan (see docs/escape.md); checked against integration of (2-20) and of the full
+    equations for small alpha.
+
+    tau : time [1/n]; alpha : f/(n^2 r_i) [-]; psi_deg : thrust angle from the rotating x
+    (radial) axis [deg]; xi0, eta0, dxi0, deta0 : initial offsets and rates [-].
+
+    >>> s = linear_constant_steering(1.0, 0.01, 90.0)
+    >>> round(s.xi, 6), round(s.momentum - 1.0, 6)   # h grows at alpha sin psi*
+    (0.003171, 0.01)
+    """
+    (tau, alpha, psi_deg, xi0, eta0, dxi0, deta0), scalar = as_arrays(
+        tau, alpha, psi_deg, xi0, eta0, dxi0, deta0)
+    psi = np.radians(psi_deg)
+    c, s = alpha * np.cos(psi), alpha * np.sin(psi)
+    ct, st = np.cos(tau), np.sin(tau)
+    xi = xi0 + 3 * xi0 * (1 - ct) + dxi0 * st + 2 * deta0 * (1 - ct) + c * (1 - ct) + 2 * s * (
+        tau - st)
+    eta = (eta0 - 6 * xi0 * (tau - st) - 2 * dxi0 * (1 - ct) - 3 * deta0 * tau + 4 * deta0 * st
+           + 4 * s * (1 - ct) - 1.5 * s * tau**2 - 2 * c * (tau - st))
+    dxi = 3 * xi0 * st + dxi0 * ct + 2 * deta0 * st + c * st + 2 * s * (1 - ct)
+    deta = (-6 * xi0 * (1 - ct) - 2 * dxi0 * st - 3 * deta0 + 4 * deta0 * ct
+            + 4 * s * st - 3 * s * tau - 2 * c * (1 - ct))
+    energy = 0.5 * (dxi**2 + deta**2 + 2 * (xi * deta - eta * dxi) + 2 * eta**2 - xi**2
+                    + 2 * deta + 4 * xi - 1)
+    momentum = deta + 1 + 2 * xi
+    values = dict(xi=xi, eta=eta, dxi=dxi, deta=deta, energy=energy, momentum=momentum)
+    return LinearSolution(**finish(scalar, values))
