@@ -721,19 +721,20 @@ def _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity, dense=Fa
 
 @lru_cache(maxsize=4096)
 def _capture_point(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity):
-    """(tau, rho, eccentricity, code) at E = -1/2; code 0 = reached."""
+    """(tau, rho, eccentricity, rho_min, code) at E = -1/2; code 0 = reached."""
     nan = math.nan
     if not (alpha > 0 and math.isfinite(alpha) and rho_c > 0 and math.isfinite(rho_c)
             and math.isfinite(phi_c_deg) and math.isfinite(K)):
-        return (nan, nan, nan, 1)
+        return (nan, nan, nan, nan, 1)
     sol = _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity)
+    rho_min = float(np.min(sol.y[2]))
     tau, y = _hit(sol, 0)
     if tau is None:
-        return (nan, nan, nan, 2 if len(sol.t_events[1]) else 3)
+        return (nan, nan, nan, rho_min, 2 if len(sol.t_events[1]) else 3)
     v, phi, rho, _theta = y
     k = rho * v * math.sin(phi)
     ecc = math.sqrt(max(0.0, 1.0 - k * k))  # e = sqrt(1 + 2 E k^2) at E = -1/2
-    return (tau, rho, ecc, 0)
+    return (tau, rho, ecc, rho_min, 0)
 
 
 _CAPTURE_REASONS = {
@@ -751,6 +752,7 @@ class CaptureResult(EngineResult):
     tau: object  #: time from capture to E = -1/2 [1/n of the final orbit]
     eccentricity: object  #: eccentricity of the orbit at E = -1/2 [-]
     rho_final: object  #: radius at E = -1/2 [r of the final orbit]
+    rho_min: object  #: lowest radius on the way (at the integrator's steps) [-]
     feasible: object
     reason: str
 
@@ -778,14 +780,15 @@ def capture_guidance(alpha, rho_c, phi_c_deg, K1, gain: str = "linear",
     """
     _check_gain(gain)
     (alpha, rho_c, phi_c_deg, K1), scalar = as_arrays(alpha, rho_c, phi_c_deg, K1)
-    names = ["tau", "rho_final", "eccentricity"]
+    names = ["tau", "rho_final", "eccentricity", "rho_min"]
     out = {name: np.full(alpha.shape, np.nan) for name in names}
     codes = np.zeros(alpha.shape, dtype=int)
     for idx in np.ndindex(alpha.shape):
-        tau, rho, ecc, code = _capture_point(float(alpha[idx]), float(rho_c[idx]),
+        tau, rho, ecc, rho_min, code = _capture_point(float(alpha[idx]), float(rho_c[idx]),
                                              float(phi_c_deg[idx]), float(K1[idx]), gain,
                                              float(max_char_velocity))
         out["tau"][idx], out["rho_final"][idx], out["eccentricity"][idx] = tau, rho, ecc
+        out["rho_min"][idx] = rho_min
         codes[idx] = code
     feasible = codes == 0
     values = dict(char_velocity=alpha * out["tau"], **out, feasible=feasible)
