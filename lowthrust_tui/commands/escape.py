@@ -1,0 +1,186 @@
+"""``lowthrust escape``: low-thrust escape and capture spirals (Auelmann & Lane, NAS8-20150).
+
+Escape (default)::
+
+    lowthrust escape --alpha 1e-3 [--steering tangential|circumferential|fixed-angle]
+                     [--psi-deg 45] [--sensitivities] [--coast-deg 216 --coast-at-rev 30]
+                     [--hohmann-rho2 1.5] [--json]
+
+Capture with the terminal guidance law (4-14)::
+
+    lowthrust escape --capture --alpha 1e-3 --rho-c 27.8 --phi-c-deg 129.2 --K1 30
+                     [--gain linear|constant|sqrt|quadratic] [--json]
+
+All quantities are normalised on the circular orbit (the initial one for escape, the final
+one for capture): alpha = thrust acceleration / gravity there, radii in its radius, speeds
+and alpha*tau in its circular speed, time tau in radians of it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+ALPHA_RANGE = (1e-5, 100.0)
+
+
+class InputError(ValueError):
+    """A bad command-line value (reported on one line, exit code 2)."""
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register the ``escape`` subcommand on an argparse ``subparsers`` object."""
+    p = subparsers.add_parser(
+        "escape",
+        help="low-thrust escape/capture spirals (Auelmann & Lane)",
+        description="Escape from, or guided capture into, a circular orbit under constant "
+        "thrust acceleration alpha (normalised on the circular orbit).",
+    )
+    p.add_argument("--alpha", default="1e-3", help="thrust/gravity of the circular orbit [-]")
+    p.add_argument("--steering", default="tangential",
+                   help="escape steering: tangential, circumferential or fixed-angle")
+    p.add_argument("--psi-deg", default="90", help="thrust angle from the radial for "
+                   "fixed-angle steering [deg]")
+    p.add_argument("--sensitivities", action="store_true",
+                   help="also the escape sensitivities to a thrust error (4-1 ... 4-5)")
+    p.add_argument("--coast-deg", default=None,
+                   help="simulate a coast turning the asymptote by this angle (4-6) [deg]")
+    p.add_argument("--coast-at-rev", default="30",
+                   help="where the coast starts [revolutions]")
+    p.add_argument("--hohmann-rho2", default=None,
+                   help="also the Hohmann characteristic velocity to this radius ratio (2-9)")
+    p.add_argument("--capture", action="store_true", help="guided capture instead of escape")
+    p.add_argument("--rho-c", default=None, help="capture radius [final-orbit radii]")
+    p.add_argument("--phi-c-deg", default=None, help="heading at capture from the radial [deg]")
+    p.add_argument("--K1", default="30", help="guidance gain coefficient [-]")
+    p.add_argument("--gain", default="linear",
+                   help="gain law: linear (4-14), constant (4-9), sqrt (4-11), quadratic (4-13)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=run)
+    return p
+
+
+def _number(text, name, lo=-math.inf, hi=math.inf, open_lo=False):
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise InputError(f"{name} must be finite, got {text!r}")
+    if value < lo or (open_lo and value == lo) or value > hi:
+        bound = f"> {lo:g}" if open_lo else f">= {lo:g}"
+        if math.isfinite(hi):
+            bound += f" and <= {hi:g}"
+        raise InputError(f"{name} must be {bound}, got {text!r}")
+    return value
+
+
+def _clean(value):
+    """JSON-safe: NaN -> None, numpy scalars -> float."""
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_clean(v) for v in value]
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return value
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        return value
+    return None if math.isnan(value) else value
+
+
+def _escape_payload(args) -> dict:
+    from ..engine import escape as esc
+
+    alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
+    if args.steering not in esc.STEERINGS:
+        raise InputError(f"--steering must be one of {', '.join(esc.STEERINGS)}, "
+                         f"got {args.steering!r}")
+    psi = _number(args.psi_deg, "--psi-deg", -360.0, 360.0)
+    result = esc.escape_spiral(alpha, args.steering, psi)
+    out = {"mode": "escape", "alpha": alpha, "steering": args.steering}
+    if args.steering == "fixed-angle":
+        out["psi_deg"] = psi
+    out["escape"] = result.as_dict()
+    if result.feasible and args.steering in ("tangential", "circumferential"):
+        out["approximations"] = esc.escape_comparison(alpha, args.steering).as_dict()
+    if args.sensitivities and result.feasible:
+        out["sensitivities"] = esc.escape_sensitivities(alpha, args.steering).as_dict()
+    if args.coast_deg is not None:
+        dtheta = _number(args.coast_deg, "--coast-deg", 0.0, 360.0)
+        rev = _number(args.coast_at_rev, "--coast-at-rev", 0.0, open_lo=True)
+        if result.feasible and rev >= result.revolutions:
+            raise InputError(f"--coast-at-rev must be below the {result.revolutions:.2f} "
+                             "revolutions to escape")
+        out["coast"] = esc.coast_corrected_escape(alpha, dtheta, rev, args.steering).as_dict()
+    if args.hohmann_rho2 is not None:
+        rho2 = _number(args.hohmann_rho2, "--hohmann-rho2", 0.0, open_lo=True)
+        out["hohmann"] = {"rho2": rho2, "char_velocity": esc.hohmann_char_velocity(rho2)}
+    return out
+
+
+def _capture_payload(args) -> dict:
+    from ..engine import escape as esc
+
+    alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
+    if args.rho_c is None or args.phi_c_deg is None:
+        raise InputError("--capture needs --rho-c and --phi-c-deg")
+    rho_c = _number(args.rho_c, "--rho-c", 0.0, 1e4, open_lo=True)
+    phi_c = _number(args.phi_c_deg, "--phi-c-deg", 0.0, 360.0)
+    k1 = _number(args.K1, "--K1", 0.0, 1e4)
+    if args.gain not in esc.CAPTURE_GAINS:
+        raise InputError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, "
+                         f"got {args.gain!r}")
+    guided = esc.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
+    tangential = esc.capture_guidance(alpha, rho_c, phi_c, 0.0)
+    return {
+        "mode": "capture",
+        "alpha": alpha,
+        "rho_c": rho_c,
+        "phi_c_deg": phi_c,
+        "K1": k1,
+        "gain": args.gain,
+        "guided": guided.as_dict(),
+        "negative_tangential": tangential.as_dict(),
+    }
+
+
+def _fmt(value) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def _print_text(payload: dict) -> None:
+    head = {k: v for k, v in payload.items() if not isinstance(v, dict)}
+    print("  ".join(f"{k}={_fmt(v)}" for k, v in head.items()))
+    for section, fields in payload.items():
+        if not isinstance(fields, dict):
+            continue
+        print(f"[{section}]")
+        for key, value in fields.items():
+            if key == "reason" and not value:
+                continue
+            print(f"  {key:<34} {_fmt(value)}")
+
+
+def run(args) -> int:
+    """Run ``lowthrust escape``; returns the exit code (2 for bad input)."""
+    try:
+        payload = _capture_payload(args) if args.capture else _escape_payload(args)
+    except (InputError, ValueError) as exc:
+        print(f"lowthrust escape: {exc}", file=sys.stderr)
+        return 2
+    payload = _clean(payload)
+    if args.json:
+        print(json.dumps(payload, allow_nan=False))
+    else:
+        _print_text(payload)
+    return 0
