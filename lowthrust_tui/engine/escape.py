@@ -454,7 +454,7 @@ def escape_comparison(alpha, steering: str = "tangential"):
     alpha : thrust acceleration [-]; steering : "tangential" or "circumferential".
     Zee's spiral is for tangential thrust; ``zee_zero_energy`` evaluates the energy of Zee's
     mean spiral with its own radial speed (E = 2 alpha^2 rho^3 - 1/(2 rho), zero at
-    alpha rho^2 = 1/2): this escape estimate is ours, not the report's.
+    alpha rho^2 = 1/2; NaN for alpha >= 1/2): this escape estimate is ours, not the report's.
 
     >>> c = escape_comparison(0.5, "circumferential")
     >>> abs(c.series_error) < 2e-3, abs(c.johnson_stumpf_error) < 2e-2
@@ -474,7 +474,8 @@ def escape_comparison(alpha, steering: str = "tangential"):
     rho_exact = np.asarray(escape_spiral(alpha, steering).rho, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         zee_rho = np.where(alpha * tau < 1.0, 1.0 / (1.0 - alpha * tau) ** 2, np.nan)
-        zee_e0 = np.where(alpha > 0, 1.0 - (2.0 * alpha) ** 0.25, np.nan)
+        # meaningful only while (2 alpha)^1/4 < 1
+        zee_e0 = np.where((alpha > 0) & (alpha < 0.5), 1.0 - (2.0 * alpha) ** 0.25, np.nan)
     values = dict(
         char_velocity=exact,
         series=series,
