@@ -498,3 +498,18 @@ def test_closed_forms_arrays_agree_with_scalars(alpha, frac):
     js = esc.johnson_stumpf_char_velocity(np.array([alpha]))
     assert esc.johnson_stumpf_char_velocity(alpha) == pytest.approx(js[0], rel=1e-12)
     assert 0.414 < esc.johnson_stumpf_char_velocity(alpha) <= 1.0 + 1e-12
+
+
+def test_zee_zero_energy_estimate():
+    """Our escape estimate from Zee's mean spiral: rho = (1 - alpha tau)^-2, its radial speed
+    rho' and k^2 = w = rho give zero energy at alpha tau = 1 - (2 alpha)^1/4."""
+    alpha = 1e-3
+
+    def energy(at):
+        rho = (1 - at) ** -2.0
+        rho_dot = 2 * alpha * (1 - at) ** -3.0
+        return 0.5 * (rho_dot**2 + rho / rho**2) - 1 / rho
+
+    root = brentq(energy, 0.1, 0.99)
+    assert esc.escape_comparison(alpha).zee_zero_energy == pytest.approx(root, rel=1e-10)
+    assert math.isnan(esc.escape_comparison(0.6).zee_zero_energy)
