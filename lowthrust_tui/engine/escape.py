@@ -193,6 +193,7 @@ class EscapeSpiral(EngineResult):
     rho: object  #: escape radius [r0]
     v: object  #: escape speed [circular speed of r0]
     phi_deg: object  #: velocity heading from the outward radial at escape [deg]
+    flight_path_deg: object  #: flight-path angle above the local horizontal, 90 - phi [deg]
     revolutions: object  #: polar angle travelled / 2 pi [rev]
     char_velocity: object  #: alpha tau [circular speed of r0]
     local_accel: object  #: alpha rho^2 at escape (thrust/local gravity) [-]
@@ -218,7 +219,8 @@ def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_ve
 
     Returns
     -------
-    EscapeSpiral with tau, rho, v, phi_deg, revolutions, char_velocity (alpha tau),
+    EscapeSpiral with tau, rho, v, phi_deg, flight_path_deg (90 - phi), revolutions,
+    char_velocity (alpha tau),
     local_accel (alpha rho^2), v_scaled (alpha^-1/4 v), asymptote_deg, feasible, reason.
 
     >>> r = escape_spiral(1e-3)
@@ -244,6 +246,7 @@ def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_ve
             rho=rho,
             v=v,
             phi_deg=math.degrees(phi),
+            flight_path_deg=90.0 - math.degrees(phi),
             revolutions=theta / (2.0 * math.pi),
             char_velocity=a * tau,
             local_accel=a * rho * rho,
