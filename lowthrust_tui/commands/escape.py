@@ -39,24 +39,41 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         "thrust acceleration alpha (normalised on the circular orbit).",
     )
     p.add_argument("--alpha", default="1e-3", help="thrust/gravity of the circular orbit [-]")
-    p.add_argument("--steering", default="tangential",
-                   help="escape steering: tangential, circumferential or fixed-angle")
-    p.add_argument("--psi-deg", default="90", help="thrust angle from the radial for "
-                   "fixed-angle steering [deg]")
-    p.add_argument("--sensitivities", action="store_true",
-                   help="also the escape sensitivities to a thrust error (4-1 ... 4-5)")
-    p.add_argument("--coast-deg", default=None,
-                   help="simulate a coast turning the asymptote by this angle (4-6) [deg]")
-    p.add_argument("--coast-at-rev", default="30",
-                   help="where the coast starts [revolutions]")
-    p.add_argument("--hohmann-rho2", default=None,
-                   help="also the Hohmann characteristic velocity to this radius ratio (2-9)")
+    p.add_argument(
+        "--steering",
+        default="tangential",
+        help="escape steering: tangential, circumferential or fixed-angle",
+    )
+    p.add_argument(
+        "--psi-deg",
+        default="90",
+        help="thrust angle from the radial for fixed-angle steering [deg]",
+    )
+    p.add_argument(
+        "--sensitivities",
+        action="store_true",
+        help="also the escape sensitivities to a thrust error (4-1 ... 4-5)",
+    )
+    p.add_argument(
+        "--coast-deg",
+        default=None,
+        help="simulate a coast turning the asymptote by this angle (4-6) [deg]",
+    )
+    p.add_argument("--coast-at-rev", default="30", help="where the coast starts [revolutions]")
+    p.add_argument(
+        "--hohmann-rho2",
+        default=None,
+        help="also the Hohmann characteristic velocity to this radius ratio (2-9)",
+    )
     p.add_argument("--capture", action="store_true", help="guided capture instead of escape")
     p.add_argument("--rho-c", default=None, help="capture radius [final-orbit radii]")
     p.add_argument("--phi-c-deg", default=None, help="heading at capture from the radial [deg]")
     p.add_argument("--K1", default="30", help="guidance gain coefficient [-]")
-    p.add_argument("--gain", default="linear",
-                   help="gain law: linear (4-14), constant (4-9), sqrt (4-11), quadratic (4-13)")
+    p.add_argument(
+        "--gain",
+        default="linear",
+        help="gain law: linear (4-14), constant (4-9), sqrt (4-11), quadratic (4-13)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
     return p
@@ -97,8 +114,9 @@ def _escape_payload(args) -> dict:
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
     if args.steering not in esc.STEERINGS:
-        raise InputError(f"--steering must be one of {', '.join(esc.STEERINGS)}, "
-                         f"got {args.steering!r}")
+        raise InputError(
+            f"--steering must be one of {', '.join(esc.STEERINGS)}, got {args.steering!r}"
+        )
     psi = _number(args.psi_deg, "--psi-deg", -360.0, 360.0)
     result = esc.escape_spiral(alpha, args.steering, psi)
     out = {"mode": "escape", "alpha": alpha, "steering": args.steering}
@@ -113,8 +131,9 @@ def _escape_payload(args) -> dict:
         dtheta = _number(args.coast_deg, "--coast-deg", 0.0, 360.0)
         rev = _number(args.coast_at_rev, "--coast-at-rev", 0.0, open_lo=True)
         if result.feasible and rev >= result.revolutions:
-            raise InputError(f"--coast-at-rev must be below the {result.revolutions:.2f} "
-                             "revolutions to escape")
+            raise InputError(
+                f"--coast-at-rev must be below the {result.revolutions:.2f} revolutions to escape"
+            )
         out["coast"] = esc.coast_corrected_escape(alpha, dtheta, rev, args.steering).as_dict()
     if args.hohmann_rho2 is not None:
         rho2 = _number(args.hohmann_rho2, "--hohmann-rho2", 0.0, open_lo=True)
@@ -132,8 +151,7 @@ def _capture_payload(args) -> dict:
     phi_c = _number(args.phi_c_deg, "--phi-c-deg", 0.0, 360.0)
     k1 = _number(args.K1, "--K1", 0.0, 1e4)
     if args.gain not in esc.CAPTURE_GAINS:
-        raise InputError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, "
-                         f"got {args.gain!r}")
+        raise InputError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, got {args.gain!r}")
     guided = esc.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
     tangential = esc.capture_guidance(alpha, rho_c, phi_c, 0.0)
     return {

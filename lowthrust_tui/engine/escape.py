@@ -291,8 +291,13 @@ def _trajectory_fields(sol, t_end, n_points):
     )
 
 
-def escape_trajectory(alpha: float, steering: str = "tangential", psi_deg: float = 90.0,
-                      n_points: int = 2000, max_char_velocity: float = 5.0):
+def escape_trajectory(
+    alpha: float,
+    steering: str = "tangential",
+    psi_deg: float = 90.0,
+    n_points: int = 2000,
+    max_char_velocity: float = 5.0,
+):
     """Samples of the escape spiral of :func:`escape_spiral` (scalar alpha), to zero energy.
 
     alpha : thrust acceleration / circular-orbit gravity [-]; returns ``n_points`` samples
@@ -310,9 +315,16 @@ def escape_trajectory(alpha: float, steering: str = "tangential", psi_deg: float
     psi = _psi_of(steering, float(psi_deg))
     if not alpha > 0:
         return None
-    sol = solve_ivp(_polar_rhs(alpha, psi), (0.0, max_char_velocity / alpha),
-                    [1.0, _HALF_PI, 1.0, 0.0], method="DOP853", rtol=_RTOL, atol=_ATOL,
-                    events=_escape_event, dense_output=True)
+    sol = solve_ivp(
+        _polar_rhs(alpha, psi),
+        (0.0, max_char_velocity / alpha),
+        [1.0, _HALF_PI, 1.0, 0.0],
+        method="DOP853",
+        rtol=_RTOL,
+        atol=_ATOL,
+        events=_escape_event,
+        dense_output=True,
+    )
     tau, _ = _hit(sol)
     if tau is None:
         return None
@@ -428,10 +440,16 @@ def zee_spiral(alpha, theta):
         tau = (1.0 - s**0.25) / alpha
     codes = np.where(good, 0, 1)
     reason = describe_infeasible(
-        good, codes, {1: "outside Zee's solution (needs alpha > 0, 0 <= 4 alpha theta < 1)"},
-        scalar)
-    values = dict(rho=rho, rho_mean=rho_mean, tau=tau, eccentricity=e,
-                  local_accel=alpha * rho_mean**2, feasible=good)
+        good, codes, {1: "outside Zee's solution (needs alpha > 0, 0 <= 4 alpha theta < 1)"}, scalar
+    )
+    values = dict(
+        rho=rho,
+        rho_mean=rho_mean,
+        tau=tau,
+        eccentricity=e,
+        local_accel=alpha * rho_mean**2,
+        feasible=good,
+    )
     return ZeeSpiral(**finish(scalar, values), reason=reason)
 
 
@@ -536,8 +554,9 @@ def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9
     mid = escape_spiral(alpha, steering)
     one = escape_spiral(alpha * 1.01, steering)
     revolutions = np.asarray(mid.revolutions, dtype=float)
-    half_width = np.where(revolutions > 1.0, 1.0 / np.where(revolutions > 1.0, revolutions, 1.0),
-                          0.01)
+    half_width = np.where(
+        revolutions > 1.0, 1.0 / np.where(revolutions > 1.0, revolutions, 1.0), 0.01
+    )
     offsets = np.linspace(-1.0, 1.0, int(n_samples))
     samples = [escape_spiral(alpha * np.exp(o * half_width), steering) for o in offsets]
     x = offsets[:, None] * np.ravel(half_width)[None, :]
@@ -547,8 +566,11 @@ def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9
         xm, ym = x - x.mean(axis=0), y - y.mean(axis=0)
         return ((xm * ym).sum(axis=0) / (xm * xm).sum(axis=0)).reshape(alpha.shape)
 
-    shift = (np.asarray(one.asymptote_deg, dtype=float)
-             - np.asarray(mid.asymptote_deg, dtype=float) + 180.0) % 360.0 - 180.0
+    shift = (
+        np.asarray(one.asymptote_deg, dtype=float)
+        - np.asarray(mid.asymptote_deg, dtype=float)
+        + 180.0
+    ) % 360.0 - 180.0
     values = dict(
         d_tau=slope("tau"),
         d_rho=slope("rho"),
@@ -607,8 +629,13 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
     at_angle.terminal = True
     at_angle.direction = 1.0
     opts = dict(method="DOP853", rtol=_RTOL, atol=_ATOL)
-    first = solve_ivp(_polar_rhs(alpha, psi), (0.0, nominal[0]), [1.0, _HALF_PI, 1.0, 0.0],
-                      events=[_escape_event, at_angle], **opts)
+    first = solve_ivp(
+        _polar_rhs(alpha, psi),
+        (0.0, nominal[0]),
+        [1.0, _HALF_PI, 1.0, 0.0],
+        events=[_escape_event, at_angle],
+        **opts,
+    )
     t1, y1 = _hit(first, 1)
     if t1 is None:
         return (math.nan,) * 8
@@ -619,15 +646,28 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
     dtau = a**1.5 * math.radians(delta_theta_deg)
     coast = solve_ivp(_polar_rhs(0.0, None), (t1, t1 + dtau), y1, **opts)
     y2 = coast.y[:, -1]
-    last = solve_ivp(_polar_rhs(alpha, psi), (t1 + dtau, t1 + dtau + 5.0 / alpha), y2,
-                     events=_escape_event, **opts)
+    last = solve_ivp(
+        _polar_rhs(alpha, psi),
+        (t1 + dtau, t1 + dtau + 5.0 / alpha),
+        y2,
+        events=_escape_event,
+        **opts,
+    )
     t3, y3 = _hit(last)
     if t3 is None:
         return (math.nan,) * 8
     rotation = (_asymptote_deg(*y3) - nominal[5]) % 360.0
     error = (rotation - delta_theta_deg + 180.0) % 360.0 - 180.0
-    return (float(y1[2]), a, ecc, dtau, rotation, error, t3 - nominal[0],
-            (t3 - nominal[0]) / nominal[0])
+    return (
+        float(y1[2]),
+        a,
+        ecc,
+        dtau,
+        rotation,
+        error,
+        t3 - nominal[0],
+        (t3 - nominal[0]) / nominal[0],
+    )
 
 
 def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str = "tangential"):
@@ -645,14 +685,14 @@ def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str =
     True
     """
     _check_steering(steering)
-    (alpha, delta_theta_deg, coast_at_rev), scalar = as_arrays(alpha, delta_theta_deg,
-                                                               coast_at_rev)
+    (alpha, delta_theta_deg, coast_at_rev), scalar = as_arrays(alpha, delta_theta_deg, coast_at_rev)
     psi = _psi_of(steering, 90.0)
     names = list(CoastCorrection.__dataclass_fields__)
     out = {name: np.full(alpha.shape, np.nan) for name in names}
     for idx in np.ndindex(alpha.shape):
-        row = _coast_point(float(alpha[idx]), psi, float(coast_at_rev[idx]),
-                           float(delta_theta_deg[idx]))
+        row = _coast_point(
+            float(alpha[idx]), psi, float(coast_at_rev[idx]), float(delta_theta_deg[idx])
+        )
         for name, value in zip(names, row):
             out[name][idx] = value
     return CoastCorrection(**finish(scalar, out))
@@ -718,17 +758,30 @@ def _capture_start(rho_c: float, phi_c_deg: float):
 def _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity, dense=False):
     from scipy.integrate import solve_ivp
 
-    return solve_ivp(_capture_rhs(alpha, gain, K), (0.0, max_char_velocity / alpha),
-                     _capture_start(rho_c, phi_c_deg), method="DOP853", rtol=_RTOL,
-                     atol=_ATOL, events=[_circular_event, _stall_event], dense_output=dense)
+    return solve_ivp(
+        _capture_rhs(alpha, gain, K),
+        (0.0, max_char_velocity / alpha),
+        _capture_start(rho_c, phi_c_deg),
+        method="DOP853",
+        rtol=_RTOL,
+        atol=_ATOL,
+        events=[_circular_event, _stall_event],
+        dense_output=dense,
+    )
 
 
 @lru_cache(maxsize=4096)
 def _capture_point(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity):
     """(tau, rho, eccentricity, rho_min, code) at E = -1/2; code 0 = reached."""
     nan = math.nan
-    if not (alpha > 0 and math.isfinite(alpha) and rho_c > 0 and math.isfinite(rho_c)
-            and math.isfinite(phi_c_deg) and math.isfinite(K)):
+    if not (
+        alpha > 0
+        and math.isfinite(alpha)
+        and rho_c > 0
+        and math.isfinite(rho_c)
+        and math.isfinite(phi_c_deg)
+        and math.isfinite(K)
+    ):
         return (nan, nan, nan, nan, 1)
     sol = _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity)
     rho_min = float(np.min(sol.y[2]))
@@ -761,8 +814,9 @@ class CaptureResult(EngineResult):
     reason: str
 
 
-def capture_guidance(alpha, rho_c, phi_c_deg, K1, gain: str = "linear",
-                     max_char_velocity: float = 3.0):
+def capture_guidance(
+    alpha, rho_c, phi_c_deg, K1, gain: str = "linear", max_char_velocity: float = 3.0
+):
     """Capture with the terminal guidance law (Eqs. 4-14 and 4-10), by integration.
 
     Starts at zero energy (4-8) at radius rho_c with heading phi_c from the outward radial
@@ -788,9 +842,14 @@ def capture_guidance(alpha, rho_c, phi_c_deg, K1, gain: str = "linear",
     out = {name: np.full(alpha.shape, np.nan) for name in names}
     codes = np.zeros(alpha.shape, dtype=int)
     for idx in np.ndindex(alpha.shape):
-        tau, rho, ecc, rho_min, code = _capture_point(float(alpha[idx]), float(rho_c[idx]),
-                                             float(phi_c_deg[idx]), float(K1[idx]), gain,
-                                             float(max_char_velocity))
+        tau, rho, ecc, rho_min, code = _capture_point(
+            float(alpha[idx]),
+            float(rho_c[idx]),
+            float(phi_c_deg[idx]),
+            float(K1[idx]),
+            gain,
+            float(max_char_velocity),
+        )
         out["tau"][idx], out["rho_final"][idx], out["eccentricity"][idx] = tau, rho, ecc
         out["rho_min"][idx] = rho_min
         codes[idx] = code
@@ -815,9 +874,15 @@ class CaptureTrajectory(EngineResult):
     y: object  #: rho sin(theta)
 
 
-def capture_trajectory(alpha: float, rho_c: float, phi_c_deg: float, K1: float,
-                       gain: str = "linear", n_points: int = 2000,
-                       max_char_velocity: float = 3.0):
+def capture_trajectory(
+    alpha: float,
+    rho_c: float,
+    phi_c_deg: float,
+    K1: float,
+    gain: str = "linear",
+    n_points: int = 2000,
+    max_char_velocity: float = 3.0,
+):
     """Samples of the guided capture of :func:`capture_guidance` (scalar inputs).
 
     Returns a :class:`CaptureTrajectory` sampled evenly in tau up to E = -1/2 (or up to
@@ -828,8 +893,15 @@ def capture_trajectory(alpha: float, rho_c: float, phi_c_deg: float, K1: float,
     (0.0, -0.5)
     """
     _check_gain(gain)
-    sol = _capture_solve(float(alpha), float(rho_c), float(phi_c_deg), float(K1), gain,
-                         float(max_char_velocity), dense=True)
+    sol = _capture_solve(
+        float(alpha),
+        float(rho_c),
+        float(phi_c_deg),
+        float(K1),
+        gain,
+        float(max_char_velocity),
+        dense=True,
+    )
     return CaptureTrajectory(**_trajectory_fields(sol, sol.t[-1], n_points))
 
 
@@ -858,10 +930,13 @@ def capture_contours(alpha: float, rho_c, phi_c_deg, K1: float = 30.0, gain: str
     phi_c_deg = np.atleast_1d(np.asarray(phi_c_deg, dtype=float))
     rr, pp = np.meshgrid(rho_c, phi_c_deg)
     res = capture_guidance(alpha, rr, pp, K1, gain)
-    return CaptureContours(rho_c=rho_c, phi_c_deg=phi_c_deg,
-                           char_velocity=np.asarray(res.char_velocity),
-                           eccentricity=np.asarray(res.eccentricity),
-                           feasible=np.asarray(res.feasible))
+    return CaptureContours(
+        rho_c=rho_c,
+        phi_c_deg=phi_c_deg,
+        char_velocity=np.asarray(res.char_velocity),
+        eccentricity=np.asarray(res.eccentricity),
+        feasible=np.asarray(res.feasible),
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -923,19 +998,42 @@ def linear_constant_steering(tau, alpha, psi_deg, xi0=0.0, eta0=0.0, dxi0=0.0, d
     (0.003171, 0.01)
     """
     (tau, alpha, psi_deg, xi0, eta0, dxi0, deta0), scalar = as_arrays(
-        tau, alpha, psi_deg, xi0, eta0, dxi0, deta0)
+        tau, alpha, psi_deg, xi0, eta0, dxi0, deta0
+    )
     psi = np.radians(psi_deg)
     c, s = alpha * np.cos(psi), alpha * np.sin(psi)
     ct, st = np.cos(tau), np.sin(tau)
-    xi = xi0 + 3 * xi0 * (1 - ct) + dxi0 * st + 2 * deta0 * (1 - ct) + c * (1 - ct) + 2 * s * (
-        tau - st)
-    eta = (eta0 - 6 * xi0 * (tau - st) - 2 * dxi0 * (1 - ct) - 3 * deta0 * tau + 4 * deta0 * st
-           + 4 * s * (1 - ct) - 1.5 * s * tau**2 - 2 * c * (tau - st))
+    xi = (
+        xi0
+        + 3 * xi0 * (1 - ct)
+        + dxi0 * st
+        + 2 * deta0 * (1 - ct)
+        + c * (1 - ct)
+        + 2 * s * (tau - st)
+    )
+    eta = (
+        eta0
+        - 6 * xi0 * (tau - st)
+        - 2 * dxi0 * (1 - ct)
+        - 3 * deta0 * tau
+        + 4 * deta0 * st
+        + 4 * s * (1 - ct)
+        - 1.5 * s * tau**2
+        - 2 * c * (tau - st)
+    )
     dxi = 3 * xi0 * st + dxi0 * ct + 2 * deta0 * st + c * st + 2 * s * (1 - ct)
-    deta = (-6 * xi0 * (1 - ct) - 2 * dxi0 * st - 3 * deta0 + 4 * deta0 * ct
-            + 4 * s * st - 3 * s * tau - 2 * c * (1 - ct))
-    energy = 0.5 * (dxi**2 + deta**2 + 2 * (xi * deta - eta * dxi) + 2 * eta**2 - xi**2
-                    + 2 * deta + 4 * xi - 1)
+    deta = (
+        -6 * xi0 * (1 - ct)
+        - 2 * dxi0 * st
+        - 3 * deta0
+        + 4 * deta0 * ct
+        + 4 * s * st
+        - 3 * s * tau
+        - 2 * c * (1 - ct)
+    )
+    energy = 0.5 * (
+        dxi**2 + deta**2 + 2 * (xi * deta - eta * dxi) + 2 * eta**2 - xi**2 + 2 * deta + 4 * xi - 1
+    )
     momentum = deta + 1 + 2 * xi
     values = dict(xi=xi, eta=eta, dxi=dxi, deta=deta, energy=energy, momentum=momentum)
     return LinearSolution(**finish(scalar, values))

@@ -32,9 +32,22 @@ def test_escape_json(capsys):
 
 
 def test_escape_text_with_extras(capsys):
-    code, out, err = call(["--alpha", "0.05", "--steering", "circumferential",
-                           "--sensitivities", "--coast-deg", "90", "--coast-at-rev", "0.5",
-                           "--hohmann-rho2", "1.5"], capsys)
+    code, out, err = call(
+        [
+            "--alpha",
+            "0.05",
+            "--steering",
+            "circumferential",
+            "--sensitivities",
+            "--coast-deg",
+            "90",
+            "--coast-at-rev",
+            "0.5",
+            "--hohmann-rho2",
+            "1.5",
+        ],
+        capsys,
+    )
     assert code == 0 and err == ""
     for section in ("[escape]", "[approximations]", "[sensitivities]", "[coast]", "[hohmann]"):
         assert section in out
@@ -42,8 +55,9 @@ def test_escape_text_with_extras(capsys):
 
 
 def test_fixed_angle_without_escape_is_an_answer(capsys):
-    code, out, _ = call(["--alpha", "0.01", "--steering", "fixed-angle", "--psi-deg", "0",
-                         "--json"], capsys)
+    code, out, _ = call(
+        ["--alpha", "0.01", "--steering", "fixed-angle", "--psi-deg", "0", "--json"], capsys
+    )
     data = json.loads(out)
     assert code == 0 and data["escape"]["feasible"] is False
     assert "no escape" in data["escape"]["reason"] and data["escape"]["tau"] is None
@@ -51,8 +65,21 @@ def test_fixed_angle_without_escape_is_an_answer(capsys):
 
 def test_capture_json(capsys):
     e = esc.escape_spiral(1e-2)
-    code, out, err = call(["--capture", "--alpha", "1e-2", "--rho-c", str(e.rho),
-                           "--phi-c-deg", str(180 - e.phi_deg), "--K1", "30", "--json"], capsys)
+    code, out, err = call(
+        [
+            "--capture",
+            "--alpha",
+            "1e-2",
+            "--rho-c",
+            str(e.rho),
+            "--phi-c-deg",
+            str(180 - e.phi_deg),
+            "--K1",
+            "30",
+            "--json",
+        ],
+        capsys,
+    )
     assert code == 0 and err == ""
     data = json.loads(out)
     assert data["negative_tangential"]["tau"] == pytest.approx(e.tau, rel=1e-7)

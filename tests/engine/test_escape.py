@@ -37,8 +37,15 @@ def cartesian_escape(alpha, steering):
         return 0.5 * (s[2] ** 2 + s[3] ** 2) - 1.0 / math.hypot(s[0], s[1])
 
     zero_energy.terminal, zero_energy.direction = True, 1
-    sol = solve_ivp(rhs, (0, 5 / alpha), [1, 0, 0, 1, 0], method="DOP853", rtol=1e-11,
-                    atol=1e-13, events=zero_energy)
+    sol = solve_ivp(
+        rhs,
+        (0, 5 / alpha),
+        [1, 0, 0, 1, 0],
+        method="DOP853",
+        rtol=1e-11,
+        atol=1e-13,
+        events=zero_energy,
+    )
     t = sol.t_events[0][0]
     x, y, vx, vy, th = sol.y_events[0][0]
     r, v = math.hypot(x, y), math.hypot(vx, vy)
@@ -193,8 +200,15 @@ def test_second_order_energy_against_integration():
     errors = []
     for alpha in (2e-3, 1e-3):
         rhs = esc._polar_rhs(alpha, math.pi / 2)
-        sol = solve_ivp(rhs, (0, 3.0), [1, math.pi / 2, 1, 0], method="DOP853", rtol=1e-12,
-                        atol=1e-14, dense_output=True)
+        sol = solve_ivp(
+            rhs,
+            (0, 3.0),
+            [1, math.pi / 2, 1, 0],
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-14,
+            dense_output=True,
+        )
         t = np.linspace(0.1, 3.0, 30)
         v, _phi, rho, _th = sol.sol(t)
         exact = 0.5 * v * v - 1 / rho
@@ -235,8 +249,15 @@ def test_zee_oscillation_matches_the_start():
     integration to O(alpha^2)."""
     alpha = 1e-3
     rhs = esc._polar_rhs(alpha, None)
-    sol = solve_ivp(rhs, (0, 60), [1, math.pi / 2, 1, 0], method="DOP853", rtol=1e-12,
-                    atol=1e-14, dense_output=True)
+    sol = solve_ivp(
+        rhs,
+        (0, 60),
+        [1, math.pi / 2, 1, 0],
+        method="DOP853",
+        rtol=1e-12,
+        atol=1e-14,
+        dense_output=True,
+    )
     t = np.linspace(0, 60, 2001)
     _v, _p, rho, th = sol.sol(t)
     z = esc.zee_spiral(alpha, th)
@@ -357,8 +378,9 @@ def test_capture_energy_momentum_bookkeeping():
     alpha, K1 = 1e-2, 30.0
     tr = esc.capture_trajectory(alpha, 12.0, 140.0, K1, n_points=40001)
     phi = np.radians(tr.phi_deg)
-    beta = np.clip(np.pi + K1 * (np.abs(tr.energy) - tr.energy) * (np.pi / 2 - phi),
-                   np.pi / 2, 1.5 * np.pi)
+    beta = np.clip(
+        np.pi + K1 * (np.abs(tr.energy) - tr.energy) * (np.pi / 2 - phi), np.pi / 2, 1.5 * np.pi
+    )
     dE = simpson(alpha * tr.v * np.cos(beta), x=tr.tau)
     dk = simpson(alpha * tr.rho * np.sin(phi - beta), x=tr.tau)
     assert tr.energy[-1] - tr.energy[0] == pytest.approx(dE, rel=1e-5)
@@ -420,15 +442,15 @@ def apogee(v0):
         return s[0] * s[2] + s[1] * s[3]
 
     radial_zero.terminal, radial_zero.direction = True, -1
-    sol = solve_ivp(rhs, (0, 1e4), [1, 0, 0, v0], rtol=1e-12, atol=1e-14, events=radial_zero,
-                    method="DOP853")
+    sol = solve_ivp(
+        rhs, (0, 1e4), [1, 0, 0, v0], rtol=1e-12, atol=1e-14, events=radial_zero, method="DOP853"
+    )
     return math.hypot(*sol.y_events[0][0][:2])
 
 
 @pytest.mark.parametrize("rho2", [1.2, 1.5, 2.0, 5.0, 10.0])
 def test_hohmann_against_propagation(rho2):
-    assert esc.hohmann_char_velocity(rho2) == pytest.approx(hohmann_by_propagation(rho2),
-                                                           rel=1e-8)
+    assert esc.hohmann_char_velocity(rho2) == pytest.approx(hohmann_by_propagation(rho2), rel=1e-8)
 
 
 def test_hohmann_against_table_2_1():
@@ -463,8 +485,9 @@ def test_hill_solution_solves_2_20(tau, alpha, psi_deg, init):
         xi, eta, dxi, deta = s
         return [dxi, deta, 2 * deta + 3 * xi + a_x, -2 * dxi + a_y]
 
-    sol = solve_ivp(rhs, (0, tau), [xi0, eta0, dxi0, deta0], rtol=1e-12, atol=1e-14,
-                    method="DOP853")
+    sol = solve_ivp(
+        rhs, (0, tau), [xi0, eta0, dxi0, deta0], rtol=1e-12, atol=1e-14, method="DOP853"
+    )
     got = esc.linear_constant_steering(tau, alpha, psi_deg, xi0, eta0, dxi0, deta0)
     np.testing.assert_allclose([got.xi, got.eta, got.dxi, got.deta], sol.y[:, -1], atol=1e-9)
 
@@ -477,14 +500,27 @@ def test_hill_solution_against_full_equations():
         psi = math.radians(60.0)
         rhs = esc._polar_rhs(alpha, psi)
         t = np.linspace(0, 2 * math.pi, 50)
-        sol = solve_ivp(rhs, (0, t[-1]), [1, math.pi / 2, 1, 0], rtol=1e-12, atol=1e-14,
-                        method="DOP853", t_eval=t)
+        sol = solve_ivp(
+            rhs,
+            (0, t[-1]),
+            [1, math.pi / 2, 1, 0],
+            rtol=1e-12,
+            atol=1e-14,
+            method="DOP853",
+            t_eval=t,
+        )
         v, phi, rho, th = sol.y
         xi, eta = rho * np.cos(th - t) - 1, rho * np.sin(th - t)
         lin = esc.linear_constant_steering(t, alpha, 60.0)
         energy, k = 0.5 * v * v - 1 / rho, rho * v * np.sin(phi)
-        errors.append(max(np.max(np.abs(lin.xi - xi)), np.max(np.abs(lin.eta - eta)),
-                          np.max(np.abs(lin.energy - energy)), np.max(np.abs(lin.momentum - k))))
+        errors.append(
+            max(
+                np.max(np.abs(lin.xi - xi)),
+                np.max(np.abs(lin.eta - eta)),
+                np.max(np.abs(lin.energy - energy)),
+                np.max(np.abs(lin.momentum - k)),
+            )
+        )
         assert np.max(np.abs(lin.xi)) > 10 * errors[-1]
     assert errors[0] / errors[1] == pytest.approx(4.0, rel=0.15)
 
