@@ -473,9 +473,11 @@ def escape_comparison(alpha, steering: str = "tangential"):
     """The integration (reference) beside the analytic escape approximations, with errors.
 
     alpha : thrust acceleration [-]; steering : "tangential" or "circumferential".
-    Zee's spiral is for tangential thrust; ``zee_zero_energy`` evaluates the energy of Zee's
-    mean spiral with its own radial speed (E = 2 alpha^2 rho^3 - 1/(2 rho), zero at
-    alpha rho^2 = 1/2; NaN for alpha >= 1/2): this escape estimate is ours, not the report's.
+    Zee's spiral is for tangential thrust (for circumferential thrust the same mean spiral
+    follows at e = 0, dw/dtheta = 2 alpha/u^3 = 2 alpha w^3); ``zee_zero_energy`` evaluates
+    the energy of Zee's mean spiral with its own radial speed
+    (E = 2 alpha^2 rho^3 - 1/(2 rho), zero at alpha rho^2 = 1/2; NaN for alpha >= 1/2):
+    this escape estimate is ours, not the report's.
 
     >>> c = escape_comparison(0.5, "circumferential")
     >>> abs(c.series_error) < 2e-3, abs(c.johnson_stumpf_error) < 2e-2
