@@ -75,7 +75,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         help="gain law: linear (4-14), constant (4-9), sqrt (4-11), quadratic (4-13)",
     )
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(func=run)
+    p.set_defaults(handler=run)
     return p
 
 

@@ -14,7 +14,7 @@ def call(argv, capsys):
     sub = parser.add_subparsers(dest="command")
     cmd.add_parser(sub)
     args = parser.parse_args(["escape", *argv])
-    code = args.func(args)
+    code = args.handler(args)
     out = capsys.readouterr()
     return code, out.out, out.err
 
