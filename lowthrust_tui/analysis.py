@@ -202,12 +202,32 @@ def _sizing_options(m: dict) -> dict:
                 thruster_mass=None if model in (None, "none") else model)
 
 
-def _variation_a(m: dict, J: float, T_p: float):
+def _efficiency_table(m: dict):
+    thruster = m["thruster"]
+    if thruster.get("efficiency_table_C_km_s") is None:
+        return None
+    return thruster["efficiency_table_C_km_s"], thruster["efficiency_table_eta"]
+
+
+def _efficiency_parameter(m: dict) -> float:
+    """d [km/s]: as given, or fitted to the efficiency table (Section III)."""
+    table = _efficiency_table(m)
+    if table is None:
+        return m["thruster"]["efficiency_parameter_km_s"]
+    return engine.fit_efficiency_parameter(*table)
+
+
+def _variation_a(m: dict, J, T_p):
     alpha_w = m["powerplant"]["specific_mass_kg_per_kw"]
-    d = m["thruster"]["efficiency_parameter_km_s"]
     mean = m["options"]["mean"]
     options = _sizing_options(m)
+    table = _efficiency_table(m)
     simplified = options["rho"] == 1.0 and options["sigma"] == 0.0 and not options["thruster_mass"]
+    if table is not None:
+        return engine.constant_thrust_optimum_iterative(
+            alpha_w, J, T_c=T_p, mean=mean, efficiency=engine.TabulatedEfficiency(*table),
+            **options)
+    d = m["thruster"]["efficiency_parameter_km_s"]
     if mean == "GM" and simplified:
         return engine.constant_thrust_optimum(alpha_w, J, T_p, d)
     return engine.constant_thrust_optimum_iterative(alpha_w, J, T_c=T_p, mean=mean, d=d,
@@ -238,7 +258,7 @@ def solve(mission: dict) -> Report:
     m = _merged(mission)
     warnings: list[str] = []
     alpha_w = m["powerplant"]["specific_mass_kg_per_kw"]
-    d = m["thruster"]["efficiency_parameter_km_s"]
+    d = _efficiency_parameter(m)
     mean = m["options"]["mean"]
 
     if m["mission"]["kind"] == "orbit-transfer":
@@ -280,6 +300,9 @@ def solve(mission: dict) -> Report:
         return report
     if not simplified:
         warnings.append("variations B-D use the simplified payload definition (Eq. 2)")
+    if _efficiency_table(m) is not None:
+        warnings.append(f"variations B-D use the hypothetical η(C) with d = {d:.2f} km/s "
+                        "fitted to the efficiency table (Section III)")
     timing = {"T_p": T_p} if mean == "GM" else {"a_bar": _am_average(m, J, T_p)}
     b = engine.fixed_power_system(alpha_w, J, m_w, d, mean=mean, **timing)
     report.variations["B"] = _system_dict(b, VARIATION_QUANTITIES["B"], mean)
@@ -311,7 +334,7 @@ def _am_average(m: dict, J: float, T_p: float) -> float:
     """a_bar for the AM variations: that of the variation-A AM optimum."""
     r = engine.constant_thrust_optimum_iterative(
         m["powerplant"]["specific_mass_kg_per_kw"], J, T_c=T_p, mean="AM",
-        d=m["thruster"]["efficiency_parameter_km_s"])
+        d=_efficiency_parameter(m))
     value = float(r.a_bar_m_s2)
     if math.isfinite(value):
         return value

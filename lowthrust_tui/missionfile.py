@@ -222,6 +222,11 @@ def _check_value(field: schema.Field, value: Any) -> Any:
     if field.kind == "float":
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise schema.FieldError(field, value, f"must be a number, not {_type_name(value)}")
+    elif field.kind == "floats":
+        if not isinstance(value, list) or any(
+                isinstance(v, bool) or not isinstance(v, int | float) for v in value):
+            raise schema.FieldError(field, value, "must be an array of numbers, e.g. "
+                                                  f"[20, 40, 60], not {_type_name(value)}")
     elif not isinstance(value, str):
         what = f"one of {', '.join(repr(c) for c in field.choices)}" \
             if field.kind == "choice" else "text"
@@ -388,6 +393,8 @@ def _has_comments(table: Any) -> bool:
 
 def _current(item: Any) -> Any:
     value = item.unwrap() if hasattr(item, "unwrap") else item
+    if isinstance(value, list):
+        return [_current(v) for v in value]
     return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
 
 

@@ -105,6 +105,8 @@ def format_value(value: Any, fmt: str = "") -> str:
             return format(float(value), fmt) if fmt else f"{float(value):.6g}"
         except ValueError:
             return f"{float(value):.6g}"
+    if isinstance(value, list | tuple):
+        return ", ".join(format_value(v, fmt) for v in value)
     return str(value)
 
 
@@ -167,8 +169,9 @@ def _field_for(key: str):
 def _echo(field, name: str, value) -> tuple[str, str, str]:
     if field is None:
         return name, format_value(value), ""
-    unit = field.unit if field.kind == "float" else ""
-    return field.label, format_value(value, "g" if field.kind == "float" else ""), unit
+    numeric = field.kind in ("float", "floats")
+    unit = field.unit if numeric else ""
+    return field.label, format_value(value, "g" if numeric else ""), unit
 
 
 def _name(report: dict) -> str:

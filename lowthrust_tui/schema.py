@@ -35,7 +35,9 @@ THRUSTER_MASS_MODELS = (
 class Field:
     """One mission-file input.
 
-    ``kind`` is ``"float"``, ``"str"`` or ``"choice"``. Numeric ranges are inclusive unless
+    ``kind`` is ``"float"``, ``"floats"`` (a list of numbers, e.g. a tabulated curve; typed as
+    comma-separated numbers), ``"str"`` or ``"choice"``. Numeric ranges (for ``floats``:
+    of every element) are inclusive unless
     ``min_exclusive``/``max_exclusive``. ``default is None`` with ``required=False`` means the
     field is optional and, when absent, switches something off (e.g. a system variation).
     """
@@ -55,6 +57,7 @@ class Field:
     choices: tuple[str, ...] = ()
     help: str = ""
     reference: str = ""
+    increasing: bool = False  # floats: values must increase
 
     @property
     def path(self) -> str:
@@ -70,8 +73,14 @@ class Field:
         """The allowed values in words, e.g. ``0 < value <= 500``."""
         if self.kind == "choice":
             return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind == "floats":
+            order = ", increasing" if self.increasing else ""
+            return f"2 or more numbers, each {self._number_range()}{order}"
         if self.kind != "float":
             return "text"
+        return self._number_range()
+
+    def _number_range(self) -> str:
         parts = []
         if self.minimum is not None:
             parts.append(f"{_fmt(self.minimum)} {'<' if self.min_exclusive else '<='} ")
@@ -95,6 +104,26 @@ class Field:
             if not isinstance(value, str):
                 raise FieldError(self, value, "must be text")
             return value
+        if self.kind == "floats":
+            return self._validate_list(value)
+        return self._validate_number(value, raw)
+
+    def _validate_list(self, value: Any) -> list[float]:
+        """A list of numbers from a list or a comma/space-separated text."""
+        items = value.replace(",", " ").split() if isinstance(value, str) else value
+        if not isinstance(items, list | tuple) or len(items) < 2:
+            raise FieldError(self, value, f"must be {self.range_text()}")
+        numbers = []
+        for item in items:
+            try:
+                numbers.append(self._validate_number(item, item))
+            except FieldError as exc:
+                raise FieldError(self, value, f"{item!r}: {exc.message}") from None
+        if self.increasing and any(b <= a for a, b in zip(numbers, numbers[1:])):
+            raise FieldError(self, value, "values must increase")
+        return numbers
+
+    def _validate_number(self, value: Any, raw: Any) -> float:
         if isinstance(value, bool):
             raise FieldError(self, value, "must be a number")
         if isinstance(value, str):
@@ -126,7 +155,7 @@ class FieldError(ValueError):
         self.field = field_
         self.value = value
         self.message = message
-        unit = f" {field_.unit}" if field_.unit and field_.kind == "float" else ""
+        unit = f" {field_.unit}" if field_.unit and field_.kind in ("float", "floats") else ""
         super().__init__(f"{field_.path} = {value!r}{unit}: {message}")
 
 
@@ -226,6 +255,15 @@ FIELDS: tuple[Field, ...] = (
     Field("thruster", "efficiency_parameter_km_s", "Efficiency parameter", symbol="d",
           unit="km/s", default=20.0, minimum=0.0, maximum=500.0,
           help="η(C) = 1/(1 + (d/C)²); d = 0 is a perfect thruster.", reference="Sec. II"),
+    Field("thruster", "efficiency_table_C_km_s", "Efficiency table: exhaust velocities",
+          symbol="C_i", unit="km/s", kind="floats", minimum=0.0, maximum=1000.0,
+          min_exclusive=True, increasing=True,
+          help="Your thruster's η(C) as a table (with the η values); replaces the "
+               "hypothetical curve in variation A.", reference="Sec. II, Fig. II-1"),
+    Field("thruster", "efficiency_table_eta", "Efficiency table: efficiencies", symbol="η_i",
+          kind="floats", minimum=0.0, maximum=1.0, min_exclusive=True,
+          help="η at each tabulated C (interpolated smoothly, PCHIP); d is fitted to it for "
+               "B-D.", reference="Sec. III"),
     Field("thruster", "specific_mass_model", "Thruster specific-mass model", symbol="α_F(C)",
           kind="choice", default="none", choices=THRUSTER_MASS_MODELS,
           help="α_F(C) for the improved payload definition (Tables III-1, III-3).",
@@ -305,6 +343,15 @@ def cross_check(mission: dict[str, dict[str, Any]]) -> list[tuple[str, str]]:
             problems.append((f"{section}.{missing[0]}",
                              f"own fit constants need all of {', '.join(keys)}; "
                              f"missing {', '.join(missing)}"))
+    table_C = get("thruster", "efficiency_table_C_km_s")
+    table_eta = get("thruster", "efficiency_table_eta")
+    if (table_C is None) != (table_eta is None):
+        missing = "efficiency_table_eta" if table_eta is None else "efficiency_table_C_km_s"
+        problems.append((f"thruster.{missing}", "an efficiency table needs both "
+                         "efficiency_table_C_km_s and efficiency_table_eta"))
+    elif table_C is not None and len(table_C) != len(table_eta):
+        problems.append(("thruster.efficiency_table_eta",
+                         f"{len(table_eta)} efficiencies for {len(table_C)} exhaust velocities"))
     if get("mission", "kind") == "orbit-transfer":
         return problems
     helio = get("mission", "heliocentric")

@@ -116,3 +116,24 @@ def test_orbit_transfer_is_self_consistent():
                                                                       C).J), rel=1e-8)
     ref = constant_thrust_optimum(10.0, r["trajectory"]["J"], 30.0, 20.0)
     assert C == pytest.approx(ref.C, rel=1e-8)
+
+
+def test_efficiency_table_is_used_exactly_and_d_fitted_for_the_variations():
+    """A tabulated eta(C) drives variation A; B-D get the least-squares d (Section III)."""
+    from lowthrust_tui.engine import (
+        TabulatedEfficiency,
+        constant_thrust_optimum_iterative,
+        thruster_efficiency,
+    )
+
+    C = [10.0, 20.0, 30.0, 45.0, 60.0, 80.0, 100.0, 150.0]
+    eta = [0.9 * thruster_efficiency(c, 18.0) for c in C]  # a thruster peaking at 90 %
+    mission = {**SATURN_VI_A, "thruster": {"efficiency_table_C_km_s": C,
+                                           "efficiency_table_eta": eta}}
+    r = solve(mission).to_dict()
+    t = r["trajectory"]
+    ref = constant_thrust_optimum_iterative(20.0, t["J"], T_c=t["T_p_days"],
+                                            efficiency=TabulatedEfficiency(C, eta))
+    assert r["A"]["mu_L"] == pytest.approx(ref.mu_L, rel=1e-12)
+    assert r["A"]["mu_L"] < solve(SATURN_VI_A).to_dict()["A"]["mu_L"]  # 90 % costs payload
+    assert any("fitted to the efficiency table" in w for w in r["warnings"])

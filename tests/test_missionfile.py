@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import tomllib
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -201,10 +202,16 @@ def given_missions(draw):
     mission: dict[str, dict] = {}
     fit_keys = {(s, k) for s, keys in schema.FIT_GROUPS.items() for k in keys}
     for field in schema.FIELDS:
-        if (field.section, field.key) in fit_keys:
+        if (field.section, field.key) in fit_keys or field.kind == "floats":
             continue
         if field.required or draw(st.booleans()):
             mission.setdefault(field.section, {})[field.key] = draw(_value(field))
+    if draw(st.booleans()):  # a tabulated efficiency curve: both lists, same length
+        etas = draw(st.lists(st.floats(0.01, 1.0), min_size=2, max_size=6))
+        steps = draw(st.lists(st.floats(0.5, 50.0), min_size=len(etas), max_size=len(etas)))
+        mission.setdefault("thruster", {}).update(
+            efficiency_table_C_km_s=[float(c) for c in np.cumsum(steps)],
+            efficiency_table_eta=etas)
     for section, keys in schema.FIT_GROUPS.items():
         if draw(st.booleans()):
             for key in keys:

@@ -25,6 +25,7 @@ __all__ = [
     "CallableEfficiency",
     "TabulatedEfficiency",
     "as_efficiency",
+    "fit_efficiency_parameter",
     "thruster_efficiency",
     "thruster_efficiency_derivative",
     "ThrusterMass",
@@ -188,6 +189,29 @@ def as_efficiency(obj) -> Efficiency:
     if isinstance(obj, tuple | list) and len(obj) == 2:
         return TabulatedEfficiency(obj[0], obj[1])
     raise ValueError(f"cannot make an efficiency curve from {obj!r}")
+
+
+def fit_efficiency_parameter(C_km_s, eta) -> float:
+    """d [km/s] of the hypothetical curve closest (least squares) to a tabulated eta(C).
+
+    Section III: "the efficiency parameter, d, is estimated by fitting (approximately) the
+    hypothetical efficiency functions to the given thruster curve".
+
+    >>> C = [20.0, 40.0, 60.0, 80.0]
+    >>> round(fit_efficiency_parameter(C, [thruster_efficiency(c, 25.0) for c in C]), 6)
+    25.0
+    """
+    from scipy.optimize import minimize_scalar
+
+    C = np.asarray(C_km_s, dtype=float)
+    e = np.asarray(eta, dtype=float)
+
+    def misfit(d):
+        return float(np.sum((thruster_efficiency(C, d) - e) ** 2))
+
+    upper = 10.0 * float(C.max())
+    return float(minimize_scalar(misfit, bounds=(0.0, upper), method="bounded",
+                                 options={"xatol": 1e-10 * upper}).x)
 
 
 # --------------------------------------------------------------------------------------
