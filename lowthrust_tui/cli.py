@@ -5,6 +5,7 @@
     lowthrust                      open the app on the Saturn preset
     lowthrust FILE                 open the app on a mission file (or a preset by name)
     lowthrust solve FILE [--json | --markdown | --csv]
+    lowthrust sweep FILE [--field PATH] [--from A --to B --steps N | --values LIST] [--csv|--json]
     lowthrust presets              list the presets
     lowthrust fields [--markdown]  the mission-file fields, from the schema
 
@@ -31,7 +32,7 @@ CALCULATOR_MODULES = (
     "lowthrust_tui.commands.escape",
     "lowthrust_tui.commands.staging",
 )
-_COMMANDS = {"solve", "presets", "fields", "open"}
+_COMMANDS = {"solve", "sweep", "presets", "fields", "open"}
 
 
 class UsageError(Exception):
@@ -80,6 +81,20 @@ def build_parser(calculators=()) -> argparse.ArgumentParser:
                      help="CSV rows: section, quantity, value, unit")
     solve.set_defaults(format="text")
 
+    sweep = sub.add_parser("sweep", help="variation A's optimum C, mu_w, mu_L against one input "
+                                         "(as Figs. VI-3 and VI-4)")
+    sweep.add_argument("file", help="mission file (TOML) or preset name")
+    sweep.add_argument("--field", default="powerplant.specific_mass_kg_per_kw",
+                       help="the mission-file key to vary (default: alpha_w)")
+    sweep.add_argument("--from", dest="start", type=float, help="first value")
+    sweep.add_argument("--to", dest="stop", type=float, help="last value")
+    sweep.add_argument("--steps", type=int, default=12, help="number of values (default 12)")
+    sweep.add_argument("--values", help="explicit values, comma-separated")
+    sfmt = sweep.add_mutually_exclusive_group()
+    sfmt.add_argument("--json", dest="format", action="store_const", const="json")
+    sfmt.add_argument("--csv", dest="format", action="store_const", const="csv")
+    sweep.set_defaults(format="text")
+
     sub.add_parser("presets", help="list the shipped mission presets")
 
     fields = sub.add_parser("fields", help="the mission-file fields (from the schema)")
@@ -127,6 +142,61 @@ def _cmd_solve(args) -> int:
 
     source, mission = _load(args.file)
     sys.stdout.write(report.render(_solve(mission, source), args.format))
+    return 0
+
+
+def _sweep_values(args, field: schema.Field, mission: dict) -> list[float]:
+    if args.values:
+        try:
+            values = [float(v) for v in args.values.replace(",", " ").split()]
+        except ValueError:
+            raise UsageError(f"--values: numbers expected, not {args.values!r}") from None
+    else:
+        current = mission.get(field.section, {}).get(field.key, field.default)
+        start = args.start if args.start is not None else (current or 1.0) / 4.0
+        stop = args.stop if args.stop is not None else (current or 1.0) * 3.0
+        if args.steps < 2 or args.steps > 1000:
+            raise UsageError("--steps must be between 2 and 1000")
+        values = [start + (stop - start) * i / (args.steps - 1) for i in range(args.steps)]
+    for value in values:
+        try:
+            field.validate(value)
+        except schema.FieldError as exc:
+            raise UsageError(str(exc)) from None
+    return values
+
+
+def _cmd_sweep(args) -> int:
+    import json
+
+    from lowthrust_tui import analysis
+
+    source, mission = _load(args.file)
+    field = schema.FIELDS_BY_PATH.get(args.field)
+    if field is None or field.kind != "float":
+        numeric = [f.path for f in schema.FIELDS if f.kind == "float"]
+        raise UsageError(f"--field {args.field!r} is not a numeric mission-file key"
+                         f"{schema.suggest(args.field, numeric)}")
+    values = _sweep_values(args, field, mission)
+    _solve(mission, source)  # a mission that can't be analysed is refused as a file error
+    out = analysis.sweep(mission, args.field, values)
+    names = ("C_km_s", "mu_w", "mu_L", "mu_1", "J")
+    rows = [[v] + [float(out[n][i]) for n in names] for i, v in enumerate(values)]
+    clean = [[None if x != x else x for x in row] for row in rows]
+    if args.format == "json":
+        print(json.dumps({"field": args.field, "unit": field.unit, "columns": [args.field, *names],
+                          "rows": clean}, allow_nan=False))
+    elif args.format == "csv":
+        print(",".join([args.field, *names]))
+        for row in clean:
+            print(",".join("" if x is None else f"{x:.10g}" for x in row))
+    else:
+        head = f"{field.symbol or field.key} [{field.unit}]" if field.unit else field.key
+        print(f"{head:>16} {'C [km/s]':>10} {'μw':>9} {'μL':>9} {'μ1':>9} {'J [m²/s³]':>11}")
+        for row in clean:
+            cells = ["—" if x is None else f"{x:.{p}f}" for x, p in zip(row[1:], (3, 5, 5, 5, 4))]
+            print(f"{row[0]:16.6g} {cells[0]:>10} {cells[1]:>9} {cells[2]:>9} {cells[3]:>9}"
+                  f" {cells[4]:>11}")
     return 0
 
 
@@ -216,7 +286,7 @@ def _cmd_fields(args) -> int:
     return 0
 
 
-_HANDLERS = {"solve": _cmd_solve, "open": _cmd_open, "presets": _cmd_presets,
+_HANDLERS = {"solve": _cmd_solve, "sweep": _cmd_sweep, "open": _cmd_open, "presets": _cmd_presets,
              "fields": _cmd_fields}
 
 
