@@ -496,6 +496,7 @@ def constant_thrust_optimum_iterative(
     if isinstance(eff, _ArrayHypothetical):
         eff = _ArrayHypothetical(np.broadcast_to(eff.d, alpha_w.shape))
     valid = (alpha_w > 0) & (J > 0) & (rho > 0) & (rho <= 1) & (sigma >= 0)
+    valid &= d_seed >= 0  # a negative d is no efficiency curve (as in the closed form)
     if mean == "GM" or a_bar is None:
         valid &= t_c > 0
     if mean == "AM" and a_bar is not None:
