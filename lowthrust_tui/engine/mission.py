@@ -452,7 +452,8 @@ def high_thrust_stage_fraction(v_inf_km_s, isp_s, inert_fraction, r_parking_km, 
     mu_km3_s2      : planet's gravitational parameter [km^3/s^2]
 
     Ideal mass ratio mu = exp[(sqrt(V^2 + V_e^2) - V_r)/C] (Eq. 29), V_e and V_r the escape
-    and circular speeds at the parking orbit; fraction = (1 - mu delta)/((1 - delta) mu).
+    and circular speeds at the parking orbit; fraction = (1 - mu delta)/((1 - delta) mu),
+    NaN where mu delta > 1 (the step cannot lift its own inert mass).
 
     >>> round(high_thrust_stage_fraction(0.0, 450.0, 0.1, 6697.0, 398600.4), 4)
     0.4275
@@ -464,6 +465,8 @@ def high_thrust_stage_fraction(v_inf_km_s, isp_s, inert_fraction, r_parking_km, 
     v_e = math.sqrt(2.0) * v_r
     ratio = np.exp((np.sqrt(v * v + v_e * v_e) - v_r) / c)
     out = (1.0 - ratio * delta) / ((1.0 - delta) * ratio)
+    # ratio delta > 1: the step cannot lift its own inert mass, no payload (NaN, not < 0)
+    out = np.where(out >= 0, out, np.nan)
     return plain(out) if scalar else out
 
 
@@ -530,6 +533,10 @@ def optimum_mixed_staging(V_D_grid, V_C_grid, mu_H_table, *, departure, capture=
     grid_d, grid_c = np.meshgrid(vd, vc, indexing="ij")
     products = np.array([[-minus_payload((a, b)) for a, b in zip(rd, rc)]
                          for rd, rc in zip(grid_d, grid_c)])
+    if not np.isfinite(products).any():
+        nan = math.nan
+        return MixedStaging(nan, nan, nan, nan, nan, nan, False,
+                            "no high-thrust stage can deliver a payload at these speeds")
     i, j = np.unravel_index(np.nanargmax(products), products.shape)
     x0 = [vd[i]] if flyby else [vd[i], vc[j]]
     bounds = [(vd[0], vd[-1])] if flyby else [(vd[0], vd[-1]), (vc[0], vc[-1])]
