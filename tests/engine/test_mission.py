@@ -221,6 +221,9 @@ def test_fixed_power_system_is_the_direct_maximum(mean, alpha_w, J, m_w, d, T_p,
     assert r.mu_w == pytest.approx(m_w / r.m_0_kg, rel=1e-12)
     assert r.mu_L == pytest.approx(r.m_L_kg / r.m_0_kg, rel=1e-12)
     assert r.eta == pytest.approx(eta_hyp(r.C_km_s, d), rel=1e-12)
+    assert r.mu_1 == pytest.approx(1.0 / (1.0 + gamma2 / (r.eta * r.mu_w)), rel=1e-10)
+    assert eq25_residual(r.C_km_s, alpha_w, J, r.mu_w, d, mean, a_bar) == pytest.approx(
+        0.0, abs=1e-12)
     # GM: Eq. (22) C/d = (1 + sqrt(J T_p/d^2))^(1/2)
     if mean == "GM":
         s = 0.0864 * J * T_p / d**2

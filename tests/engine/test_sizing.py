@@ -195,6 +195,13 @@ def test_iterative_general_curves_are_the_direct_maximum(mean, curve, improved):
         rho=extra.get("rho", 1.0), sigma=extra.get("sigma", 0.0), **trajectory)
     # the callable's slope comes from central differences inside the engine (~1e-9)
     assert_matches(r, ref, rtol_x=2e-6 if curve != "callable" else 1e-5)
+    # the profile is consistent: Eq. (12) a_0, mass flow T_c = C(1 - mu_1)/a_0, and the mean
+    assert r.a_0_m_s2 == pytest.approx(2 * r.eta * r.mu_w / (alpha_w * r.C), rel=1e-12)
+    if mean == "GM":
+        assert r.T_c_days == pytest.approx(T_c, rel=1e-8)
+        assert r.a_bar_m_s2 == pytest.approx(math.sqrt(J / (T_c * 86400.0)), rel=1e-8)
+    else:
+        assert r.a_0_m_s2 / 2 * (1 + 1 / r.mu_1) == pytest.approx(a_bar, rel=1e-8)
     # Eq. (3) evaluated on the engine's own optimum gives its mu_L
     if improved:
         assert payload_fraction(r.mu_1, r.mu_w, alpha_w=alpha_w, alpha_f=alpha_f_eb2(r.C),
@@ -592,3 +599,16 @@ def test_arrays_and_scalars_agree(points, mean):
         assert bool(closed.feasible[i]) == c1.feasible
         assert (math.isnan(c1.mu_L) and np.isnan(closed.mu_L[i])) or \
             closed.mu_L[i] == pytest.approx(c1.mu_L, rel=1e-12)
+
+
+@pytest.mark.parametrize("alpha_w", [19.0, 20.0])
+def test_no_false_root_at_the_edge_of_the_inner_solution(alpha_w):
+    """Found by test_payload_falls_as_alpha_w_rises: beyond alpha_w,max (13.8 kg/kW here) the
+    AM outer residual jumps where the inner problem loses its root (rho gamma^2/eta -> 1,
+    mu_1 -> 0); the bracketing solver converged onto that jump and reported mu_1 = mu_w ~ 1e-14,
+    mu_L = 0 as a feasible optimum. The residual there is ~0.8, not 0: no optimum."""
+    J, T_c, d = 79.0, 20.0, 6.0
+    r = constant_thrust_optimum_iterative(alpha_w, J, a_bar=math.sqrt(J / (T_c * 86400.0)),
+                                          mean="AM", d=d)
+    assert_infeasible(r)
+    assert r.alpha_w_max == pytest.approx(13.8, abs=0.05)
