@@ -569,10 +569,13 @@ def _solve_constant_thrust(alpha_w, J, t_c, a_b, rho, sigma, mean, eff, tm, d_se
         a_0 = 2.0 * eta * mu_w / (alpha_w * C)
         t_c_out = C * (1.0 - mu_1) / a_0 * 1000.0 / SECONDS_PER_DAY
         a_bar_out = np.sqrt(J / (t_c_out * SECONDS_PER_DAY)) if mean == "GM" else a_b
+    # a root must be a root: where the inner problem loses its solution the residual jumps
+    # (NaN counts as -1), and the bracketing converges onto that jump, not onto C = Eq. (22)
+    is_root = np.abs(model.residual(C)) <= 1e-8
     return {"C": C, "isp_s": _isp_s(C), "eta": eta, "mu_w": mu_w, "mu_1": mu_1,
             "mu_L": mu_L, "mu_p": 1.0 - mu_1, "a_0_m_s2": a_0,
             "a_bar_m_s2": a_bar_out * np.ones_like(C), "T_c_days": t_c_out,
-            "solved": bracketed & np.isfinite(C) & np.isfinite(mu_1)}
+            "solved": bracketed & np.isfinite(C) & np.isfinite(mu_1) & is_root}
 
 
 @dataclass(frozen=True)
