@@ -612,3 +612,26 @@ def test_no_false_root_at_the_edge_of_the_inner_solution(alpha_w):
                                           mean="AM", d=d)
     assert_infeasible(r)
     assert r.alpha_w_max == pytest.approx(13.8, abs=0.05)
+
+
+def test_fig_iii_9_nomograph_example():
+    """Fig. III-9 example: d = 25 km/s, J_c T_c = 1.8e3 -> Gamma^2 = 15.7, alpha_w,max =
+    3.95e2/J_c. Eq. (20) gives Gamma^2 = 4 d^2/(0.0864 J_c T_c) = 16.08 and 399.3/J_c: the
+    printed figures are graphical readings, within 2.5 % and 1.1 %."""
+    for J in (5.0, 30.0):
+        exact = J * constant_thrust_alpha_w_max(J, 1.8e3 / J, 25.0)
+        assert exact == pytest.approx(2000.0 / (1.0 + math.sqrt(4 * 625 / (0.0864 * 1800))))
+        assert exact == pytest.approx(395.0, rel=0.011)
+    assert 4 * 625 / (0.0864 * 1800) == pytest.approx(15.7, rel=0.025)
+
+
+def test_eq_22_am_needs_the_factor_two():
+    """ERRATA, Section II Eq. (22) AM: with C = (1 + mu_1)/(1 - mu_1) J/a_bar as machine-read
+    (no factor 2) the Table V-1 optimum C would be ~126 km/s against the exact 63.80; with the
+    factor it is 64.8 (AM method's own error, 1.6 %)."""
+    J, a_bar = 28.68, 1.489e-3
+    with_two = constant_thrust_optimum_iterative(5.0, J, a_bar=a_bar, mean="AM", d=20.0)
+    # J/a_bar = J/(2 (a_bar/2)): the printed form is the corrected one at half the a_bar
+    as_printed = constant_thrust_optimum_iterative(5.0, J, a_bar=a_bar / 2, mean="AM", d=20.0)
+    assert with_two.C == pytest.approx(63.80, rel=0.02)
+    assert as_printed.C == pytest.approx(2 * 63.80, rel=0.02)
