@@ -62,6 +62,22 @@ def finish(scalar: bool, values: dict) -> dict:
     return {key: plain(value) for key, value in values.items()}
 
 
+def blank_infeasible(values: dict, feasible, *, copy: bool = True) -> dict:
+    """NaN into every array of ``values`` where ``feasible`` is False.
+
+    With ``copy=False`` arrays the caller owns (freshly computed) are blanked in place.
+    """
+    feasible = np.asarray(feasible)
+    bad = ~feasible
+    out = {}
+    for key, value in values.items():
+        array = np.array(value, dtype=float, copy=copy or None)
+        if bad.any():
+            array[np.broadcast_to(bad, array.shape)] = np.nan
+        out[key] = array
+    return out
+
+
 def describe_infeasible(feasible, codes, messages: dict[int, str], scalar: bool) -> str:
     """A human-readable reason for an infeasible result.
 
@@ -92,6 +108,7 @@ def find_root(
     f_lo=None,
     f_hi=None,
     subset: Callable[[np.ndarray], Callable] | None = None,
+    jump: float | None = None,
 ) -> np.ndarray:
     """Elementwise root of ``func`` in the brackets ``[lo, hi]`` (Chandrupatla's method).
 
@@ -103,6 +120,9 @@ def find_root(
     ``subset``, if given, maps an index array (into the flattened broadcast shape) to a
     function of those elements alone; the solver then works only on the elements still
     converging, so a few slow elements don't cost a full-size evaluation each.
+
+    ``jump``: where the bracket has shrunk below 1e-5 of x while |f| at both ends still
+    exceeds ``jump``, the sign change is a discontinuity, not a root: NaN, at once.
 
     >>> import numpy as np
     >>> r = find_root(lambda x: x**3 - x - np.array([1.0, 2.0]), 1.0, 3.0)
@@ -153,6 +173,11 @@ def find_root(
         with np.errstate(divide="ignore", invalid="ignore"):
             tlim = tol / np.abs(b - c)
             converged = (tlim > 0.5) | (fm == 0) | ~np.isfinite(tlim)
+            if jump is not None:
+                broken = (np.abs(b - a) < 1e-5 * np.abs(xm)) & (np.abs(fa) > jump) & (
+                    np.abs(fb) > jump)
+                xm = np.where(broken, np.nan, xm)
+                converged |= broken
             xi = (a - b) / (c - b)
             phi = (fa - fb) / (fc - fb)
             iqi = (phi**2 < xi) & ((1 - phi) ** 2 < 1 - xi)
@@ -183,39 +208,52 @@ def bracket_increasing(
     maxiter: int = 60,
     floor: float = 0.0,
     return_values: bool = False,
+    subset: Callable[[np.ndarray], Callable] | None = None,
 ):
     """Widen positive brackets ``[lo, hi]`` until ``func(lo) < 0 < func(hi)`` elementwise.
 
     For a function that is negative below its root and positive above it (NaN counts as
     "below", i.e. the variable is too small). ``lo`` shrinks geometrically towards
     ``floor``, ``hi`` grows. Returns ``(lo, hi, ok)``, or ``(lo, hi, ok, f_lo, f_hi)`` with
-    ``return_values`` (to hand to :func:`find_root`).
+    ``return_values`` (to hand to :func:`find_root`). ``subset`` works as in
+    :func:`find_root`: only the elements still widening are evaluated.
     """
     lo, hi = np.broadcast_arrays(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float))
     flo, fhi = np.asarray(func(lo), dtype=float), np.asarray(func(hi), dtype=float)
     lo, hi, flo, fhi = (np.array(v, dtype=float) for v in np.broadcast_arrays(lo, hi, flo, fhi))
+    shape = lo.shape
+    lo, hi, flo, fhi = (v.ravel() for v in (lo, hi, flo, fhi))
+    x_full = lo.copy()
+
+    def evaluate(x, idx):
+        if subset is not None:
+            return np.asarray(subset(idx)(x), dtype=float).ravel()
+        x_full[idx] = x
+        values = np.broadcast_to(np.asarray(func(x_full.reshape(shape)), dtype=float), shape)
+        return values.ravel()[idx]
+
     for _ in range(maxiter):
-        lo_bad = flo > 0
-        hi_bad = (fhi < 0) | np.isnan(fhi)
+        # NaN ends are given up (the caller marks points without a solution that way)
+        lo_bad = (flo > 0) & np.isfinite(lo)
+        hi_bad = ((fhi < 0) | np.isnan(fhi)) & np.isfinite(hi)
         if not (lo_bad.any() or hi_bad.any()):
             break
         # a point found on the far side of the root becomes the other end of the bracket
-        move_hi_down = lo_bad
         move_lo_up = hi_bad & ~lo_bad & (fhi < 0)
-        new_lo = np.where(lo_bad, floor + (lo - floor) / grow, np.where(move_lo_up, hi, lo))
-        new_hi = np.where(move_hi_down, np.minimum(hi, lo), np.where(hi_bad, hi * grow, hi))
-        flo_new = np.where(move_lo_up, fhi, flo)
-        fhi_new = np.where(move_hi_down & (lo < hi), flo, fhi)
-        lo, hi = new_lo, new_hi
-        # only the ends that moved to new points need the function again
-        changed_lo = lo_bad
-        changed_hi = hi_bad
-        if changed_lo.any():
-            flo_new = np.where(changed_lo, np.asarray(func(lo), dtype=float), flo_new)
-        if changed_hi.any():
-            fhi_new = np.where(changed_hi, np.asarray(func(hi), dtype=float), fhi_new)
-        flo, fhi = flo_new, fhi_new
+        lo_down = np.flatnonzero(lo_bad)
+        if lo_down.size:
+            hi[lo_down] = np.minimum(hi[lo_down], lo[lo_down])
+            fhi[lo_down] = np.where(hi[lo_down] == lo[lo_down], flo[lo_down], fhi[lo_down])
+            lo[lo_down] = floor + (lo[lo_down] - floor) / grow
+            flo[lo_down] = evaluate(lo[lo_down], lo_down)
+        up = np.flatnonzero(move_lo_up)
+        lo[up], flo[up] = hi[up], fhi[up]
+        hi_up = np.flatnonzero(hi_bad)
+        if hi_up.size:
+            hi[hi_up] = hi[hi_up] * grow
+            fhi[hi_up] = evaluate(hi[hi_up], hi_up)
     ok = ((flo < 0) & (fhi > 0)) | (flo == 0) | (fhi == 0)
+    lo, hi, ok, flo, fhi = (v.reshape(shape) for v in (lo, hi, ok, flo, fhi))
     if return_values:
         return lo, hi, ok, flo, fhi
     return lo, hi, ok

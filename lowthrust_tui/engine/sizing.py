@@ -28,6 +28,7 @@ from ._common import (
     STANDARD_GRAVITY_M_S2,
     EngineResult,
     as_arrays,
+    blank_infeasible,
     bracket_increasing,
     find_root,
     finish,
@@ -150,7 +151,7 @@ def variable_thrust_optimum(alpha_w, J, eta, *, rho=1.0, sigma=0.0, alpha_f=0.0)
     values = {
         "mu_w": mu_w, "mu_L": mu_L, "mu_p": mu_p, "mu_1": 1.0 - mu_p, "beta": beta,
     }
-    values = {k_: np.where(feasible, v, np.nan) for k_, v in values.items()}
+    values = blank_infeasible(values, feasible)
     values["alpha_w_max"] = alpha_w_max
     values["feasible"] = feasible
     values = finish(scalar, values)
@@ -273,25 +274,27 @@ def constant_thrust_optimum(alpha_w, J, T_c, d):
         gamma2 = GAMMA2_PER_ALPHA_J * alpha_w * J
         gamma = np.sqrt(gamma2)
         jt = JT_TO_KM2_S2 * J * T_c  # (km/s)^2
-        x = gamma2 * d * d / jt
+        d2 = d * d
+        x = gamma2 * d2 / jt
         root = np.sqrt(1.0 + x)
         mu_1 = 1.0 - gamma / root
         mu_w = gamma * ((1.0 + 2.0 * x) / root - gamma)
         mu_L = 1.0 - 2.0 * gamma * root + gamma2
-        C = np.sqrt(jt / gamma2 * (1.0 + x) * mu_1)
-        eta = C * C / (C * C + d * d)
-        t_c_s = T_c * SECONDS_PER_DAY
-        a_bar = np.sqrt(J / t_c_s)
-        a_0 = np.sqrt(mu_1 * J / t_c_s)
+        C2 = jt / gamma2 * (1.0 + x) * mu_1
+        C = np.sqrt(C2)
+        eta = C2 / (C2 + d2)  # exactly 1 for d = 0
+        a_bar = np.sqrt(J / (T_c * SECONDS_PER_DAY))
+        a_0 = a_bar * np.sqrt(mu_1)
         alpha_w_max = 1.0 / (GAMMA2_PER_ALPHA_J * J * (1.0 + 2.0 * d / np.sqrt(jt)))
-    alpha_w_max = np.where(valid, alpha_w_max, np.nan)
     feasible = valid & (mu_L >= 0) & (mu_1 > 0)
-    codes = np.where(~valid, 1, np.where(feasible, 0, 2))
-    values = {"C": C, "isp_s": _isp_s(C), "eta": np.where(d == 0, 1.0, eta), "mu_w": mu_w,
-              "mu_1": mu_1, "mu_L": mu_L, "mu_p": 1.0 - mu_1, "a_0_m_s2": a_0,
-              "a_bar_m_s2": a_bar, "T_c_days": T_c}
-    values = {k: np.where(feasible, v, np.nan) for k, v in values.items()}
-    values["feasible"] = feasible
+    # 0 feasible, 1 invalid input, 2 beyond alpha_w,max; NaN multiplies out the infeasible
+    codes = 2 * (~feasible).astype(np.int8) - (~valid).astype(np.int8)
+    blank = np.where(feasible, 1.0, np.nan)
+    alpha_w_max *= np.where(valid, 1.0, np.nan)
+    values = {"C": C * blank, "isp_s": C * (1000.0 / STANDARD_GRAVITY_M_S2) * blank,
+              "eta": eta * blank, "mu_w": mu_w * blank, "mu_1": mu_1 * blank,
+              "mu_L": mu_L * blank, "mu_p": (1.0 - mu_1) * blank, "a_0_m_s2": a_0 * blank,
+              "a_bar_m_s2": a_bar * blank, "T_c_days": T_c * blank, "feasible": feasible}
     values = finish(scalar, values)
     alpha_w_max = plain(alpha_w_max) if scalar else alpha_w_max
     return ConstantThrustOptimum(**values, reason=_reason(scalar, codes, alpha_w_max),
@@ -418,13 +421,13 @@ def _safe_cubic_root(b, c):
     """The root of y^3 - 2y^2 + b y + c in (0, 1) by bracketed Newton (p(0) > 0 > p(1))."""
     lo, hi = np.zeros_like(b), np.ones_like(b)
     y = np.full_like(b, 0.5)
-    for _ in range(100):
+    for _ in range(80):
         p = ((y - 2.0) * y + b) * y + c
         lo = np.where(p > 0, y, lo)
         hi = np.where(p < 0, y, hi)
         y_new = y - p / ((3.0 * y - 4.0) * y + b)
         y_new = np.where((y_new >= lo) & (y_new <= hi), y_new, 0.5 * (lo + hi))
-        if not np.any((np.abs(y_new - y) > 1e-13) & (hi - lo > 1e-13)):
+        if not np.any((np.abs(y_new - y) > 1e-13) & (hi - lo > 1e-13) & (np.abs(p) > 1e-15)):
             return y_new
         y = y_new
     return y
@@ -522,7 +525,7 @@ def constant_thrust_optimum_iterative(
     solved = valid & raw["solved"]
     feasible = solved & (raw["mu_L"] >= 0) & (raw["mu_w"] > 0)
     codes = np.where(~valid, 1, np.where(~solved, 3, np.where(feasible, 0, 2)))
-    values = {k: np.where(feasible, v, np.nan) for k, v in raw.items() if k != "solved"}
+    values = blank_infeasible({k: v for k, v in raw.items() if k != "solved"}, feasible)
     values["feasible"] = feasible
     values = finish(scalar, values)
 
@@ -556,10 +559,13 @@ def _solve_constant_thrust(alpha_w, J, t_c, a_b, rho, sigma, mean, eff, tm, d_se
         j_over = None
         seed_c, _ = _gm_seed(gamma2, jt, d_seed)
     model = _Model(gamma2, alpha_w, J, rho, sigma, mean, jt, j_over, eff, tm)
+    # with rho gamma^2 >= 1 no exhaust velocity leaves any final mass: skip those points
+    hopeless = ~(rho * gamma2 < 1.0)
     lo, hi, bracketed, f_lo, f_hi = bracket_increasing(
-        model.residual, seed_c / 1.2, seed_c * 1.2, maxiter=40, return_values=True)
+        model.residual, seed_c / 1.2, np.where(hopeless, np.nan, seed_c * 1.2), maxiter=40,
+        return_values=True, subset=lambda idx: model.subset(idx).residual)
     C = find_root(model.residual, lo, hi, rtol=1e-13, f_lo=f_lo, f_hi=f_hi,
-                  subset=lambda idx: model.subset(idx).residual)
+                  subset=lambda idx: model.subset(idx).residual, jump=1e-3)
     mu_1 = model.inner_mu_1(C)
     mu_w = model.powerplant_fraction(C, mu_1)
     mu_L = model.payload(C, mu_1, mu_w)
