@@ -353,19 +353,25 @@ def fixed_power_and_gross_mass(alpha_w, J, m_w_kg, m_0_kg, d, *, T_p=None, a_bar
 
 
 def _largest_positive_root(a, b, c, e):
-    """Largest positive real root of a u^3 + b u^2 + c u + e elementwise (NaN if none)."""
+    """Largest positive real root of a u^3 + b u^2 + c u + e elementwise (NaN if none).
+
+    The eigenvalues of the stacked companion matrices: vectorised, no per-point loop.
+    """
     a, b, c, e = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (a, b, c, e)))
-    out = np.full(a.shape, np.nan)
-    for index in np.ndindex(a.shape):
-        coefficients = [a[index], b[index], c[index], e[index]]
-        if not all(np.isfinite(coefficients)) or coefficients[0] == 0:
-            continue
-        roots = np.roots(coefficients)
-        real = roots[np.abs(roots.imag) <= 1e-9 * np.maximum(1.0, np.abs(roots.real))].real
-        real = real[real > 0]
-        if real.size:
-            out[index] = real.max()
-    return out
+    shape = a.shape
+    a, b, c, e = (v.ravel() for v in (a, b, c, e))
+    ok = np.isfinite(a) & np.isfinite(b) & np.isfinite(c) & np.isfinite(e) & (a != 0)
+    safe_a = np.where(ok, a, 1.0)
+    companion = np.zeros((a.size, 3, 3))
+    companion[:, 0, :] = -np.stack([b, c, e], axis=-1) / safe_a[:, None]
+    companion[:, 1, 0] = 1.0
+    companion[:, 2, 1] = 1.0
+    companion[~ok, 0, :] = 0.0
+    roots = np.linalg.eigvals(companion)
+    real = np.abs(roots.imag) <= 1e-9 * np.maximum(1.0, np.abs(roots.real))
+    candidates = np.where(real & (roots.real > 0), roots.real, -np.inf).max(axis=-1)
+    out = np.where(ok & np.isfinite(candidates), candidates, np.nan)
+    return out.reshape(shape)
 
 
 # --------------------------------------------------------------------------------------
