@@ -14,21 +14,13 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-HELIOCENTRIC_TARGETS = ("mercury", "jupiter", "saturn", "uranus")
-SPIRAL_PLANETS = (
-    "mercury", "venus", "earth", "mars", "jupiter", "saturn", "uranus", "neptune", "pluto",
-)
-THRUSTER_MASS_MODELS = (
-    "none",
-    "electron-bombardment-1",
-    "electron-bombardment-2",
-    "contact-1",
-    "contact-2",
-    "electron-bombardment-1-polynomial",
-    "electron-bombardment-2-polynomial",
-    "contact-1-polynomial",
-    "contact-2-polynomial",
-)
+from .engine import THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
+
+# choices come from the engine's tables: one source for what the engine can compute
+HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
+    target for kind in heliocentric_fits().values() for target in kind))  # Table IV-1
+SPIRAL_PLANETS = tuple(spiral_fits())  # Table IV-3
+THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
 
 
 @dataclass(frozen=True)
