@@ -103,6 +103,8 @@ def format_input(field: schema.Field, value: Any) -> str:
         return ""
     if field.kind == "float":
         return f"{float(value):.10g}"
+    if field.kind == "floats":
+        return ", ".join(f"{float(v):.10g}" for v in value)
     return str(value)
 
 

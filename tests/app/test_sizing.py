@@ -175,3 +175,21 @@ async def test_tab_moves_between_cells_and_commits():
         await pilot.press("tab")
         await settle(pilot)
         assert app.values["mission.duration_days"] == 1200.0
+
+
+@pilot_test
+async def test_list_cells_take_comma_separated_numbers():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "thruster-efficiency_table_C_km_s", "30, 20")
+        cell = app.screen.query_one("#thruster-efficiency_table_C_km_s")
+        assert cell.has_class("-invalid") and "increase" in str(cell.tooltip)
+        await type_into(pilot, "thruster-efficiency_table_C_km_s", "20, 40, 60, 80")
+        await type_into(pilot, "thruster-efficiency_table_eta", "0.5, 0.7, 0.8, 0.85")
+        assert not cell.has_class("-invalid")
+        assert app.values["thruster.efficiency_table_C_km_s"] == [20.0, 40.0, 60.0, 80.0]
+        mission = saturn_mission()
+        mission["thruster"]["efficiency_table_C_km_s"] = [20.0, 40.0, 60.0, 80.0]
+        mission["thruster"]["efficiency_table_eta"] = [0.5, 0.7, 0.8, 0.85]
+        assert_results_match(app, mission)

@@ -26,6 +26,14 @@ def _tmux(*args: str) -> str:
     return subprocess.run(["tmux", *args], capture_output=True, text=True, check=False).stdout
 
 
+def _type(session: str, *keys: str) -> None:
+    """Send keys one at a time, as a person types. (A single burst such as
+    ``BSpace BSpace x`` loses keys in Textual 8.2.8's input parser, in a bare Input too.)"""
+    for key in keys:
+        _tmux("send-keys", "-t", session, key)
+        time.sleep(0.05)
+
+
 def _wait_for(session: str, text: str, timeout: float = 20.0) -> str:
     deadline = time.monotonic() + timeout
     pane = ""
@@ -51,17 +59,16 @@ def test_real_terminal_session(tmp_path):
         pane = _wait_for(session, mu_L)
         assert "Powerplant specific mass" in pane and "μL" in pane
         # focus starts on the first cell; Tab to the duration (third field) and retype it
-        _tmux("send-keys", "-t", session, "Tab", "Tab")
-        time.sleep(0.3)
-        _tmux("send-keys", "-t", session, "1500", "Enter")
+        _type(session, "Tab", "Tab", "1", "5", "0", "0", "Enter")
         mission = saturn_mission()
         mission["mission"]["duration_days"] = 1500.0
         _wait_for(session, expected_cells(mission)["result-A-mu_L"])
         # a bad value: marked, results stale, nothing crashes
-        _tmux("send-keys", "-t", session, "BSpace", "BSpace", "BSpace", "BSpace", "x")
+        _type(session, "BSpace", "BSpace", "BSpace", "BSpace", "x")
         _wait_for(session, "STALE")
-        _tmux("send-keys", "-t", session, "Escape")
-        time.sleep(0.3)
+        _type(session, "Escape")
+        _wait_for(session, expected_cells(mission)["result-A-mu_L"])
+        assert "STALE" not in _tmux("capture-pane", "-p", "-t", session)
         # save with ctrl+s, then quit with ctrl+q (nothing unsaved: no question)
         _tmux("send-keys", "-t", session, "C-s")
         deadline = time.monotonic() + 10

@@ -22,11 +22,13 @@ from textual.widgets import Input, Label, Select
 from lowthrust_tui import schema
 from lowthrust_tui.app.bridge import format_input
 
+NUMERIC = ("float", "floats")
+
 
 def explain(field: schema.Field, message: str) -> str:
     """A refusal in words, always with the allowed range."""
     allowed = field.range_text()
-    if field.kind == "float" and allowed not in message:
+    if field.kind in NUMERIC and allowed not in message:
         message = f"{message} (allowed {allowed})"
     return message
 
@@ -90,7 +92,7 @@ class CellInput(Input):
     BINDINGS = [Binding("escape", "revert", "Revert cell", show=False, id="revert-cell")]
 
     def __init__(self, field: schema.Field, value: Any) -> None:
-        validators = [FieldValidator(field)] if field.kind == "float" else []
+        validators = [FieldValidator(field)] if field.kind in NUMERIC else []
         super().__init__(format_input(field, value), id=field.widget_id,
                          validators=validators, validate_on=["changed", "submitted"],
                          placeholder="—" if not field.required else "",
