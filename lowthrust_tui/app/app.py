@@ -106,6 +106,11 @@ class LowThrustApp(App):
                 else:
                     self.path = path
                     return mission, True
+            elif (preset := bridge.preset_named(str(mission_path))) is not None:
+                try:  # a preset by name: opened unsaved, so Save asks where
+                    return bridge.load_mission(preset), True
+                except bridge.FileProblem as error:
+                    self._startup_notes.append(("error", f"Could not open: {error.message}"))
             else:
                 self.path = path
                 self._startup_notes.append(

@@ -2,24 +2,18 @@
 
 No textual here and no physics: the app asks :mod:`lowthrust_tui.analysis` for numbers,
 :mod:`lowthrust_tui.missionfile` for files and :mod:`lowthrust_tui.report` for exports.
-Where the file or report module is not merged yet, a small stand-in keeps the app usable;
-each stand-in says so and goes away once the real module is present.
 """
 
 from __future__ import annotations
 
-import csv
-import io
-import json
 import math
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from lowthrust_tui import analysis, schema
+from lowthrust_tui import analysis, missionfile, schema
 from lowthrust_tui.analysis import VARIATION_TITLES  # noqa: F401 (re-exported)
 
-PRESET_NAME = "saturn-flyby-snap50.toml"
+PRESET_NAME = missionfile.DEFAULT_PRESET
 
 #: Variations in display order; "trajectory" is the shared trajectory block.
 VARIATIONS = ("A", "B", "C", "D")
@@ -127,14 +121,17 @@ def flatten(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
             for k, v in keys.items() if f"{s}.{k}" in schema.FIELDS_BY_PATH}
 
 
+def preset_named(name: str) -> Path | None:
+    """The file of a shipped preset by name (``jupiter-orbiter``), or None."""
+    try:
+        return missionfile.preset_path(name)
+    except KeyError:
+        return None
+
+
 def preset_path() -> Path | None:
     """The Saturn preset the app opens on, if the presets are installed."""
-    try:
-        path = resources.files("lowthrust_tui") / "presets" / PRESET_NAME
-    except (ModuleNotFoundError, TypeError):
-        return None
-    path = Path(str(path))
-    return path if path.is_file() else None
+    return preset_named(PRESET_NAME)
 
 
 class FileProblem(Exception):
@@ -147,64 +144,21 @@ class FileProblem(Exception):
 
 
 def load_mission(path: str | Path) -> dict[str, dict[str, Any]]:
-    """Read and validate a mission file (via :mod:`lowthrust_tui.missionfile`)."""
-    try:
-        from lowthrust_tui import missionfile
-    except ImportError:
-        return _fallback_load(Path(path))
+    """Read and validate a mission file (:func:`lowthrust_tui.missionfile.load`)."""
     try:
         return missionfile.load(path)
     except missionfile.MissionFileError as error:
-        raise FileProblem(str(error), getattr(error, "key", None)) from error
+        raise FileProblem(str(error), error.key) from error
     except OSError as error:
         raise FileProblem(f"{path}: {error.strerror or error}") from error
 
 
 def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
-    """Write a mission file (via :mod:`lowthrust_tui.missionfile`)."""
-    try:
-        from lowthrust_tui import missionfile
-    except ImportError:
-        return _fallback_save(mission, Path(path))
+    """Write a mission file (:func:`lowthrust_tui.missionfile.save`; keeps its comments)."""
     try:
         missionfile.save(mission, path)
-    except OSError as error:
-        raise FileProblem(f"{path}: {error.strerror or error}") from error
     except missionfile.MissionFileError as error:
-        raise FileProblem(str(error), getattr(error, "key", None)) from error
-
-
-def _fallback_load(path: Path) -> dict[str, dict[str, Any]]:
-    # Stand-in until lowthrust_tui.missionfile is merged: plain TOML + schema validation.
-    import tomllib
-
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as error:
-        raise FileProblem(f"{path}: {error.strerror or error}") from error
-    except tomllib.TOMLDecodeError as error:
-        raise FileProblem(f"{path}: {error}") from error
-    values = {}
-    for section, keys in data.items():
-        for key, value in (keys.items() if isinstance(keys, dict) else ()):
-            field = schema.FIELDS_BY_PATH.get(f"{section}.{key}")
-            if field is None:
-                raise FileProblem(f"{path}: unknown key {section}.{key}", f"{section}.{key}")
-            try:
-                values[field.path] = field.validate(value)
-            except schema.FieldError as error:
-                raise FileProblem(f"{path}: {error}", field.path) from error
-    for field in schema.FIELDS:
-        if field.path not in values and field.default is not None:
-            values[field.path] = field.default
-    return nest(values)
-
-
-def _fallback_save(mission: dict[str, dict[str, Any]], path: Path) -> None:
-    import tomli_w
-
-    try:
-        path.write_text(tomli_w.dumps(mission), encoding="utf-8")
+        raise FileProblem(str(error), error.key) from error
     except OSError as error:
         raise FileProblem(f"{path}: {error.strerror or error}") from error
 
@@ -236,62 +190,8 @@ EXPORT_FORMATS = {"markdown": ".md", "csv": ".csv", "json": ".json"}
 
 
 def export_text(report: dict[str, Any], fmt: str) -> str:
-    """The results as Markdown, CSV or JSON text (via :mod:`lowthrust_tui.report`)."""
-    try:
-        from lowthrust_tui import report as report_module
-    except ImportError:
-        report_module = None
-    name = {"markdown": "to_markdown", "csv": "to_csv", "json": "to_json"}[fmt]
-    if report_module is not None and hasattr(report_module, name):
-        return getattr(report_module, name)(report)
-    return {"markdown": _md, "csv": _csv, "json": _json}[fmt](report)
+    """The results as Markdown, CSV or JSON text (:mod:`lowthrust_tui.report`)."""
+    from lowthrust_tui import report as report_module
 
-
-def _rows(report):
-    table = quantities()
-    for key in trajectory_keys(table):
-        if key in report.get("trajectory", {}):
-            symbol, label, unit, fmt = quantity("trajectory", key, table)
-            yield "trajectory", symbol, label, format_number(report["trajectory"][key], fmt), unit
-    for variation in VARIATIONS:
-        block = report.get(variation)
-        if not block:
-            continue
-        for key in variation_keys(table):
-            if key in block:
-                symbol, label, unit, fmt = quantity(variation, key, table)
-                yield variation, symbol, label, format_number(block[key], fmt), unit
-
-
-def _md(report):
-    name = report.get("mission", {}).get("name", "")
-    lines = [f"# {name}", "", "| block | symbol | quantity | value | unit |",
-             "|---|---|---|---:|---|"]
-    lines += [f"| {b} | {s} | {lab} | {v} | {u} |" for b, s, lab, v, u in _rows(report)]
-    for variation in VARIATIONS:
-        block = report.get(variation)
-        if block and not block.get("feasible", True):
-            lines.append(f"\n{variation} infeasible: {block.get('reason', '')}")
-    lines += [f"- warning: {w}" for w in report.get("warnings", [])]
-    return "\n".join(lines) + "\n"
-
-
-def _csv(report):
-    out = io.StringIO()
-    writer = csv.writer(out)
-    writer.writerow(["block", "symbol", "quantity", "value", "unit"])
-    writer.writerows(_rows(report))
-    return out.getvalue()
-
-
-def _json(report):
-    def clean(value):
-        if isinstance(value, float) and not math.isfinite(value):
-            return None
-        if isinstance(value, dict):
-            return {k: clean(v) for k, v in value.items()}
-        if isinstance(value, list):
-            return [clean(v) for v in value]
-        return value
-
-    return json.dumps(clean(report), indent=2, ensure_ascii=False) + "\n"
+    return {"markdown": report_module.to_markdown, "csv": report_module.to_csv,
+            "json": report_module.to_json}[fmt](report)

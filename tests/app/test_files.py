@@ -186,3 +186,26 @@ async def test_new_file_path_starts_dirty_and_save_creates_it(tmp_path):
         await settle(pilot)
         assert target.is_file() and not app.dirty
     assert saturn_mission()  # the fixture file itself stays valid
+
+
+@pilot_test
+async def test_opens_on_the_saturn_preset_and_presets_by_name():
+    from lowthrust_tui import missionfile
+
+    from .conftest import expected_cells
+
+    app = LowThrustApp()
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        preset = missionfile.load(missionfile.preset_path(missionfile.DEFAULT_PRESET))
+        assert app.path is None and not app.dirty  # Save asks for a name: the preset stays
+        assert app.mission() == {s: v for s, v in preset.items() if v}
+        for widget_id, text in expected_cells(preset).items():
+            assert cell_text(app, widget_id) == text, widget_id
+        assert missionfile.DEFAULT_PRESET in app.sub_title
+    named = LowThrustApp("jupiter-orbiter")
+    async with named.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert named.path is None
+        jupiter = missionfile.load(missionfile.preset_path("jupiter-orbiter"))
+        assert named.mission() == {s: v for s, v in jupiter.items() if v}

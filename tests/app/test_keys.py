@@ -70,3 +70,32 @@ async def test_screen_keys_switch_views():
             await settle(pilot)
             assert app.current_mode == entry.name
             assert type(app.screen) is entry.load()
+
+
+@pilot_test
+async def test_plots_follow_edits_and_theme_changes():
+    from textual_plotext import PlotextPlot
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await pilot.press("f6")
+        await settle(pilot)
+        screen = app.screen
+        drawn = screen._drawn_for
+        assert drawn is app.report and screen._curves is not None
+        app.theme = "textual-light"
+        await settle(pilot)
+        assert len(screen.query(PlotextPlot)) == 4
+        await pilot.press("f5")
+        await settle(pilot)
+        cell = app.screen.query_one("#powerplant-specific_mass_kg_per_kw")
+        cell.focus()
+        cell.value = "30"
+        await pilot.press("enter")
+        await settle(pilot)
+        await pilot.press("f6")
+        await settle(pilot)
+        assert screen._drawn_for is app.report and app.report is not drawn
+        x, curves = screen._curves["powerplant.specific_mass_kg_per_kw"]
+        assert curves["mu_L"].shape == x.shape

@@ -51,7 +51,7 @@ def test_real_terminal_session(tmp_path):
     work.write_text(SATURN.read_text())
     # The environment goes in the command: a running tmux server ignores the client's.
     command = (f"env PYTHONPATH={shlex.quote(str(ROOT))} TERM=xterm-256color "
-               f"{shlex.quote(sys.executable)} -m lowthrust_tui.app {shlex.quote(str(work))}")
+               f"{shlex.quote(sys.executable)} -m lowthrust_tui {shlex.quote(str(work))}")
     subprocess.run(["tmux", "new-session", "-d", "-s", session, "-x", "120", "-y", "40",
                     "-c", str(tmp_path), command], check=True)
     try:
