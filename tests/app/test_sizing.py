@@ -175,6 +175,13 @@ async def test_tab_moves_between_cells_and_commits():
         await pilot.press("tab")
         await settle(pilot)
         assert app.values["mission.duration_days"] == 1200.0
+        # arriving in a cell selects it: typing replaces the whole value
+        await pilot.press("shift+tab")
+        await pilot.pause()
+        assert app.focused.id == "mission-duration_days"
+        await pilot.press("9", "0", "0", "enter")
+        await settle(pilot)
+        assert app.values["mission.duration_days"] == 900.0
 
 
 @pilot_test

@@ -57,6 +57,7 @@ class SizingScreen(Screen):
 
     def _show_results(self, *_):
         self.query_one(ResultsPanel).show(self.app.report, self.app.stale, self.app.stale_why())
+        self._fit_help()
         problem = self.app.problem
         marks = dict(self.app.invalid)
         if problem is not None and problem.path in schema.FIELDS_BY_PATH:
@@ -66,6 +67,20 @@ class SizingScreen(Screen):
             if marks.get(path) != self._marked.get(path):
                 form.cell(schema.FIELDS_BY_PATH[path]).show_problem(marks.get(path, ""))
         self._marked = marks
+
+    #: symbol + name + value + unit columns (app.tcss) and the narrowest useful help column
+    ROW_FIXED, HELP_MIN = 8 + 27 + 17 + 11, 12
+
+    def _fit_help(self) -> None:
+        """Hide the help column when the results leave it too narrow to read."""
+        form = self.query_one(MissionForm)
+        results = self.query_one(ResultsPanel)
+        width = results.styles.width.value if results.styles.width else 42
+        room = self.size.width - int(width) - 2 - self.ROW_FIXED
+        form.set_class(room < self.HELP_MIN, "-no-help")
+
+    def on_resize(self, _event) -> None:
+        self._fit_help()
 
     def _reload(self, *_):
         self.query_one(MissionForm).show_values(self.app.values)

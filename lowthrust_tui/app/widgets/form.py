@@ -18,6 +18,7 @@ from textual.geometry import Size
 from textual.message import Message
 from textual.validation import ValidationResult, Validator
 from textual.widgets import Input, Label, Select
+from textual.widgets._input import Selection
 
 from lowthrust_tui import schema
 from lowthrust_tui.app.bridge import format_input
@@ -114,6 +115,17 @@ class CellInput(Input):
     def _show_start(self) -> None:
         if not self.has_focus:
             self.cursor_position = 0
+
+    def on_focus(self, event) -> None:
+        # select all as Input does, but with the cursor at the start so a long value shows
+        # its beginning; typing still replaces the whole value
+        # (Input's own focus handler runs after this one: adjust once it has)
+        if self.select_on_focus and not event.from_app_focus:
+            self.call_next(self._select_from_start)
+
+    def _select_from_start(self) -> None:
+        if self.has_focus and self.selection == Selection(0, len(self.value)) and self.value:
+            self.selection = Selection(len(self.value), 0)
 
     def action_revert(self) -> None:
         self.post_message(CellReverted(self.field))

@@ -98,7 +98,7 @@ class ResultsPanel(VerticalScroll, can_focus=False):
         profile = trajectory.get("profile", "")
         self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
         shown = [v for v in bridge.VARIATIONS if report.get(v)]
-        width = max(42, 19 + 11 * len(shown))
+        width = max(42, 17 + 10 * len(shown))
         if self.styles.width is None or self.styles.width.value != width:
             self.styles.width = width
         present = set()
