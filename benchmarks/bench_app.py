@@ -5,8 +5,9 @@ Run from the repository root::
     python benchmarks/bench_app.py
 
 * cold start: a fresh interpreter, ``LowThrustApp(file).run(headless=True)``, timed from
-  process launch to the first frame (``call_after_refresh`` in ``on_mount``) and to the
-  first frame with results on it; also whether scipy/plotext were imported by then.
+  process launch to the first frame holding the form (the sizing screen's
+  ``call_after_refresh`` hook, ``first_solve``) and to the first frame with results on it;
+  also whether scipy/plotext were imported by the first frame.
 * edit latency: in one running app (``run_test``, 120x40), insert one character into the
   αw cell as a keystroke does and time until the μL result cell holds the new number and
   the next frame has been written (``App._display``); for the closed-form GM path and for
@@ -35,19 +36,20 @@ t_imported = time.time()
 marks = {}
 
 class Timed(LowThrustApp):
-    def on_mount(self):
-        self.call_after_refresh(self._first)  # queued before the app's first solve
-        super().on_mount()
-    def _first(self):
-        marks["first_frame"] = time.time()
-        marks["scipy_at_first_frame"] = "scipy.optimize" in sys.modules
-        marks["plotext_at_first_frame"] = "plotext" in sys.modules
-        self.set_interval(0.005, self._results)
+    def first_solve(self):
+        # called by the sizing screen after its first paint: the first frame with the form
+        if "first_frame" not in marks:
+            marks["first_frame"] = time.time()
+            marks["scipy_at_first_frame"] = "scipy.optimize" in sys.modules
+            marks["plotext_at_first_frame"] = "plotext" in sys.modules
+            self.set_interval(0.005, self._results)
+        super().first_solve()
     def _results(self):
         if self.report is not None and "results" not in marks:
             def done():
                 marks["results"] = time.time()
                 self.exit()
+            marks["results"] = 0
             self.call_after_refresh(done)
 
 Timed(sys.argv[1]).run(headless=True, size=(120, 40))

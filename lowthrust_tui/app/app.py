@@ -135,8 +135,14 @@ class LowThrustApp(App):
         self.switch_mode("sizing")
         for severity, text in self._startup_notes:
             self.notify(text, severity=severity, timeout=10)
-        # first paint the form, then solve (the first solve imports scipy)
-        self.call_after_refresh(self.solve_now)
+        # the sizing screen asks for the first solve once it has painted (first_solve);
+        # the timer is a fallback should another view come first
+        self.set_timer(1.0, self.first_solve)
+
+    def first_solve(self) -> None:
+        """Solve once the form is on screen (the first solve imports scipy: paint first)."""
+        if self._seq == 0:
+            self.solve_now()
 
     @property
     def dirty(self) -> bool:

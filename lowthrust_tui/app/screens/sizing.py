@@ -52,6 +52,7 @@ class SizingScreen(Screen):
         self.watch(self.app, "generation", self._reload, init=False)
         self._show_results()
         self.query_one(MissionForm).cell(schema.FIELDS[0]).focus()
+        self.call_after_refresh(self.app.first_solve)
 
     # --- the app's state, shown ----------------------------------------------------------
 
