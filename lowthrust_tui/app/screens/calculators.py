@@ -1,0 +1,484 @@
+"""Calculator screens: the shared form-and-results machinery.
+
+Every calculator is a :class:`CalculatorScreen` subclass that declares its inputs
+(:class:`Param`), its result rows (:class:`Quantity`, :class:`Heading`) and result columns,
+and a ``compute(values)`` that calls the engine and returns a :class:`CalcResult`. The base
+class builds the form (symbol, name, value, unit, one-line help, as in the handbook), checks
+every keystroke with a validator (an invalid input gets Textual's ``-invalid`` class and the
+message line says why; the engine only ever sees valid values and the last good results stay,
+marked stale), and updates the result cells on every valid edit. No physics here: the numbers
+come from :mod:`lowthrust_tui.engine`.
+
+Stable ids: inputs ``calc-<name>-<param>``, result cells ``calc-<name>-<quantity>`` (one
+column) or ``calc-<name>-<column>-<quantity>`` (side-by-side columns), the message line
+``calc-<name>-message``.
+
+The concrete screens live in ``spirals.py``, ``orbit_transfer.py``, ``offsets.py``,
+``approach.py`` and ``escape.py``; :data:`CALCULATOR_MODULES` lists them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+from textual import on, work
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Grid, Horizontal, Vertical, VerticalScroll
+from textual.screen import Screen
+from textual.validation import ValidationResult, Validator
+from textual.widget import Widget
+from textual.widgets import Footer, Header, Input, Label, Select, Static
+
+__all__ = [
+    "CALCULATOR_MODULES",
+    "CalcResult",
+    "CalculatorScreen",
+    "Heading",
+    "Param",
+    "Quantity",
+    "RangeValidator",
+    "format_value",
+]
+
+#: the modules holding one calculator screen each (each has ``SCREEN_INFO``)
+CALCULATOR_MODULES = (
+    "lowthrust_tui.app.screens.spirals",
+    "lowthrust_tui.app.screens.orbit_transfer",
+    "lowthrust_tui.app.screens.offsets",
+    "lowthrust_tui.app.screens.approach",
+    "lowthrust_tui.app.screens.escape",
+)
+
+DASH = "—"
+
+
+def format_value(value: Any, digits: int = 5) -> str:
+    """A result as shown in a cell: ``digits`` significant figures, NaN as a dash."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, str):
+        return value
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return str(value)
+    if math.isnan(number):
+        return DASH
+    if math.isinf(number):
+        return "∞" if number > 0 else "-∞"
+    return f"{number:.{digits}g}"
+
+
+@dataclass(frozen=True)
+class Param:
+    """One input of a calculator form.
+
+    ``choices`` (value, label) pairs make a Select; otherwise a number Input with the
+    inclusive (or exclusive) range ``minimum``..``maximum``; ``optional`` allows a blank
+    (the value is then None).
+    """
+
+    key: str
+    symbol: str
+    label: str
+    unit: str = ""
+    default: Any = None
+    minimum: float | None = None
+    maximum: float | None = None
+    min_exclusive: bool = False
+    max_exclusive: bool = False
+    choices: tuple[tuple[str, Any], ...] = ()
+    optional: bool = False
+    help: str = ""
+
+    @property
+    def is_choice(self) -> bool:
+        return bool(self.choices)
+
+    def range_text(self) -> str:
+        """The allowed values in words, e.g. ``0 < value <= 500``."""
+        parts = []
+        if self.minimum is not None:
+            parts.append(f"{self.minimum:g} {'<' if self.min_exclusive else '<='} ")
+        parts.append("value")
+        if self.maximum is not None:
+            parts.append(f" {'<' if self.max_exclusive else '<='} {self.maximum:g}")
+        text = "".join(parts) if len(parts) > 1 else "any number"
+        return text + (" (or blank)" if self.optional else "")
+
+    def parse(self, text: str) -> float | None:
+        """The number typed (None for an allowed blank); ValueError if it is refused."""
+        text = text.strip().replace("_", "")
+        if not text:
+            if self.optional:
+                return None
+            raise ValueError("a value is needed")
+        try:
+            number = float(text)
+        except ValueError:
+            raise ValueError("must be a number") from None
+        if not math.isfinite(number):
+            raise ValueError("must be a finite number")
+        low = self.minimum is not None and (
+            number < self.minimum or (self.min_exclusive and number == self.minimum)
+        )
+        high = self.maximum is not None and (
+            number > self.maximum or (self.max_exclusive and number == self.maximum)
+        )
+        if low or high:
+            raise ValueError(f"out of range: allowed {self.range_text()}")
+        return number
+
+    def default_text(self) -> str:
+        return "" if self.default is None else f"{self.default:g}"
+
+
+class RangeValidator(Validator):
+    """Textual validator for a :class:`Param`: a finite number in its range."""
+
+    def __init__(self, param: Param):
+        super().__init__()
+        self.param = param
+
+    def validate(self, value: str) -> ValidationResult:
+        try:
+            self.param.parse(value)
+        except ValueError as error:
+            return self.failure(str(error), value)
+        return self.success()
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One result row: ``key`` (part of the cell id), symbol, name, unit."""
+
+    key: str
+    symbol: str
+    label: str
+    unit: str = ""
+    digits: int = 5
+
+
+@dataclass(frozen=True)
+class Heading:
+    """A heading row in the results table."""
+
+    text: str
+
+
+@dataclass
+class CalcResult:
+    """What ``compute`` returns: cell values keyed ``quantity`` or ``column-quantity``,
+    notes (infeasibility reasons, warnings) and anything the plots need."""
+
+    cells: dict[str, Any]
+    notes: list[str] = field(default_factory=list)
+    plot: Any = None
+
+
+class CalculatorScreen(Screen):
+    """A handbook-style form on the left, live results (and plots) on the right."""
+
+    NAME: ClassVar[str] = "calc"
+    TITLE_TEXT: ClassVar[str] = "Calculator"
+    SOURCE: ClassVar[str] = ""
+    PARAMS: ClassVar[tuple[Param, ...]] = ()
+    COLUMNS: ClassVar[tuple[tuple[str, str], ...]] = (("value", "Value"),)
+    QUANTITIES: ClassVar[tuple[Quantity | Heading, ...]] = ()
+    #: True: compute in a worker thread (the integrations); False: on the UI thread (instant)
+    SLOW: ClassVar[bool] = False
+    #: True: a plot under the results, drawn from ``CalcResult.plot`` (see :meth:`draw_plots`)
+    PLOT: ClassVar[bool] = False
+    COLUMN_WIDTH: ClassVar[int] = 10
+    LABEL_WIDTH: ClassVar[int] = 20
+    SYMBOL_WIDTH: ClassVar[int] = 6
+    UNIT_WIDTH: ClassVar[int] = 6
+
+    BINDINGS = [
+        Binding("escape", "close", "Back", tooltip="Close the calculator", id="calc-close"),
+    ]
+
+    DEFAULT_CSS = """
+    CalculatorScreen #calc-body { height: 1fr; }
+    CalculatorScreen #calc-form {
+        width: 48; height: 1fr; border: round $primary-muted; border-title-color: $text-primary;
+        padding: 0 1;
+    }
+    CalculatorScreen .calc-field { height: 1; margin-bottom: 1; }
+    CalculatorScreen .calc-symbol { width: 5; text-style: bold; color: $text-accent; }
+    CalculatorScreen .calc-label { width: 20; }
+    CalculatorScreen .calc-field Input { width: 12; }
+    CalculatorScreen .calc-field Select { width: 12; }
+    CalculatorScreen .calc-field Select > SelectCurrent { width: 12; }
+    CalculatorScreen .calc-field Select > SelectOverlay { width: 24; }
+    CalculatorScreen .calc-unit { width: 1fr; color: $text-muted; padding-left: 1; }
+    CalculatorScreen .calc-message { height: auto; color: $text-warning; }
+    CalculatorScreen .calc-message.-error { color: $text-error; }
+    CalculatorScreen .calc-help { height: auto; color: $text-muted; margin-top: 1; }
+    CalculatorScreen #calc-right { width: 1fr; height: 1fr; }
+    CalculatorScreen #calc-results {
+        height: auto; max-height: 100%; border: round $primary-muted;
+        border-title-color: $text-primary; padding: 0 1;
+    }
+    CalculatorScreen #calc-results.-stale { border: round $warning; opacity: 70%; }
+    CalculatorScreen #calc-grid { height: auto; grid-rows: 1; grid-gutter: 0 1; }
+    CalculatorScreen .calc-head { text-style: bold; color: $text-primary; }
+    CalculatorScreen .calc-heading { text-style: bold; color: $text-secondary; }
+    CalculatorScreen .calc-sym { color: $text-accent; }
+    CalculatorScreen .calc-cell { width: 100%; text-align: right; }
+    CalculatorScreen .calc-unitcell { color: $text-muted; }
+    CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
+    CalculatorScreen .calc-plot { height: 1fr; min-height: 12; }
+    """
+
+    def __init__(self, *, name: str | None = None, id: str | None = None,
+                 classes: str | None = None, **values: Any) -> None:
+        """``values`` override the defaults of the form, by parameter key."""
+        super().__init__(name=name, id=id, classes=classes)
+        self._params = {p.key: p for p in self.PARAMS}
+        unknown = set(values) - set(self._params)
+        if unknown:
+            raise ValueError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
+        self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
+        self.values.update(values)
+        self.errors: dict[str, str] = {}
+        self.result: CalcResult | None = None
+        self._by_widget_id = {self.input_id(p.key): p for p in self.PARAMS}
+
+    # ------------------------------------------------------------------ ids
+    def input_id(self, key: str) -> str:
+        return f"calc-{self.NAME}-{key}"
+
+    def cell_id(self, quantity: str, column: str | None = None) -> str:
+        if column is None or len(self.COLUMNS) == 1:
+            return f"calc-{self.NAME}-{quantity}"
+        return f"calc-{self.NAME}-{column}-{quantity}"
+
+    def _cell_key(self, quantity: str, column: str) -> str:
+        return quantity if len(self.COLUMNS) == 1 else f"{column}-{quantity}"
+
+    # ------------------------------------------------------------------ layout
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with Horizontal(id="calc-body"):
+            with VerticalScroll(id="calc-form") as form:
+                form.border_title = "Inputs"
+                for param in self.PARAMS:
+                    yield from self._compose_param(param)
+                yield Static("", id=f"calc-{self.NAME}-message", classes="calc-message")
+                yield Static("", id=f"calc-{self.NAME}-help", classes="calc-help")
+                if self.SOURCE:
+                    yield Static(self.SOURCE, classes="calc-source")
+            with Vertical(id="calc-right"):
+                with VerticalScroll(id="calc-results") as results:
+                    results.border_title = "Results"
+                    yield Grid(*self._result_cells(), id="calc-grid")
+                if self.PLOT:
+                    from textual_plotext import PlotextPlot
+
+                    yield PlotextPlot(id=f"calc-{self.NAME}-plot", classes="calc-plot")
+                yield from self.compose_extra()
+        yield Footer()
+
+    def _compose_param(self, param: Param) -> ComposeResult:
+        tooltip = f"{param.label}: {param.help}" if param.help else param.label
+        with Horizontal(classes="calc-field"):
+            yield Label(param.symbol, classes="calc-symbol")
+            yield Label(param.label, classes="calc-label")
+            value = self.values[param.key]
+            if param.is_choice:
+                widget: Widget = Select(
+                    [(label, choice) for choice, label in param.choices],
+                    value=value, allow_blank=False, id=self.input_id(param.key),
+                    compact=True,
+                )
+            else:
+                text = "" if value is None else f"{value:g}"
+                widget = Input(
+                    text, id=self.input_id(param.key), validators=[RangeValidator(param)],
+                    placeholder="blank" if param.optional else "", compact=True,
+                )
+            widget.tooltip = f"{tooltip}\nAllowed: {param.range_text()}" if not \
+                param.is_choice else tooltip
+            yield widget
+            yield Label(param.unit, classes="calc-unit")
+
+    def _result_cells(self) -> list[Widget]:
+        n_cols = len(self.COLUMNS)
+        cells: list[Widget] = [Label("", classes="calc-head"), Label("Quantity",
+                               classes="calc-head")]
+        cells += [Label(title, classes="calc-head calc-cell") for _, title in self.COLUMNS]
+        cells.append(Label("Unit", classes="calc-head"))
+        for row in self.QUANTITIES:
+            if isinstance(row, Heading):
+                heading = Label(row.text, classes="calc-heading")
+                heading.styles.column_span = n_cols + 3
+                cells.append(heading)
+                continue
+            cells.append(Label(row.symbol, classes="calc-sym"))
+            cells.append(Label(row.label))
+            for column, _ in self.COLUMNS:
+                cells.append(Label("", id=self.cell_id(row.key, column), classes="calc-cell"))
+            cells.append(Label(row.unit, classes="calc-unitcell"))
+        return cells
+
+    def compose_extra(self) -> ComposeResult:
+        """Widgets under the results (plots). Override."""
+        yield from ()
+
+    def on_mount(self) -> None:
+        grid = self.query_one("#calc-grid", Grid)
+        n_cols = len(self.COLUMNS)
+        grid.styles.grid_size_columns = n_cols + 3
+        widths = ([str(self.SYMBOL_WIDTH), str(self.LABEL_WIDTH)]
+                  + [str(self.COLUMN_WIDTH)] * n_cols + [str(self.UNIT_WIDTH)])
+        grid.styles.grid_columns = " ".join(widths)
+        self.sub_title = self.TITLE_TEXT
+        self.recompute()
+
+    # ------------------------------------------------------------------ editing
+    @on(Input.Changed)
+    def _input_changed(self, event: Input.Changed) -> None:
+        param = self._by_widget_id.get(event.input.id or "")
+        if param is None:
+            return
+        event.stop()
+        try:
+            self.values[param.key] = param.parse(event.value)
+        except ValueError as error:
+            self.errors[param.key] = str(error)
+        else:
+            self.errors.pop(param.key, None)
+        self.recompute()
+
+    @on(Select.Changed)
+    def _select_changed(self, event: Select.Changed) -> None:
+        param = self._by_widget_id.get(event.select.id or "")
+        if param is None or event.value is Select.NULL:
+            return
+        event.stop()
+        self.values[param.key] = event.value
+        self.recompute()
+
+    def on_descendant_focus(self, event) -> None:
+        widget_id = getattr(event.widget, "id", None) or ""
+        param = self._by_widget_id.get(widget_id)
+        if param is not None:
+            text = f"{param.symbol}  {param.label}: {param.help}" if param.help else param.label
+            if not param.is_choice:
+                text += f"\nAllowed: {param.range_text()}"
+            self.query_one(f"#calc-{self.NAME}-help", Static).update(text)
+
+    def action_close(self) -> None:
+        """Back to where the calculator was opened from."""
+        if self.is_current and len(self.app.screen_stack) > 1:
+            self.dismiss()
+
+    # ------------------------------------------------------------------ computing
+    def compute(self, values: dict[str, Any]) -> CalcResult:
+        """Call the engine with the valid ``values``; override."""
+        raise NotImplementedError
+
+    def recompute(self) -> None:
+        """Recompute from the current valid values, or mark the results stale."""
+        message = self.query_one(f"#calc-{self.NAME}-message", Static)
+        results = self.query_one("#calc-results")
+        if self.errors:
+            lines = [f"{self._params[k].symbol} ({self._params[k].label}): {why}"
+                     for k, why in self.errors.items()]
+            message.update("\n".join(lines) + "\nResults are stale (last valid input).")
+            message.add_class("-error")
+            results.add_class("-stale")
+            results.border_title = "Results (stale)"
+            return
+        message.remove_class("-error")
+        if self.SLOW:
+            results.border_title = "Results (computing...)"
+            self._compute_in_thread(dict(self.values))
+        else:
+            self._show(self._safe_compute(dict(self.values)))
+
+    def _safe_compute(self, values: dict[str, Any]) -> CalcResult:
+        try:
+            return self.compute(values)
+        except Exception as error:  # the engine refused: an answer, never a crash
+            return CalcResult(cells={}, notes=[f"Cannot compute: {error}"])
+
+    @work(thread=True, exclusive=True, group="calc")
+    def _compute_in_thread(self, values: dict[str, Any]) -> None:
+        from textual.worker import get_current_worker
+
+        result = self._safe_compute(values)
+        if not get_current_worker().is_cancelled:
+            self.app.call_from_thread(self._show_if_current, values, result)
+
+    def _show_if_current(self, values: dict[str, Any], result: CalcResult) -> None:
+        if values == self.values and not self.errors:
+            self._show(result)
+
+    def _show(self, result: CalcResult) -> None:
+        self.result = result
+        digits = {q.key: q.digits for q in self.QUANTITIES if isinstance(q, Quantity)}
+        for row in self.QUANTITIES:
+            if isinstance(row, Heading):
+                continue
+            for column, _ in self.COLUMNS:
+                value = result.cells.get(self._cell_key(row.key, column))
+                cell = self.query_one("#" + self.cell_id(row.key, column), Label)
+                cell.update(format_value(value, digits.get(row.key, 5)))
+        message = self.query_one(f"#calc-{self.NAME}-message", Static)
+        message.update("\n".join(result.notes))
+        results = self.query_one("#calc-results")
+        results.remove_class("-stale")
+        results.border_title = "Results"
+        self.draw_plots(result)
+
+    def draw_plots(self, result: CalcResult) -> None:
+        """Redraw the plot from ``result.plot``: a dict with ``x``, ``series`` {label: y},
+        optional ``point`` (x, y) marked "current", ``title``, ``xlabel``, ``ylabel``,
+        ``xlog``, ``ylog``; or ``None`` (nothing to plot). NaN points are left out."""
+        if not self.PLOT:
+            return
+        import numpy as np
+        from textual_plotext import PlotextPlot
+
+        plot = self.query_one(f"#calc-{self.NAME}-plot", PlotextPlot)
+        plt = plot.plt
+        plt.clear_data()
+        plt.clear_figure()
+        data = result.plot
+        if not data:
+            plt.title("Nothing to plot for these inputs")
+            plot.refresh()
+            return
+        xlog, ylog = data.get("xlog", False), data.get("ylog", False)
+        for label, y in data["series"].items():
+            x = np.asarray(data.get("xs", {}).get(label, data.get("x")), dtype=float)
+            y = np.asarray(y, dtype=float)
+            ok = np.isfinite(x) & np.isfinite(y)
+            if xlog:
+                ok &= x > 0
+            if ylog:
+                ok &= y > 0
+            if ok.any():
+                plt.plot(x[ok].tolist(), y[ok].tolist(), label=label, marker="braille")
+        point = data.get("point")
+        if point is not None and all(np.isfinite(point)):
+            plt.scatter([float(point[0])], [float(point[1])], label="current", marker="●")
+        if xlog:
+            plt.xscale("log")
+        if ylog:
+            plt.yscale("log")
+        plt.title(data.get("title", ""))
+        plt.xlabel(data.get("xlabel", ""))
+        plt.ylabel(data.get("ylabel", ""))
+        plot.refresh()
+
+    def cell_text(self, quantity: str, column: str | None = None) -> str:
+        """The text shown in a result cell (for tests and copying)."""
+        return str(self.query_one("#" + self.cell_id(quantity, column), Label).content)

@@ -1,0 +1,105 @@
+"""Hyperbolic-offsets calculator: the exact correction factors beside the printed fits
+(Section IV, Eqs. 14-25; Appendix B)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from lowthrust_tui.engine import (
+    PLANETS,
+    hyperbolic_capture_mass_fraction,
+    hyperbolic_departure_mass_fraction,
+    hyperbolic_offsets,
+    intercept_time,
+)
+
+from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+
+__all__ = ["SCREEN_INFO", "OffsetsScreen"]
+
+SCREEN_INFO = {
+    "name": "offsets",
+    "title": "Hyperbolic offsets",
+    "key": "f9",
+    "help": "Low-thrust hyperbolic departure: velocity and position offsets δV, δR from the "
+            "exact correction factors D, C beside the fits of Eqs. 24-25 and their error; "
+            "the intercept time G (Appendix B).",
+}
+
+_PLANET_CHOICES = tuple((key.casefold(), key) for key in PLANETS if key != "Sun")
+
+
+def _error_percent(fit: float, exact: float) -> float:
+    if not (math.isfinite(fit) and math.isfinite(exact)) or exact == 0:
+        return math.nan
+    return 100.0 * (fit - exact) / exact
+
+
+class OffsetsScreen(CalculatorScreen):
+    """δV, δR, D, C exact and fitted, G exact and fitted (B-18), mass fractions."""
+
+    NAME = "offsets"
+    TITLE_TEXT = "Hyperbolic offsets: exact beside the fits (Sec. IV, Eqs. 14-25, App. B)"
+    SOURCE = ("x = V∞ (fμ)^-¼, δV = V∞ + D (fμ)^¼, δR = C (μ/f)^½. Exact D, C from the "
+              "elliptic integrals; fits D = a r^x + b s^x (Eq. 24), C = a e^(-r x²) + "
+              "b e^(-s x²) (Eq. 25), G fit Eq. B-18 (it does not reproduce G).")
+    COLUMNS = (("exact", "Exact"), ("fit", "Fit"), ("error", "Error %"))
+    COLUMN_WIDTH = 11
+    LABEL_WIDTH = 18
+    UNIT_WIDTH = 5
+    QUANTITIES = (
+        Heading("Correction factors and offsets"),
+        Quantity("x", "x", "V∞ (fμ)^-¼"),
+        Quantity("U0", "U₀", "Energy x²/2"),
+        Quantity("D", "D", "Velocity factor"),
+        Quantity("C", "C", "Position factor"),
+        Quantity("dV", "δV", "Velocity offset", "km/s"),
+        Quantity("dR", "δR", "Position offset", "km"),
+        Quantity("G", "G", "Intercept time"),
+        Quantity("t_1", "t₁", "G (μ/f³)^¼", "days"),
+        Heading("Planetary phase mass fraction (Eqs. 21-23)"),
+        Quantity("mu_1D", "μ₁D", "Departure"),
+        Quantity("mu_1C", "μ₁C", "Capture"),
+    )
+    PARAMS = (
+        Param("planet", "", "Planet", choices=_PLANET_CHOICES, default="earth",
+              help="Gravitational parameter μ from the planet table."),
+        Param("v_inf", "V∞", "Hyperbolic excess", "km/s", 1.0, minimum=0.0, maximum=100.0,
+              help="Initial hyperbolic excess speed V∞0 (after a high-thrust burn)."),
+        Param("accel", "f", "Thrust acceleration", "m/s²", 1e-3, minimum=0.0,
+              min_exclusive=True, maximum=100.0,
+              help="Thrust acceleration F/m (departure: F/m₀; capture: F/m at arrival)."),
+        Param("C", "C", "Exhaust velocity", "km/s", 50.0, minimum=0.0, min_exclusive=True,
+              maximum=1000.0, help="For the mass fractions μ₁D, μ₁C."),
+    )
+
+    def compute(self, values: dict[str, Any]) -> CalcResult:
+        mu = PLANETS[values["planet"]].mu
+        f = values["accel"] * 1e-3  # km/s^2, the engine's unit
+        ex = hyperbolic_offsets(values["v_inf"], f, mu, exact=True)
+        ft = hyperbolic_offsets(values["v_inf"], f, mu, exact=False)
+        g = intercept_time(ex.U0)
+        cells: dict[str, Any] = {
+            "exact-x": ex.x, "exact-U0": ex.U0,
+            "exact-D": ex.D, "fit-D": ft.D, "exact-C": ex.C, "fit-C": ft.C,
+            "exact-dV": ex.dV, "fit-dV": ft.dV, "exact-dR": ex.dR, "fit-dR": ft.dR,
+            "exact-G": g.G, "fit-G": g.G_fit, "exact-t_1": ex.t_1,
+        }
+        for key in ("D", "C", "dV", "dR", "G"):
+            cells[f"error-{key}"] = _error_percent(cells[f"fit-{key}"], cells[f"exact-{key}"])
+        notes = [] if ex.feasible else [ex.reason]
+        for exact, column in ((True, "exact"), (False, "fit")):
+            dep = hyperbolic_departure_mass_fraction(values["v_inf"], f, mu, values["C"],
+                                                     exact=exact)
+            cap = hyperbolic_capture_mass_fraction(values["v_inf"], f, mu, values["C"],
+                                                   exact=exact)
+            cells[f"{column}-mu_1D"] = dep.mu_1
+            cells[f"{column}-mu_1C"] = cap.mu_1
+            if exact and not dep.feasible:
+                notes.append(f"Departure: {dep.reason}")
+        for key in ("mu_1D", "mu_1C"):
+            cells[f"error-{key}"] = _error_percent(cells[f"fit-{key}"], cells[f"exact-{key}"])
+        if ex.feasible and ex.x > 3.0:
+            notes.append(f"x = {ex.x:.3g} > 3: the printed fits miss their claimed 1 %.")
+        return CalcResult(cells=cells, notes=notes)

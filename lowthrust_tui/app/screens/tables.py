@@ -1,0 +1,356 @@
+"""Tables view: the handbook's tables to browse, and a row to use in the mission.
+
+Tabs for Table IV-1 (heliocentric fits), IV-3 (spiral fits), IV-4 (Earth orbit transfers),
+III-1 and III-3 (thruster specific mass) and the planet constants, each a DataTable with the
+units in the headers and the table's name and source above it. Enter on a row posts
+:class:`UseTableRow` to the app with the mission-file key paths and values to apply, then
+closes the view (``dismiss`` returns the same dict to a ``push_screen`` callback). On Table
+IV-3 and the planets, ``d`` and ``a`` choose departure or arrival explicitly; Enter uses the
+departure unless the row's planet is the mission's target.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from rich.text import Text
+from textual import on
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.message import Message
+from textual.screen import Screen
+from textual.widgets import DataTable, Footer, Header, Static, TabbedContent, TabPane
+
+from lowthrust_tui.engine import (
+    PLANETS,
+    THRUSTER_MASS_MODEL_NAMES,
+    DampedCosineThrusterMass,
+    heliocentric_fits,
+    orbit_transfer_table,
+    spiral_fits,
+    thruster_mass_model,
+)
+
+__all__ = ["SCREEN_INFO", "TABLE_IDS", "TablesScreen", "UseTableRow"]
+
+SCREEN_INFO = {
+    "name": "tables",
+    "title": "Tables",
+    "key": "f6",
+    "help": "Browse Tables IV-1, IV-3, IV-4, III-1, III-3 and the planet constants; Enter "
+            "uses the row in the mission (d/a: as departure/arrival).",
+}
+
+#: tab id -> DataTable id
+TABLE_IDS = {
+    "tab-iv1": "table-iv1",
+    "tab-iv3": "table-iv3",
+    "tab-iv4": "table-iv4",
+    "tab-iii1": "table-iii1",
+    "tab-iii3": "table-iii3",
+    "tab-planets": "table-planets",
+}
+
+# The mission schema's choices (kept in step with lowthrust_tui.schema).
+_HELIOCENTRIC_TARGETS = ("mercury", "jupiter", "saturn", "uranus")
+_NODES_KM_S = (20.0, 60.0, 100.0)
+_ALPHA_F_HEADERS = tuple(f"α_F({c:g})\n[kg/kW]" for c in _NODES_KM_S)
+
+
+@dataclass
+class UseTableRow(Message):
+    """Apply these mission-file values: ``{"departure.planet": "earth", ...}``."""
+
+    path_values: dict[str, object]
+
+
+def _fmt(value: float, digits: int = 6) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "—"
+    return f"{value:.{digits}g}"
+
+
+def _numeric(text: object) -> bool:
+    try:
+        float(str(text))
+    except ValueError:
+        return False
+    return True
+
+
+class TablesScreen(Screen):
+    """The handbook's tables; Enter on a row uses it in the mission."""
+
+    BINDINGS = [
+        Binding("escape", "close", "Back", tooltip="Close the tables", id="tables-close"),
+        Binding("right_square_bracket", "switch_tab(1)", "Next table",
+                tooltip="Show the next table", id="tables-next"),
+        Binding("left_square_bracket", "switch_tab(-1)", "Previous table",
+                tooltip="Show the previous table", id="tables-previous"),
+        *(Binding(str(i + 1), f"show_tab({i})", f"Table {i + 1}", show=False,
+                  id=f"tables-show-{i + 1}") for i in range(len(TABLE_IDS))),
+        Binding("d", "use('departure')", "Use as departure",
+                tooltip="Use the planet / parking radius for the departure spiral",
+                id="tables-use-departure"),
+        Binding("a", "use('arrival')", "Use as arrival",
+                tooltip="Use the planet / parking radius for the arrival (capture) spiral",
+                id="tables-use-arrival"),
+    ]
+
+    DEFAULT_CSS = """
+    TablesScreen TabbedContent { height: 1fr; }
+    TablesScreen TabPane { padding: 0 1; }
+    TablesScreen .table-caption { color: $text-muted; height: auto; margin-bottom: 1; }
+    TablesScreen DataTable { height: 1fr; }
+    """
+
+    def __init__(self, target: str | None = None, initial: str = "tab-iv1", *,
+                 name: str | None = None, id: str | None = None,
+                 classes: str | None = None) -> None:
+        """``target``: the mission's target planet (Enter on its Table IV-3 rows then sets the
+        arrival); ``initial``: the tab shown first (a key of :data:`TABLE_IDS`)."""
+        super().__init__(name=name, id=id, classes=classes)
+        self.target = target.casefold() if target else None
+        self.initial = initial
+        # DataTable id -> {row key: (departure values, arrival values)}
+        self._rows: dict[str, dict[str, tuple[dict | None, dict | None]]] = {}
+
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with TabbedContent(initial=self.initial):
+            with TabPane("IV-1 Heliocentric", id="tab-iv1"):
+                yield Static(
+                    "Table IV-1, NASA CR-121086 (1968), Sec. IV: J_H = Ĵ_H (T_H/T̂_H)^m_H, "
+                    "T_HP = T̂_HP (T_H/T̂_H)^m_HP. Constant thrust and power, optimal coast, "
+                    "fitted at αw = 5 kg/kW, d = 20 km/s. No data for Uranus rendezvous. "
+                    "Enter: use target and mode.", classes="table-caption")
+                yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
+            with TabPane("IV-3 Spirals", id="tab-iv3"):
+                yield Static(
+                    "Table IV-3, NASA CR-121086 (1968), Sec. IV: planetocentric spiral J = Ĵ "
+                    "(T/T̂)^m, Breakwell-Rauch, optimal steering (three Ĵ corrected, see "
+                    "docs/trajectories.md). Enter: use planet and r_p (d departure, "
+                    "a arrival).", classes="table-caption")
+                yield DataTable(id="table-iv3", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
+            with TabPane("IV-4 Orbit transfer", id="tab-iv4"):
+                yield Static(
+                    "Table IV-4, NASA CR-121086 (1968), Sec. IV: required J for Earth-centred "
+                    "orbit transfers from ρ₀ = 1.05 Earth radii, tangential steering (Eqs. "
+                    "10-11). 'Avg.' rows are the printed averages over C. Enter: use as an "
+                    "orbit-transfer mission.", classes="table-caption")
+                yield DataTable(id="table-iv4", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
+            with TabPane("III-1 Thruster fits", id="tab-iii1"):
+                yield Static(
+                    "Table III-1, NASA CR-121086 (1968), Sec. III: thruster specific mass "
+                    "α_F(C), x = C/20 - 1 (C in km/s); exponential fits and the damped cosine "
+                    "(contact 2): a1 e^(-s1 x) + a2 e^(-s2 x) or e^(-s x)[c cos wx + b sin wx]. "
+                    "α_F from the engine at C in km/s. Enter: use the model.",
+                    classes="table-caption")
+                yield DataTable(id="table-iii1", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
+            with TabPane("III-3 Polynomials", id="tab-iii3"):
+                yield Static(
+                    "Table III-3, NASA CR-121086 (1968), Sec. III: α_F = Σ a_k (C/20)^k, "
+                    "coefficients from the Fig. III-10 values at C = 20..100 km/s by the "
+                    "Table III-2 procedure (contact-1 a₃ erratum corrected). Enter: use the "
+                    "model.", classes="table-caption")
+                yield DataTable(id="table-iii3", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
+            with TabPane("Planets", id="tab-planets"):
+                yield Static(
+                    "Planet constants: μ from JPL DE440, equatorial radii IAU WGCCRE 2015, mean "
+                    "distances JPL J2000 elements (engine/data/planets.csv). Enter/d: departure "
+                    "planet; a: target planet.", classes="table-caption")
+                yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.sub_title = "Handbook tables"
+        self._fill_iv1()
+        self._fill_iv3()
+        self._fill_iv4()
+        self._fill_iii1()
+        self._fill_iii3()
+        self._fill_planets()
+        self._table(TABLE_IDS.get(self.initial, "table-iv1")).focus()
+
+    # ------------------------------------------------------------------ filling
+    def _table(self, table_id: str) -> DataTable:
+        return self.query_one(f"#{table_id}", DataTable)
+
+    def _columns(self, table_id: str, *labels: str) -> None:
+        """Header labels as plain text (the units' brackets are not markup)."""
+        self._table(table_id).add_columns(*(Text(label) for label in labels))
+
+    def _add(self, table_id: str, cells: list, key: str, departure: dict | None,
+             arrival: dict | None = None) -> None:
+        shown = [Text(c, justify="right") if _numeric(c) or c == "—" else Text(str(c))
+                 for c in cells]
+        self._table(table_id).add_row(*shown, key=key)
+        self._rows.setdefault(table_id, {})[key] = (departure, arrival)
+
+    def _fill_iv1(self) -> None:
+        self._columns("table-iv1", "Mode", "Target", "T̂_H [d]", "Ĵ_H [m²/s³]", "m_H", "T̂_HP [d]",
+                          "m_HP", "T_H range [d]")
+        fits = heliocentric_fits()
+        for kind in ("rendezvous", "flyby"):
+            for target in _HELIOCENTRIC_TARGETS:
+                fit = fits[kind].get(target)
+                key = f"{kind}-{target}"
+                if fit is None:
+                    self._add("table-iv1", [kind, target.capitalize(), "—", "no data", "—",
+                                            "—", "—", "—"], key, None)
+                    continue
+                self._add("table-iv1", [
+                    kind, target.capitalize(), _fmt(fit["T_hat_H"]), _fmt(fit["J_hat_H"]),
+                    _fmt(fit["m_H"]), _fmt(fit["T_hat_HP"]), _fmt(fit["m_HP"]),
+                    f"{fit['T_min']:g}-{fit['T_max']:g}",
+                ], key, {"mission.target": target, "mission.heliocentric": kind})
+
+    def _fill_iv3(self) -> None:
+        self._columns("table-iv3", "Planet", "r_p [radii]", "Ĵ [m²/s³]", "m", "T̂ [d]",
+                      "T range [d]")
+        for planet, fit in spiral_fits().items():
+            for i, r_p in enumerate(fit["r_p"]):
+                departure = {"departure.mode": "spiral", "departure.planet": planet,
+                             "departure.parking_radius": float(r_p)}
+                arrival = None
+                if planet in _HELIOCENTRIC_TARGETS:
+                    arrival = {"mission.target": planet, "arrival.mode": "spiral",
+                               "arrival.parking_radius": float(r_p)}
+                self._add("table-iv3", [
+                    planet.capitalize(), _fmt(float(r_p)), _fmt(fit["J_hat"][i]),
+                    _fmt(fit["m"][i]), _fmt(fit["T_hat"]), f"{fit['T_min']:g}-{fit['T_max']:g}",
+                ], f"{planet}-{i}", departure, arrival)
+
+    def _fill_iv4(self) -> None:
+        self._columns("table-iv4", "ρ₁ [Earth radii]", "C [km/s]", "J, T = 5 d [m²/s³]",
+                          "J, T = 15 d [m²/s³]", "J, T = 30 d [m²/s³]")
+        for i, row in enumerate(orbit_transfer_table()):
+            values = {"mission.kind": "orbit-transfer", "departure.planet": "earth",
+                      "departure.parking_radius": 1.05,
+                      "arrival.parking_radius": float(row["rho_1"])}
+            c_text = "Avg." if row["C"] == 0 else _fmt(row["C"])
+            self._add("table-iv4", [
+                _fmt(row["rho_1"]), c_text, _fmt(row["J_T5"]), _fmt(row["J_T15"]),
+                _fmt(row["J_T30"]),
+            ], f"iv4-{i}", values)
+
+    def _fill_iii1(self) -> None:
+        self._columns("table-iii1", "Model", "a1 | s", "s1 | c", "a2 | b", "s2 | w [deg]",
+                      *_ALPHA_F_HEADERS)
+        for name in THRUSTER_MASS_MODEL_NAMES:
+            if name == "none" or name.endswith("-polynomial"):
+                continue
+            model = thruster_mass_model(name)
+            params = [getattr(model, f.name) for f in dataclasses.fields(model)]
+            if isinstance(model, DampedCosineThrusterMass):
+                params[-1] = math.degrees(params[-1])
+            coefficients = [_fmt(v) for v in params]
+            alpha = [_fmt(float(model.alpha_f(c)), 4) for c in _NODES_KM_S]
+            self._add("table-iii1", [name, *coefficients, *alpha], name,
+                      {"thruster.specific_mass_model": name})
+
+    def _fill_iii3(self) -> None:
+        self._columns("table-iii3", "Model (…-polynomial)", *(f"a{k}" for k in range(5)),
+                      *_ALPHA_F_HEADERS)
+        for name in THRUSTER_MASS_MODEL_NAMES:
+            if not name.endswith("-polynomial"):
+                continue
+            model = thruster_mass_model(name)
+            coefficients = [_fmt(a, 5) for a in model.coefficients]
+            alpha = [_fmt(float(model.alpha_f(c)), 4) for c in _NODES_KM_S]
+            shown = name.removesuffix("-polynomial")
+            self._add("table-iii3", [shown, *coefficients, *alpha], name,
+                      {"thruster.specific_mass_model": name})
+
+    def _fill_planets(self) -> None:
+        self._columns("table-planets", "Planet", "μ [km³/s²]", "Radius [km]", "Distance [AU]",
+                          "Mass ratio [-]", "V_c surface [km/s]", "Source of μ")
+        spiral_planets = set(spiral_fits())
+        for name, planet in PLANETS.items():
+            key = name.casefold()
+            departure = {"departure.planet": key} if key in spiral_planets else None
+            arrival = {"mission.target": key} if key in _HELIOCENTRIC_TARGETS else None
+            self._add("table-planets", [
+                name, _fmt(planet.mu, 10), _fmt(planet.radius, 8),
+                _fmt(planet.distance_au, 8) if planet.distance_au else "—",
+                _fmt(planet.mass_ratio, 5), _fmt(planet.surface_circular_speed, 5),
+                planet.source,
+            ], key, departure, arrival)
+
+    # ------------------------------------------------------------------ choosing
+    def _current(self) -> tuple[str, str] | None:
+        """(DataTable id, row key) under the cursor of the active tab."""
+        pane = self.query_one(TabbedContent).active
+        table_id = TABLE_IDS.get(pane)
+        if table_id is None:
+            return None
+        table = self._table(table_id)
+        if table.row_count == 0:
+            return None
+        row_key, _ = table.coordinate_to_cell_key(table.cursor_coordinate)
+        return table_id, str(row_key.value)
+
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "use":
+            pane = self.query_one(TabbedContent).active
+            return pane in ("tab-iv3", "tab-planets")
+        return True
+
+    @on(TabbedContent.TabActivated)
+    def _tab_changed(self) -> None:
+        self.refresh_bindings()
+        pane = self.query_one(TabbedContent).active
+        if pane in TABLE_IDS:
+            self._table(TABLE_IDS[pane]).focus()
+
+    @on(DataTable.RowSelected)
+    def _row_selected(self, event: DataTable.RowSelected) -> None:
+        event.stop()
+        table_id = event.data_table.id or ""
+        key = str(event.row_key.value)
+        departure, arrival = self._rows.get(table_id, {}).get(key, (None, None))
+        planet = key.split("-")[0]
+        if table_id in ("table-iv3", "table-planets") and arrival is not None and \
+                planet == self.target:
+            self._apply(arrival, "this row")
+        else:
+            self._apply(departure, "this row")
+
+    def action_use(self, role: str) -> None:
+        current = self._current()
+        if current is None:
+            return
+        table_id, key = current
+        departure, arrival = self._rows[table_id][key]
+        self._apply(departure if role == "departure" else arrival, f"this row as {role}")
+
+    def _apply(self, values: dict[str, Any] | None, what: str) -> None:
+        if values is None:
+            self.notify(f"The mission cannot use {what} (no data, or not a choice the "
+                        "mission file allows).", severity="warning", title="Tables")
+            return
+        self.app.post_message(UseTableRow(dict(values)))
+        if self.is_current and len(self.app.screen_stack) > 1:
+            self.dismiss(dict(values))
+
+    def action_switch_tab(self, step: int) -> None:
+        tabs = list(TABLE_IDS)
+        active = self.query_one(TabbedContent).active
+        index = tabs.index(active) if active in tabs else 0
+        self.query_one(TabbedContent).active = tabs[(index + step) % len(tabs)]
+
+    def action_show_tab(self, index: int) -> None:
+        self.query_one(TabbedContent).active = list(TABLE_IDS)[index]
+
+    def action_close(self) -> None:
+        if self.is_current and len(self.app.screen_stack) > 1:
+            self.dismiss(None)

@@ -1,0 +1,47 @@
+"""A tiny App that shows one screen (for the Pilot tests, snapshots and looking in tmux).
+
+    python -m tests.app.harness spirals        # or tables, orbit-transfer, offsets, ...
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+from textual.app import App
+
+SCREENS = {
+    "tables": ("lowthrust_tui.app.screens.tables", "TablesScreen"),
+    "spirals": ("lowthrust_tui.app.screens.spirals", "SpiralScreen"),
+    "orbit-transfer": ("lowthrust_tui.app.screens.orbit_transfer", "OrbitTransferScreen"),
+    "offsets": ("lowthrust_tui.app.screens.offsets", "OffsetsScreen"),
+    "approach": ("lowthrust_tui.app.screens.approach", "ApproachScreen"),
+    "escape": ("lowthrust_tui.app.screens.escape", "EscapeScreen"),
+}
+
+
+def screen_class(name: str):
+    module, cls = SCREENS[name]
+    return getattr(importlib.import_module(module), cls)
+
+
+class ScreenTestApp(App):
+    """Pushes one screen over an empty base screen; records the messages it receives."""
+
+    TITLE = "lowthrust"
+
+    def __init__(self, factory, **kwargs):
+        super().__init__(**kwargs)
+        self.factory = factory
+        self.received: list = []
+        self.dismissed: list = []
+
+    def on_mount(self) -> None:
+        self.push_screen(self.factory(), callback=self.dismissed.append)
+
+    def on_use_table_row(self, message) -> None:
+        self.received.append(message)
+
+
+if __name__ == "__main__":
+    ScreenTestApp(screen_class(sys.argv[1] if len(sys.argv) > 1 else "spirals")).run()
