@@ -5,6 +5,8 @@
 
 from __future__ import annotations
 
+import asyncio
+import functools
 import importlib
 import sys
 
@@ -41,6 +43,26 @@ class ScreenTestApp(App):
 
     def on_use_table_row(self, message) -> None:
         self.received.append(message)
+
+
+def pilot_test(test):
+    """Run an async Pilot test with asyncio (no async pytest plugin is installed)."""
+
+    @functools.wraps(test)
+    def run(*args, **kwargs):
+        return asyncio.run(test(*args, **kwargs))
+
+    return run
+
+
+async def settle(pilot) -> None:
+    """Let workers finish and their results repaint."""
+    for _ in range(100):
+        await pilot.pause()
+        await pilot.app.workers.wait_for_complete()
+        await pilot.pause()
+        if not any(w.is_running for w in pilot.app.workers):
+            break
 
 
 if __name__ == "__main__":

@@ -77,7 +77,7 @@ class ApproachScreen(CalculatorScreen):
               help="Perigee of the approach trajectory before the correction."),
         Param("R", "R", "Correction range", "÷ r_p2", 50.0, minimum=0.0, min_exclusive=True,
               maximum=1e6, help="Radius at which the impulse is applied."),
-        Param("plot", "", "Plot against", choices=(("R", "range R"), ("alpha_2", "angle α₂")),
+        Param("plot_x", "", "Plot against", choices=(("R", "range R"), ("alpha_2", "angle α₂")),
               default="R", help="Impulse against the correction range R (every direction) "
                                 "or against the corrected angle α₂ (Fig. 2)."),
         Param("planet", "", "Planet", choices=_PLANET_CHOICES, default="none",
@@ -133,7 +133,7 @@ class ApproachScreen(CalculatorScreen):
         if not m.feasible:
             return None
         E1, Rp1, R = values["E1"], values["Rp1"], values["R"]
-        if values["plot"] == "R":
+        if values["plot_x"] == "R":
             lo = max(Rp1, 1.0) * 1.001
             hi = max(10.0 * R, 100.0 * lo)
             grid = np.geomspace(lo, hi, 160)

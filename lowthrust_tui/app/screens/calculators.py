@@ -281,7 +281,7 @@ class CalculatorScreen(Screen):
                 if self.PLOT:
                     from textual_plotext import PlotextPlot
 
-                    yield PlotextPlot(id=f"calc-{self.NAME}-plot", classes="calc-plot")
+                    yield PlotextPlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
                 yield from self.compose_extra()
         yield Footer()
 
@@ -447,7 +447,7 @@ class CalculatorScreen(Screen):
         import numpy as np
         from textual_plotext import PlotextPlot
 
-        plot = self.query_one(f"#calc-{self.NAME}-plot", PlotextPlot)
+        plot = self.query_one(f"#calc-{self.NAME}-chart", PlotextPlot)
         plt = plot.plt
         plt.clear_data()
         plt.clear_figure()

@@ -1,0 +1,225 @@
+"""Calculator screens: typed inputs give the engine's numbers; bad input is marked, no crash."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from textual.widgets import Input, Select
+
+from lowthrust_tui.app.screens import approach as approach_screen
+from lowthrust_tui.app.screens import offsets as offsets_screen
+from lowthrust_tui.app.screens import orbit_transfer as transfer_screen
+from lowthrust_tui.app.screens import spirals as spirals_screen
+from lowthrust_tui.app.screens.approach import ApproachScreen
+from lowthrust_tui.app.screens.calculators import Param, format_value
+from lowthrust_tui.app.screens.offsets import OffsetsScreen
+from lowthrust_tui.app.screens.orbit_transfer import OrbitTransferScreen
+from lowthrust_tui.app.screens.spirals import SpiralScreen
+from lowthrust_tui.engine import (
+    PLANETS,
+    approach_impulse,
+    approach_minimum_impulse,
+    hyperbolic_offsets,
+    intercept_time,
+    orbit_transfer,
+    spiral_breakwell_rauch,
+    spiral_melbourne,
+    spiral_requirement,
+    zero_payload_limit,
+)
+from tests.app.harness import ScreenTestApp, pilot_test, settle
+
+SIZE = (120, 40)
+
+
+async def type_into(pilot, widget_id: str, text: str) -> None:
+    """Replace an input's text by typing it, key by key."""
+    widget = pilot.app.screen.query_one(f"#{widget_id}", Input)
+    widget.focus()
+    await pilot.pause()
+    widget.value = ""
+    await pilot.press(*list(text))
+    await settle(pilot)
+
+
+async def choose(pilot, widget_id: str, value) -> None:
+    pilot.app.screen.query_one(f"#{widget_id}", Select).value = value
+    await settle(pilot)
+
+
+def number(app, cell_id: str) -> float:
+    text = str(app.screen.query_one(f"#{cell_id}").content)
+    return math.nan if text == "—" else float(text)
+
+
+def assert_cell(app, cell_id: str, expected: float, rel: float = 1e-4) -> None:
+    """The cell shows the engine's number (to the 5 significant figures displayed)."""
+    got = number(app, cell_id)
+    if math.isnan(expected):
+        assert math.isnan(got), cell_id
+    else:
+        assert got == pytest.approx(expected, rel=rel, abs=1e-12), cell_id
+
+
+def test_screen_infos():
+    for module in (spirals_screen, transfer_screen, offsets_screen, approach_screen):
+        info = module.SCREEN_INFO
+        assert set(info) == {"name", "title", "key", "help"} and all(info.values())
+
+
+def test_format_and_parse():
+    assert format_value(float("nan")) == "—"
+    assert format_value(True) == "yes"
+    assert format_value(1234.5678) == "1234.6"
+    p = Param("x", "x", "x", minimum=0.0, min_exclusive=True, maximum=5.0)
+    assert p.parse(" 2_0e-1 ") == pytest.approx(2.0)
+    for bad in ("0", "6", "abc", "", "nan", "inf"):
+        with pytest.raises(ValueError):
+            p.parse(bad)
+
+
+# ---------------------------------------------------------------------------- spirals
+
+def _check_spirals(app, planet, r_p, T, C, d, steering="optimal", direction="departure"):
+    mel = spiral_melbourne(planet, r_p, T, C, d, direction=direction)
+    br = spiral_breakwell_rauch(planet, r_p, T, C, d, steering=steering, direction=direction)
+    for key in ("mu_1", "mu_w_per_alpha_w", "J", "delta_v", "a_0", "a_gm", "eta"):
+        assert_cell(app, f"calc-spirals-melbourne-{key}", getattr(mel, key))
+        assert_cell(app, f"calc-spirals-breakwell_rauch-{key}", getattr(br, key))
+    assert_cell(app, "calc-spirals-melbourne-Gamma", mel.Gamma)
+    assert_cell(app, "calc-spirals-fit-J", spiral_requirement(planet, r_p, T).J)
+
+
+@pilot_test
+async def test_spirals_typed_inputs_match_the_engine():
+    app = ScreenTestApp(SpiralScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        _check_spirals(app, "earth", 1.05, 30.0, 50.0, 20.0)
+        await type_into(pilot, "calc-spirals-T", "115.27")
+        await type_into(pilot, "calc-spirals-C", "56.268")
+        await choose(pilot, "calc-spirals-planet", "mars")
+        await type_into(pilot, "calc-spirals-r_p", "2")
+        await choose(pilot, "calc-spirals-steering", "tangential")
+        _check_spirals(app, "mars", 2.0, 115.27, 56.268, 20.0, steering="tangential")
+        await choose(pilot, "calc-spirals-direction", "capture")
+        _check_spirals(app, "mars", 2.0, 115.27, 56.268, 20.0, steering="tangential",
+                       direction="capture")
+
+
+@pilot_test
+async def test_spirals_bad_input_is_marked_and_results_go_stale():
+    app = ScreenTestApp(SpiralScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        before = str(app.screen.query_one("#calc-spirals-melbourne-J").content)
+        await type_into(pilot, "calc-spirals-C", "abc")
+        widget = app.screen.query_one("#calc-spirals-C", Input)
+        assert widget.has_class("-invalid")
+        message = str(app.screen.query_one("#calc-spirals-message").content)
+        assert "must be a number" in message and "stale" in message
+        assert app.screen.query_one("#calc-results").has_class("-stale")
+        assert str(app.screen.query_one("#calc-spirals-melbourne-J").content) == before
+        await type_into(pilot, "calc-spirals-C", "-3")
+        assert "out of range" in str(app.screen.query_one("#calc-spirals-message").content)
+        await type_into(pilot, "calc-spirals-C", "60")
+        assert not widget.has_class("-invalid")
+        assert not app.screen.query_one("#calc-results").has_class("-stale")
+        _check_spirals(app, "earth", 1.05, 30.0, 60.0, 20.0)
+
+
+# ---------------------------------------------------------------------------- orbit transfer
+
+@pilot_test
+async def test_orbit_transfer_and_zero_payload_limit():
+    app = ScreenTestApp(OrbitTransferScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await type_into(pilot, "calc-orbit-transfer-rho_1", "10")
+        await type_into(pilot, "calc-orbit-transfer-T", "12")
+        await type_into(pilot, "calc-orbit-transfer-alpha_w", "3")
+        tr = orbit_transfer("earth", 1.05, 10.0, 12.0, 40.0)
+        zp = zero_payload_limit(tr.J, 12.0, 20.0, alpha_w=3.0, T=12.0)
+        for key in ("mu_1", "J", "delta_v", "a_0"):
+            assert_cell(app, f"calc-orbit-transfer-{key}", getattr(tr, key))
+        for key in ("alpha_w_per_T", "alpha_w_max", "T_min"):
+            assert_cell(app, f"calc-orbit-transfer-{key}", getattr(zp, key))
+        expected = "yes" if 3.0 < zp.alpha_w_max else "no"
+        assert str(app.screen.query_one("#calc-orbit-transfer-payload_possible").content) \
+            == expected
+        # the optional alpha_w may be blank: no T_min then
+        await type_into(pilot, "calc-orbit-transfer-alpha_w", "")
+        assert str(app.screen.query_one("#calc-orbit-transfer-T_min").content) == "—"
+        assert not app.screen.query_one("#calc-results").has_class("-stale")
+
+
+# ---------------------------------------------------------------------------- offsets
+
+@pilot_test
+async def test_offsets_exact_beside_fit():
+    app = ScreenTestApp(OffsetsScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await type_into(pilot, "calc-offsets-v_inf", "4")
+        await type_into(pilot, "calc-offsets-accel", "0.5")
+        await choose(pilot, "calc-offsets-planet", "mars")
+        mu = PLANETS["Mars"].mu
+        ex = hyperbolic_offsets(4.0, 0.5e-3, mu)
+        ft = hyperbolic_offsets(4.0, 0.5e-3, mu, exact=False)
+        for key in ("D", "C", "dV", "dR"):
+            assert_cell(app, f"calc-offsets-exact-{key}", getattr(ex, key))
+            assert_cell(app, f"calc-offsets-fit-{key}", getattr(ft, key))
+            error = 100 * (getattr(ft, key) - getattr(ex, key)) / getattr(ex, key)
+            assert_cell(app, f"calc-offsets-error-{key}", error, rel=1e-3)
+        assert_cell(app, "calc-offsets-exact-x", ex.x)
+        assert_cell(app, "calc-offsets-exact-G", intercept_time(ex.U0).G)
+
+
+# ---------------------------------------------------------------------------- approach
+
+@pilot_test
+async def test_approach_fig_2a_and_directions():
+    app = ScreenTestApp(ApproachScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        m = approach_minimum_impulse(0.0, 5.0, 50.0)
+        assert_cell(app, "calc-approach-value-dV_min", m.dV)
+        assert_cell(app, "calc-approach-value-alpha_2", m.alpha_2_deg)
+        await type_into(pilot, "calc-approach-E1", "0.2")
+        await type_into(pilot, "calc-approach-R", "20")
+        m = approach_minimum_impulse(0.2, 5.0, 20.0)
+        assert_cell(app, "calc-approach-value-dV_min", m.dV)
+        assert_cell(app, "calc-approach-value-beta", m.beta_deg)
+        for direction in ("tangential", "radial", "circumferential", "zero-energy"):
+            imp = approach_impulse(0.2, 5.0, 20.0, direction)
+            key = direction.replace("-", "_")
+            assert_cell(app, f"calc-approach-value-{key}", imp.dV)
+            assert_cell(app, f"calc-approach-excess-{key}", 100 * imp.excess_fraction,
+                        rel=1e-3)
+        # dimensional: Earth, target perigee 6578 km
+        await choose(pilot, "calc-approach-planet", "earth")
+        await type_into(pilot, "calc-approach-r_p2", "6578")
+        v_star = math.sqrt(2 * PLANETS["Earth"].mu / 6578.0)
+        assert_cell(app, "calc-approach-km_s-dV_min", m.dV * v_star)
+        # the plot against alpha_2 redraws without trouble
+        await choose(pilot, "calc-approach-plot_x", "alpha_2")
+        assert app.screen.result.plot["xlabel"].startswith("α₂")
+
+
+@pilot_test
+async def test_approach_infeasible_is_an_answer():
+    app = ScreenTestApp(ApproachScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await type_into(pilot, "calc-approach-R", "2")  # inside the initial perigee 5
+        m = approach_minimum_impulse(0.0, 5.0, 2.0)
+        assert not m.feasible
+        assert str(app.screen.query_one("#calc-approach-value-dV_min").content) == "—"
+        assert m.reason in str(app.screen.query_one("#calc-approach-message").content)
+        assert not app.screen.query_one("#calc-results").has_class("-stale")
+
+
+# ---------------------------------------------------------------------------- snapshots
+
+@pytest.mark.parametrize("screen", [SpiralScreen, OrbitTransferScreen, OffsetsScreen,
+                                    ApproachScreen], ids=lambda s: s.NAME)
+def test_snapshot_calculators(snap_compare, screen):
+    assert snap_compare(ScreenTestApp(screen), terminal_size=SIZE)
