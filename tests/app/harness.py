@@ -19,6 +19,7 @@ SCREENS = {
     "offsets": ("lowthrust_tui.app.screens.offsets", "OffsetsScreen"),
     "approach": ("lowthrust_tui.app.screens.approach", "ApproachScreen"),
     "escape": ("lowthrust_tui.app.screens.escape", "EscapeScreen"),
+    "capture": ("lowthrust_tui.app.screens.capture", "CaptureScreen"),
 }
 
 

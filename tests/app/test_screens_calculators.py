@@ -8,11 +8,15 @@ import pytest
 from textual.widgets import Input, Select
 
 from lowthrust_tui.app.screens import approach as approach_screen
+from lowthrust_tui.app.screens import capture as capture_screen
+from lowthrust_tui.app.screens import escape as escape_screen
 from lowthrust_tui.app.screens import offsets as offsets_screen
 from lowthrust_tui.app.screens import orbit_transfer as transfer_screen
 from lowthrust_tui.app.screens import spirals as spirals_screen
 from lowthrust_tui.app.screens.approach import ApproachScreen
-from lowthrust_tui.app.screens.calculators import Param, format_value
+from lowthrust_tui.app.screens.calculators import CALCULATOR_MODULES, Param, format_value
+from lowthrust_tui.app.screens.capture import CaptureScreen
+from lowthrust_tui.app.screens.escape import EscapeScreen
 from lowthrust_tui.app.screens.offsets import OffsetsScreen
 from lowthrust_tui.app.screens.orbit_transfer import OrbitTransferScreen
 from lowthrust_tui.app.screens.spirals import SpiralScreen
@@ -20,6 +24,10 @@ from lowthrust_tui.engine import (
     PLANETS,
     approach_impulse,
     approach_minimum_impulse,
+    capture_guidance,
+    escape_comparison,
+    escape_sensitivities,
+    escape_spiral,
     hyperbolic_offsets,
     intercept_time,
     orbit_transfer,
@@ -63,9 +71,15 @@ def assert_cell(app, cell_id: str, expected: float, rel: float = 1e-4) -> None:
 
 
 def test_screen_infos():
-    for module in (spirals_screen, transfer_screen, offsets_screen, approach_screen):
+    modules = (spirals_screen, transfer_screen, offsets_screen, approach_screen,
+               escape_screen, capture_screen)
+    assert [m.__name__ for m in modules] == list(CALCULATOR_MODULES)
+    names = set()
+    for module in modules:
         info = module.SCREEN_INFO
         assert set(info) == {"name", "title", "key", "help"} and all(info.values())
+        names.add(info["name"])
+    assert len(names) == len(modules)
 
 
 def test_format_and_parse():
@@ -217,9 +231,59 @@ async def test_approach_infeasible_is_an_answer():
         assert not app.screen.query_one("#calc-results").has_class("-stale")
 
 
+# ---------------------------------------------------------------------------- escape, capture
+
+@pilot_test
+async def test_escape_integration_beside_approximations():
+    app = ScreenTestApp(EscapeScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await type_into(pilot, "calc-escape-alpha", "0.3")
+        await choose(pilot, "calc-escape-steering", "circumferential")
+        esc = escape_spiral(0.3, "circumferential")
+        for key in ("tau", "char_velocity", "rho", "v", "phi_deg", "revolutions"):
+            assert_cell(app, f"calc-escape-value-{key}", getattr(esc, key))
+        cmp = escape_comparison(0.3, "circumferential")
+        assert_cell(app, "calc-escape-value-series", cmp.series)
+        assert_cell(app, "calc-escape-error-series", cmp.series_error, rel=1e-3)
+        assert_cell(app, "calc-escape-value-johnson_stumpf", cmp.johnson_stumpf)
+        assert_cell(app, "calc-escape-value-d_rho",
+                    escape_sensitivities(0.3, "circumferential").d_rho)
+        assert app.screen.result.plot["series"]  # the radius trace is there
+        # bad input: marked, stale, no crash; then a good value recovers
+        await type_into(pilot, "calc-escape-alpha", "0")
+        assert app.screen.query_one("#calc-escape-alpha", Input).has_class("-invalid")
+        assert app.screen.query_one("#calc-results").has_class("-stale")
+        assert_cell(app, "calc-escape-value-tau", esc.tau)
+        await choose(pilot, "calc-escape-steering", "fixed-angle")
+        await type_into(pilot, "calc-escape-psi_deg", "60")
+        await type_into(pilot, "calc-escape-alpha", "0.05")
+        assert_cell(app, "calc-escape-value-tau",
+                    escape_spiral(0.05, "fixed-angle", psi_deg=60.0).tau)
+        assert str(app.screen.query_one("#calc-escape-value-series").content) == ""
+
+
+@pilot_test
+async def test_capture_guided_beside_tangential():
+    app = ScreenTestApp(CaptureScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await type_into(pilot, "calc-capture-K1", "10")
+        await type_into(pilot, "calc-capture-phi_c_deg", "135")
+        guided = capture_guidance(0.01, 8.78, 135.0, 10.0)
+        tangential = capture_guidance(0.01, 8.78, 135.0, 0.0)
+        for key in ("char_velocity", "tau", "eccentricity", "rho_final"):
+            assert_cell(app, f"calc-capture-guided-{key}", getattr(guided, key))
+            assert_cell(app, f"calc-capture-tangential-{key}", getattr(tangential, key))
+        await choose(pilot, "calc-capture-gain", "quadratic")
+        assert_cell(app, "calc-capture-guided-char_velocity",
+                    capture_guidance(0.01, 8.78, 135.0, 10.0, "quadratic").char_velocity)
+        await type_into(pilot, "calc-capture-rho_c", "-1")
+        assert app.screen.query_one("#calc-capture-rho_c", Input).has_class("-invalid")
+
+
 # ---------------------------------------------------------------------------- snapshots
 
 @pytest.mark.parametrize("screen", [SpiralScreen, OrbitTransferScreen, OffsetsScreen,
-                                    ApproachScreen], ids=lambda s: s.NAME)
+                                    ApproachScreen, EscapeScreen, CaptureScreen],
+                         ids=lambda s: s.NAME)
 def test_snapshot_calculators(snap_compare, screen):
-    assert snap_compare(ScreenTestApp(screen), terminal_size=SIZE)
+    assert snap_compare(ScreenTestApp(screen), terminal_size=SIZE, run_before=settle)

@@ -136,7 +136,7 @@ class ApproachScreen(CalculatorScreen):
         if values["plot_x"] == "R":
             lo = max(Rp1, 1.0) * 1.001
             hi = max(10.0 * R, 100.0 * lo)
-            grid = np.geomspace(lo, hi, 160)
+            grid = np.geomspace(lo, hi, 100)
             series = {"minimum": approach_minimum_impulse(E1, Rp1, grid).dV}
             for direction in DIRECTIONS:
                 series[direction] = approach_impulse(E1, Rp1, grid, direction).dV

@@ -14,7 +14,7 @@ column) or ``calc-<name>-<column>-<quantity>`` (side-by-side columns), the messa
 ``calc-<name>-message``.
 
 The concrete screens live in ``spirals.py``, ``orbit_transfer.py``, ``offsets.py``,
-``approach.py`` and ``escape.py``; :data:`CALCULATOR_MODULES` lists them.
+``approach.py``, ``escape.py`` and ``capture.py``; :data:`CALCULATOR_MODULES` lists them.
 """
 
 from __future__ import annotations
@@ -50,6 +50,7 @@ CALCULATOR_MODULES = (
     "lowthrust_tui.app.screens.offsets",
     "lowthrust_tui.app.screens.approach",
     "lowthrust_tui.app.screens.escape",
+    "lowthrust_tui.app.screens.capture",
 )
 
 DASH = "—"
@@ -206,15 +207,15 @@ class CalculatorScreen(Screen):
     DEFAULT_CSS = """
     CalculatorScreen #calc-body { height: 1fr; }
     CalculatorScreen #calc-form {
-        width: 48; height: 1fr; border: round $primary-muted; border-title-color: $text-primary;
+        width: 50; height: 1fr; border: round $primary-muted; border-title-color: $text-primary;
         padding: 0 1;
     }
     CalculatorScreen .calc-field { height: 1; margin-bottom: 1; }
     CalculatorScreen .calc-symbol { width: 5; text-style: bold; color: $text-accent; }
     CalculatorScreen .calc-label { width: 20; }
-    CalculatorScreen .calc-field Input { width: 12; }
-    CalculatorScreen .calc-field Select { width: 12; }
-    CalculatorScreen .calc-field Select > SelectCurrent { width: 12; }
+    CalculatorScreen .calc-field Input { width: 14; }
+    CalculatorScreen .calc-field Select { width: 14; }
+    CalculatorScreen .calc-field Select > SelectCurrent { width: 14; }
     CalculatorScreen .calc-field Select > SelectOverlay { width: 24; }
     CalculatorScreen .calc-unit { width: 1fr; color: $text-muted; padding-left: 1; }
     CalculatorScreen .calc-message { height: auto; color: $text-warning; }

@@ -46,7 +46,7 @@ class OffsetsScreen(CalculatorScreen):
               "b e^(-s x²) (Eq. 25), G fit Eq. B-18 (it does not reproduce G).")
     COLUMNS = (("exact", "Exact"), ("fit", "Fit"), ("error", "Error %"))
     COLUMN_WIDTH = 11
-    LABEL_WIDTH = 18
+    LABEL_WIDTH = 17
     UNIT_WIDTH = 5
     QUANTITIES = (
         Heading("Correction factors and offsets"),

@@ -1,0 +1,134 @@
+"""Escape-spiral calculator (Auelmann & Lane, Sections 3-4): the integrated escape from a
+circular orbit under constant thrust acceleration beside the analytic approximations, the
+escape-error sensitivities, and plots of the spiral (radius, energy, E-h trace, path).
+
+The integration runs in a worker thread (it takes up to a second for small alpha).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from lowthrust_tui.engine import (
+    escape_comparison,
+    escape_sensitivities,
+    escape_spiral,
+    escape_trajectory,
+)
+
+from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+
+__all__ = ["SCREEN_INFO", "EscapeScreen", "PLOT_CHOICES"]
+
+SCREEN_INFO = {
+    "name": "escape",
+    "title": "Escape spiral",
+    "key": "f11",
+    "help": "Low-thrust escape from a circular orbit, integrated (Eqs. 3-4 ... 3-7), beside "
+            "the Anthony/Benney/Lawden series, Johnson-Stumpf and Zee approximations, with "
+            "the error sensitivities (4-1 ... 4-5) and the spiral plotted.",
+}
+
+#: what the plot shows: key -> (label, x field, y field, x label, y label)
+PLOT_CHOICES = {
+    "rho": ("radius ρ(τ)", "tau", "rho", "τ [1/n₀]", "ρ [r₀]"),
+    "energy": ("energy E(τ)", "tau", "energy", "τ [1/n₀]", "E"),
+    "eh": ("E–h trace", "momentum", "energy", "h = ρ v sin φ", "E"),
+    "path": ("path x–y", "x", "y", "x [r₀]", "y [r₀]"),
+}
+
+
+class EscapeScreen(CalculatorScreen):
+    """Escape time, radius, speed, heading, revolutions and ατ; approximations and errors."""
+
+    NAME = "escape"
+    TITLE_TEXT = "Escape spiral: integration beside the approximations (Auelmann & Lane)"
+    SOURCE = ("Normalised on the circular orbit r₀: ρ = r/r₀, v in circular speeds, "
+              "τ = t n₀, α = thrust/gravity at r₀; ατ is the characteristic velocity. "
+              "Error = approximation - integration.")
+    SLOW = True
+    PLOT = True
+    COLUMNS = (("value", "Value"), ("error", "Error"))
+    COLUMN_WIDTH = 11
+    LABEL_WIDTH = 24
+    UNIT_WIDTH = 8
+    QUANTITIES = (
+        Heading("At escape, integrated (Eqs. 3-4 ... 3-7)"),
+        Quantity("tau", "τ_E", "Escape time", "1/n₀"),
+        Quantity("char_velocity", "ατ", "Characteristic velocity", "V_c0"),
+        Quantity("rho", "ρ_E", "Escape radius", "r₀"),
+        Quantity("v", "v_E", "Escape speed", "V_c0"),
+        Quantity("phi_deg", "φ_E", "Heading from radial", "deg"),
+        Quantity("revolutions", "N", "Revolutions", "rev"),
+        Quantity("local_accel", "αρ²", "Thrust / local gravity"),
+        Quantity("asymptote_deg", "θ_∞", "Asymptote direction", "deg"),
+        Heading("Approximations of ατ (Eqs. 3-16 ... 3-54)"),
+        Quantity("series", "ατ", "Series (3-16/3-17)", "V_c0"),
+        Quantity("lawden_optimum", "ατ", "Lawden optimum (3-18)", "V_c0"),
+        Quantity("johnson_stumpf", "ατ", "Johnson-Stumpf (3-33)", "V_c0"),
+        Quantity("zee_zero_energy", "ατ", "Zee, zero energy", "V_c0"),
+        Quantity("zee_rho", "ρ_E", "Zee radius at τ_E (3-54)", "r₀"),
+        Heading("Sensitivity d ln X / d ln α (Eqs. 4-1 ... 4-5)"),
+        Quantity("d_tau", "", "Escape time τ_E"),
+        Quantity("d_rho", "", "Escape radius ρ_E"),
+        Quantity("d_v", "", "Escape speed v_E"),
+        Quantity("d_theta", "", "Polar angle θ_E"),
+        Quantity("shift", "Δθ_∞", "Asymptote per +1 % α", "deg"),
+    )
+    PARAMS = (
+        Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
+              help="Thrust acceleration over the gravity of the circular orbit."),
+        Param("steering", "", "Steering",
+              choices=(("tangential", "tangential"), ("circumferential", "circumf."),
+                       ("fixed-angle", "fixed angle")), default="tangential",
+              help="Thrust along the velocity, perpendicular to the radius, or at a fixed "
+                   "angle ψ from the outward radial."),
+        Param("psi_deg", "ψ", "Fixed thrust angle", "deg", 90.0, minimum=0.0, maximum=180.0,
+              help="Thrust angle from the outward radial (fixed-angle steering only)."),
+        Param("plot_y", "", "Plot", choices=tuple((k, v[0]) for k, v in PLOT_CHOICES.items()),
+              default="rho", help="Radius or energy against time, the E–h trace, or the "
+                                  "spiral's path."),
+    )
+
+    def compute(self, values: dict[str, Any]) -> CalcResult:
+        alpha, steering = values["alpha"], values["steering"]
+        esc = escape_spiral(alpha, steering, psi_deg=values["psi_deg"])
+        cells: dict[str, Any] = {f"value-{k}": getattr(esc, k) for k in (
+            "tau", "char_velocity", "rho", "v", "phi_deg", "revolutions", "local_accel",
+            "asymptote_deg")}
+        notes = [] if esc.feasible else [esc.reason]
+        if steering in ("tangential", "circumferential") and esc.feasible:
+            cmp = escape_comparison(alpha, steering)
+            cells.update({
+                "value-series": cmp.series, "error-series": cmp.series_error,
+                "value-lawden_optimum": cmp.lawden_optimum,
+                "error-lawden_optimum": cmp.lawden_optimum - cmp.char_velocity,
+                "value-johnson_stumpf": cmp.johnson_stumpf,
+                "error-johnson_stumpf": cmp.johnson_stumpf_error,
+                "value-zee_zero_energy": cmp.zee_zero_energy,
+                "error-zee_zero_energy": cmp.zee_zero_energy_error,
+                "value-zee_rho": cmp.zee_rho_at_escape, "error-zee_rho": cmp.zee_rho_error,
+            })
+            sens = escape_sensitivities(alpha, steering)
+            cells.update({
+                "value-d_tau": sens.d_tau, "value-d_rho": sens.d_rho, "value-d_v": sens.d_v,
+                "value-d_theta": sens.d_theta,
+                "value-shift": sens.asymptote_shift_deg_per_percent,
+            })
+            notes.append("Errors: ατ in circular speeds; Zee radius as a relative error. "
+                         "Lawden's series is for optimum steering.")
+            if abs(cmp.series_error) > 0.1 * cmp.char_velocity:
+                notes.append("The series are expansions in 1/α² for large α: far off here.")
+        elif steering == "fixed-angle":
+            notes.append("The approximations and sensitivities are for tangential or "
+                         "circumferential thrust.")
+        plot = None
+        if esc.feasible:
+            trace = escape_trajectory(alpha, steering, psi_deg=values["psi_deg"],
+                                      n_points=1500)
+            if trace is not None:
+                label, xf, yf, xl, yl = PLOT_CHOICES[values["plot_y"]]
+                plot = {"x": getattr(trace, xf), "series": {label: getattr(trace, yf)},
+                        "xlabel": xl, "ylabel": yl,
+                        "title": f"Escape spiral, α = {alpha:g}, {steering}"}
+        return CalcResult(cells=cells, notes=notes, plot=plot)
