@@ -200,6 +200,7 @@ class CalculatorScreen(Screen):
     SYMBOL_WIDTH: ClassVar[int] = 6
     UNIT_WIDTH: ClassVar[int] = 6
 
+    AUTO_FOCUS = ".calc-field Input, .calc-field Select"
     BINDINGS = [
         Binding("escape", "close", "Back", tooltip="Close the calculator", id="calc-close"),
     ]
@@ -269,6 +270,7 @@ class CalculatorScreen(Screen):
         with Horizontal(id="calc-body"):
             with VerticalScroll(id="calc-form") as form:
                 form.border_title = "Inputs"
+                form.can_focus = False  # Tab goes from cell to cell
                 for param in self.PARAMS:
                     yield from self._compose_param(param)
                 yield Static("", id=f"calc-{self.NAME}-message", classes="calc-message")
