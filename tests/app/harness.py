@@ -66,5 +66,15 @@ async def settle(pilot) -> None:
             break
 
 
+async def settle_for_snapshot(pilot) -> None:
+    """Settle, and hold the input cursor still so the screenshot is deterministic."""
+    from textual.widgets import Input
+
+    await settle(pilot)
+    for widget in pilot.app.screen.query(Input):
+        widget.cursor_blink = False
+    await pilot.pause()
+
+
 if __name__ == "__main__":
     ScreenTestApp(screen_class(sys.argv[1] if len(sys.argv) > 1 else "spirals")).run()

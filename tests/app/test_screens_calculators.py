@@ -36,7 +36,7 @@ from lowthrust_tui.engine import (
     spiral_requirement,
     zero_payload_limit,
 )
-from tests.app.harness import ScreenTestApp, pilot_test, settle
+from tests.app.harness import ScreenTestApp, pilot_test, settle, settle_for_snapshot
 
 SIZE = (120, 40)
 
@@ -286,4 +286,5 @@ async def test_capture_guided_beside_tangential():
                                     ApproachScreen, EscapeScreen, CaptureScreen],
                          ids=lambda s: s.NAME)
 def test_snapshot_calculators(snap_compare, screen):
-    assert snap_compare(ScreenTestApp(screen), terminal_size=SIZE, run_before=settle)
+    assert snap_compare(ScreenTestApp(screen), terminal_size=SIZE,
+                        run_before=settle_for_snapshot)
