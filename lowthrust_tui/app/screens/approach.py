@@ -88,6 +88,7 @@ class ApproachScreen(CalculatorScreen):
     )
 
     PLOT = True
+    SLOW = True  # ~70 ms with the plot sweeps: keep typing smooth
     DEFAULT_CSS = """
     ApproachScreen #calc-results { max-height: 23; }
     """

@@ -250,6 +250,7 @@ class CalculatorScreen(Screen):
         self.values.update(values)
         self.errors: dict[str, str] = {}
         self.result: CalcResult | None = None
+        self._computing: dict[str, Any] | None = None
         self._by_widget_id = {self.input_id(p.key): p for p in self.PARAMS}
 
     # ------------------------------------------------------------------ ids
@@ -401,10 +402,16 @@ class CalculatorScreen(Screen):
             return
         message.remove_class("-error")
         if self.SLOW:
-            results.border_title = "Results (computing...)"
+            self._computing = dict(self.values)
+            self.set_timer(0.15, self._mark_computing)
             self._compute_in_thread(dict(self.values))
         else:
             self._show(self._safe_compute(dict(self.values)))
+
+    def _mark_computing(self) -> None:
+        """Say so when a worker result is slow to come (not for the quick ones)."""
+        if self._computing is not None:
+            self.query_one("#calc-results").border_title = "Results (computing...)"
 
     def _safe_compute(self, values: dict[str, Any]) -> CalcResult:
         try:
@@ -425,6 +432,7 @@ class CalculatorScreen(Screen):
             self._show(result)
 
     def _show(self, result: CalcResult) -> None:
+        self._computing = None
         self.result = result
         digits = {q.key: q.digits for q in self.QUANTITIES if isinstance(q, Quantity)}
         for row in self.QUANTITIES:

@@ -124,8 +124,10 @@ class EscapeScreen(CalculatorScreen):
                          "circumferential thrust.")
         plot = None
         if esc.feasible:
+            # enough samples for every revolution of the path to stay round
+            n_points = int(min(12000, max(1500, 40 * esc.revolutions)))
             trace = escape_trajectory(alpha, steering, psi_deg=values["psi_deg"],
-                                      n_points=1500)
+                                      n_points=n_points)
             if trace is not None:
                 label, xf, yf, xl, yl = PLOT_CHOICES[values["plot_y"]]
                 plot = {"x": getattr(trace, xf), "series": {label: getattr(trace, yf)},
