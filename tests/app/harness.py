@@ -14,6 +14,7 @@ from textual.app import App
 
 SCREENS = {
     "tables": ("lowthrust_tui.app.screens.tables", "TablesScreen"),
+    "calculators": ("lowthrust_tui.app.screens.calculators", "CalculatorsScreen"),
     "spirals": ("lowthrust_tui.app.screens.spirals", "SpiralScreen"),
     "orbit-transfer": ("lowthrust_tui.app.screens.orbit_transfer", "OrbitTransferScreen"),
     "offsets": ("lowthrust_tui.app.screens.offsets", "OffsetsScreen"),

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
+from textual.app import App
 from textual.widgets import Input, Select
 
 from lowthrust_tui.app.screens import approach as approach_screen
@@ -14,7 +15,12 @@ from lowthrust_tui.app.screens import offsets as offsets_screen
 from lowthrust_tui.app.screens import orbit_transfer as transfer_screen
 from lowthrust_tui.app.screens import spirals as spirals_screen
 from lowthrust_tui.app.screens.approach import ApproachScreen
-from lowthrust_tui.app.screens.calculators import CALCULATOR_MODULES, Param, format_value
+from lowthrust_tui.app.screens.calculators import (
+    CALCULATOR_MODULES,
+    CalculatorsScreen,
+    Param,
+    format_value,
+)
 from lowthrust_tui.app.screens.capture import CaptureScreen
 from lowthrust_tui.app.screens.escape import EscapeScreen
 from lowthrust_tui.app.screens.offsets import OffsetsScreen
@@ -71,6 +77,9 @@ def assert_cell(app, cell_id: str, expected: float, rel: float = 1e-4) -> None:
 
 
 def test_screen_infos():
+    from lowthrust_tui.app.screens import calculators
+
+    assert calculators.SCREEN_INFO["name"] == "calculators"
     modules = (spirals_screen, transfer_screen, offsets_screen, approach_screen,
                escape_screen, capture_screen)
     assert [m.__name__ for m in modules] == list(CALCULATOR_MODULES)
@@ -280,11 +289,62 @@ async def test_capture_guided_beside_tangential():
         assert app.screen.query_one("#calc-capture-rho_c", Input).has_class("-invalid")
 
 
+# ---------------------------------------------------------------------------- hub, help, modes
+
+@pilot_test
+async def test_hub_opens_each_calculator_and_escape_comes_back():
+    app = ScreenTestApp(CalculatorsScreen)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        for i, screen in enumerate([SpiralScreen, OrbitTransferScreen, OffsetsScreen,
+                                    ApproachScreen, EscapeScreen, CaptureScreen]):
+            await pilot.press(str(i + 1))
+            await settle(pilot)
+            assert type(app.screen) is screen
+            await pilot.press("escape")
+            await pilot.pause()
+            assert isinstance(app.screen, CalculatorsScreen)
+
+
+def test_help_is_generated_in_handbook_terms():
+    for screen in (SpiralScreen, OrbitTransferScreen, OffsetsScreen, ApproachScreen,
+                   EscapeScreen, CaptureScreen):
+        assert screen.HELP.startswith("# ") and "| symbol |" in screen.HELP
+        for param in screen.PARAMS:
+            assert param.label in screen.HELP
+
+
+class _ModeApp(App):
+    """The calculator as an app mode's base screen (as the main app registers views)."""
+
+    MODES = {"calc": SpiralScreen}
+
+    def on_mount(self) -> None:
+        self.switch_mode("calc")
+
+
+@pilot_test
+async def test_as_a_mode_back_is_hidden_and_escape_does_nothing():
+    app = _ModeApp()
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert isinstance(app.screen, SpiralScreen)
+        assert app.screen.check_action("close", ()) is False
+        await pilot.press("escape")
+        await pilot.pause()
+        assert isinstance(app.screen, SpiralScreen)
+
+
 # ---------------------------------------------------------------------------- snapshots
 
 @pytest.mark.parametrize("screen", [SpiralScreen, OrbitTransferScreen, OffsetsScreen,
                                     ApproachScreen, EscapeScreen, CaptureScreen],
                          ids=lambda s: s.NAME)
 def test_snapshot_calculators(snap_compare, screen):
+    """Each calculator with its default inputs, at 120x40."""
     assert snap_compare(ScreenTestApp(screen), terminal_size=SIZE,
                         run_before=settle_for_snapshot)
+
+
+def test_snapshot_calculators_hub(snap_compare):
+    assert snap_compare(ScreenTestApp(CalculatorsScreen), terminal_size=SIZE)

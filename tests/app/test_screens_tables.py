@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from textual.app import App
 from textual.widgets import DataTable, TabbedContent
 
 from lowthrust_tui.app.screens.tables import SCREEN_INFO, TablesScreen, UseTableRow
@@ -34,9 +35,10 @@ def _cell(table: DataTable, row_key: str, column: int) -> str:
     return str(table.get_row(row_key)[column]).strip()
 
 
-def test_screen_info():
+def test_screen_info_and_help():
     assert set(SCREEN_INFO) == {"name", "title", "key", "help"}
     assert SCREEN_INFO["name"] == "tables"
+    assert TablesScreen.HELP.startswith("# Tables")
 
 
 @pilot_test
@@ -153,3 +155,30 @@ async def test_tab_keys_and_escape():
 
 def test_snapshot_tables(snap_compare):
     assert snap_compare(ScreenTestApp(TablesScreen), terminal_size=SIZE)
+
+
+class _ModeApp(App):
+    """The tables as an app mode's base screen (as the main app registers views)."""
+
+    MODES = {"tables": TablesScreen}
+
+    def __init__(self):
+        super().__init__()
+        self.received = []
+
+    def on_mount(self) -> None:
+        self.switch_mode("tables")
+
+    def on_use_table_row(self, message: UseTableRow) -> None:
+        self.received.append(message.path_values)
+
+
+@pilot_test
+async def test_as_a_mode_the_row_is_posted_and_the_view_stays():
+    app = _ModeApp()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        assert app.screen.check_action("close", ()) is False
+        await _choose(pilot, "tab-iii1", "table-iii1", "contact-1")
+        assert app.received == [{"thruster.specific_mass_model": "contact-1"}]
+        assert isinstance(app.screen, TablesScreen)

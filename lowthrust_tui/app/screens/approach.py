@@ -29,7 +29,7 @@ __all__ = ["SCREEN_INFO", "ApproachScreen"]
 SCREEN_INFO = {
     "name": "approach",
     "title": "Approach corrections",
-    "key": "f10",
+    "key": "f12",
     "help": "Approach-phase corrective impulse that moves the perigee to the target "
             "(TN D-255): minimum (Eqs. 12-13), tangential, radial, circumferential, "
             "zero-energy (Eqs. 15-18), circular-orbit entry (19-20), miss coefficients "

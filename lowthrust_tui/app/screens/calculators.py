@@ -34,6 +34,8 @@ from textual.widgets import Footer, Header, Input, Label, Select, Static
 
 __all__ = [
     "CALCULATOR_MODULES",
+    "CalculatorsScreen",
+    "SCREEN_INFO",
     "CalcResult",
     "CalculatorScreen",
     "Heading",
@@ -182,6 +184,32 @@ class CalcResult:
     plot: Any = None
 
 
+def calculator_help(cls: type[CalculatorScreen]) -> str:
+    """F1 help in handbook terms (Markdown), generated from a calculator's declarations."""
+    lines = [f"# {cls.TITLE_TEXT}", ""]
+    if cls.SOURCE:
+        lines += [cls.SOURCE, ""]
+    lines += ["## Inputs", "", "| symbol | input | unit | allowed | meaning |",
+              "|---|---|---|---|---|"]
+    for p in cls.PARAMS:
+        allowed = ", ".join(str(label) for _, label in p.choices) if p.is_choice \
+            else p.range_text()
+        lines.append(f"| {p.symbol} | {p.label} | {p.unit} | {allowed} | {p.help} |")
+    lines += ["", "## Results", ""]
+    if len(cls.COLUMNS) > 1:
+        lines += ["Columns: " + ", ".join(title for _, title in cls.COLUMNS) + ".", ""]
+    lines += ["| symbol | result | unit |", "|---|---|---|"]
+    for q in cls.QUANTITIES:
+        if isinstance(q, Heading):
+            lines.append(f"| | **{q.text}** | |")
+        else:
+            lines.append(f"| {q.symbol} | {q.label} | {q.unit} |")
+    lines += ["", "Every edit is checked as you type: an invalid cell is marked and the message "
+              "line says why; the results keep the last valid values, marked stale. "
+              "Infeasible inputs show a dash and the reason. Esc goes back."]
+    return "\n".join(lines)
+
+
 class CalculatorScreen(Screen):
     """A handbook-style form on the left, live results (and plots) on the right."""
 
@@ -237,6 +265,11 @@ class CalculatorScreen(Screen):
     CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
     CalculatorScreen .calc-plot { height: 1fr; min-height: 12; }
     """
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if "HELP" not in cls.__dict__ and cls.PARAMS:
+            cls.HELP = calculator_help(cls)
 
     def __init__(self, *, name: str | None = None, id: str | None = None,
                  classes: str | None = None, **values: Any) -> None:
@@ -383,6 +416,11 @@ class CalculatorScreen(Screen):
         if self.is_current and len(self.app.screen_stack) > 1:
             self.dismiss()
 
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "close":  # only when pushed (not as an app mode's base screen)
+            return len(self.app.screen_stack) > 1
+        return True
+
     # ------------------------------------------------------------------ computing
     def compute(self, values: dict[str, Any]) -> CalcResult:
         """Call the engine with the valid ``values``; override."""
@@ -493,3 +531,72 @@ class CalculatorScreen(Screen):
     def cell_text(self, quantity: str, column: str | None = None) -> str:
         """The text shown in a result cell (for tests and copying)."""
         return str(self.query_one("#" + self.cell_id(quantity, column), Label).content)
+
+
+# ---------------------------------------------------------------------------- the hub
+
+SCREEN_INFO = {
+    "name": "calculators",
+    "title": "Calculators",
+    "key": "f8",
+    "help": "The trajectory calculators: spirals, orbit transfer, hyperbolic offsets, "
+            "approach corrections, escape spiral, capture guidance (Enter or 1-6 opens one).",
+}
+
+
+def _calculator_entries() -> list[tuple[dict, type[CalculatorScreen]]]:
+    import importlib
+
+    entries = []
+    for module_name in CALCULATOR_MODULES:
+        module = importlib.import_module(module_name)
+        screen = next(v for v in vars(module).values() if isinstance(v, type)
+                      and issubclass(v, CalculatorScreen) and v is not CalculatorScreen
+                      and v.__module__ == module_name)
+        entries.append((module.SCREEN_INFO, screen))
+    return entries
+
+
+class CalculatorsScreen(Screen):
+    """The calculators in a list; Enter (or its digit) opens one over this screen."""
+
+    AUTO_FOCUS = "#calc-menu"
+    BINDINGS = [
+        *(Binding(str(i + 1), f"open_calculator({i})", f"Calculator {i + 1}", show=False,
+                  id=f"calc-open-{i + 1}") for i in range(len(CALCULATOR_MODULES))),
+    ]
+    HELP = ("# Calculators\n\nThe trajectory models of the handbook and its two supporting "
+            "reports, each with its inputs on the left and live results (and a plot) on the "
+            "right. Enter or the digit opens one; Esc comes back here.")
+    DEFAULT_CSS = """
+    CalculatorsScreen #calc-menu { height: 1fr; border: round $primary-muted; }
+    """
+
+    def compose(self) -> ComposeResult:
+        from textual.widgets import OptionList
+        from textual.widgets.option_list import Option
+
+        self._entries = _calculator_entries()
+        yield Header()
+        from rich.markup import escape
+
+        options: list = []
+        for i, (info, _) in enumerate(self._entries):
+            if options:
+                options.append(None)  # a separator line
+            text = f"[b]{i + 1}  {escape(info['title'])}[/b]\n{escape(info['help'])}"
+            options.append(Option(text, id=info["name"]))
+        menu = OptionList(*options, id="calc-menu")
+        menu.border_title = "Calculators"
+        yield menu
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.sub_title = "Calculators"
+
+    def on_option_list_option_selected(self, event) -> None:
+        event.stop()
+        self.action_open_calculator(event.option_index)
+
+    def action_open_calculator(self, index: int) -> None:
+        self.app.push_screen(self._entries[index][1]())

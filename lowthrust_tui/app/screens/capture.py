@@ -18,7 +18,7 @@ __all__ = ["SCREEN_INFO", "CaptureScreen", "PLOT_CHOICES"]
 SCREEN_INFO = {
     "name": "capture",
     "title": "Capture guidance",
-    "key": "f12",
+    "key": "shift+f12",
     "help": "Guided low-thrust capture from zero energy at (ρc, φc) into the circular orbit "
             "with the steering law 4-14 (gain K1, constraint 4-10), beside pure "
             "negative-tangential thrust; ατ, time, final eccentricity; the path plotted.",

@@ -23,7 +23,7 @@ __all__ = ["SCREEN_INFO", "EscapeScreen", "PLOT_CHOICES"]
 SCREEN_INFO = {
     "name": "escape",
     "title": "Escape spiral",
-    "key": "f11",
+    "key": "shift+f11",
     "help": "Low-thrust escape from a circular orbit, integrated (Eqs. 3-4 ... 3-7), beside "
             "the Anthony/Benney/Lawden series, Johnson-Stumpf and Zee approximations, with "
             "the error sensitivities (4-1 ... 4-5) and the spiral plotted.",

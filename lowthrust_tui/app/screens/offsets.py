@@ -21,7 +21,7 @@ __all__ = ["SCREEN_INFO", "OffsetsScreen"]
 SCREEN_INFO = {
     "name": "offsets",
     "title": "Hyperbolic offsets",
-    "key": "f9",
+    "key": "f11",
     "help": "Low-thrust hyperbolic departure: velocity and position offsets δV, δR from the "
             "exact correction factors D, C beside the fits of Eqs. 24-25 and their error; "
             "the intercept time G (Appendix B).",

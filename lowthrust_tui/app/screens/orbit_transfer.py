@@ -16,7 +16,7 @@ __all__ = ["SCREEN_INFO", "OrbitTransferScreen"]
 SCREEN_INFO = {
     "name": "orbit-transfer",
     "title": "Orbit transfer",
-    "key": "f8",
+    "key": "f10",
     "help": "Tangential spiral between circular orbits (Eqs. 10-11) and its zero-payload "
             "limit (Eqs. 12-13): least time for a given αw, largest αw for a given time.",
 }

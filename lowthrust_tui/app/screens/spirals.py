@@ -28,7 +28,7 @@ __all__ = ["SCREEN_INFO", "SpiralScreen"]
 SCREEN_INFO = {
     "name": "spirals",
     "title": "Spirals",
-    "key": "f7",
+    "key": "f9",
     "help": "Planetocentric escape/capture spiral: Melbourne (Eqs. 1-4) beside "
             "Breakwell-Rauch (Eqs. 5-8) and the Table IV-3 fit (Eq. 9).",
 }

@@ -39,7 +39,7 @@ __all__ = ["SCREEN_INFO", "TABLE_IDS", "TablesScreen", "UseTableRow"]
 SCREEN_INFO = {
     "name": "tables",
     "title": "Tables",
-    "key": "f6",
+    "key": "f7",
     "help": "Browse Tables IV-1, IV-3, IV-4, III-1, III-3 and the planet constants; Enter "
             "uses the row in the mission (d/a: as departure/arrival).",
 }
@@ -99,6 +99,27 @@ class TablesScreen(Screen):
                 tooltip="Use the planet / parking radius for the arrival (capture) spiral",
                 id="tables-use-arrival"),
     ]
+
+    HELP = """\
+# Tables
+
+The handbook's tables (NASA CR-121086, 1968) and the planet constants, as the engine uses them.
+
+| tab | table | columns |
+|---|---|---|
+| 1 | IV-1 heliocentric fits | J_H = Ĵ_H (T_H/T̂_H)^m_H [m²/s³], T_HP = T̂_HP (T_H/T̂_H)^m_HP [days] |
+| 2 | IV-3 spiral fits | J = Ĵ (T/T̂)^m for parking radius r_p [planet radii] |
+| 3 | IV-4 Earth orbit transfers | J at T = 5, 15, 30 days from ρ₀ = 1.05 to ρ₁ |
+| 4 | III-1 thruster fits | α_F(C) [kg/kW] coefficients, x = C/20 - 1 |
+| 5 | III-3 polynomials | α_F = Σ a_k (C/20)^k |
+| 6 | Planets | μ [km³/s²], radius [km], distance [AU], mass ratio, surface circular speed |
+
+Enter uses the row in the mission: IV-1 sets the target and the heliocentric mode, IV-3 the
+departure planet and parking radius (the arrival for the mission's target planet), IV-4 an
+Earth orbit transfer, III-1/III-3 the thruster specific-mass model, a planet the departure
+planet. On IV-3 and the planets, d and a choose departure or arrival. ] and [ or 1-6 change
+tables.
+"""
 
     DEFAULT_CSS = """
     TablesScreen TabbedContent { height: 1fr; }
@@ -300,6 +321,8 @@ class TablesScreen(Screen):
         return table_id, str(row_key.value)
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        if action == "close":  # only when pushed (not as an app mode's base screen)
+            return len(self.app.screen_stack) > 1
         if action == "use":
             pane = self.query_one(TabbedContent).active
             return pane in ("tab-iv3", "tab-planets")
