@@ -192,8 +192,11 @@ def calculator_help(cls: type[CalculatorScreen]) -> str:
     lines += ["## Inputs", "", "| symbol | input | unit | allowed | meaning |",
               "|---|---|---|---|---|"]
     for p in cls.PARAMS:
-        allowed = ", ".join(str(label) for _, label in p.choices) if p.is_choice \
-            else p.range_text()
+        if p.is_choice:
+            labels = [str(label) for _, label in p.choices]
+            allowed = ", ".join(labels) if len(labels) <= 4 else "a choice from the list"
+        else:
+            allowed = p.range_text()
         lines.append(f"| {p.symbol} | {p.label} | {p.unit} | {allowed} | {p.help} |")
     lines += ["", "## Results", ""]
     if len(cls.COLUMNS) > 1:

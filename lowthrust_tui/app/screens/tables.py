@@ -148,24 +148,21 @@ tables.
                     "T_HP = T̂_HP (T_H/T̂_H)^m_HP. Constant thrust and power, optimal coast, "
                     "fitted at αw = 5 kg/kW, d = 20 km/s. No data for Uranus rendezvous. "
                     "Enter: use target and mode.", classes="table-caption")
-                yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True,
-                                header_height=2)
+                yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True)
             with TabPane("IV-3 Spirals", id="tab-iv3"):
                 yield Static(
                     "Table IV-3, NASA CR-121086 (1968), Sec. IV: planetocentric spiral J = Ĵ "
                     "(T/T̂)^m, Breakwell-Rauch, optimal steering (three Ĵ corrected, see "
                     "docs/trajectories.md). Enter: use planet and r_p (d departure, "
                     "a arrival).", classes="table-caption")
-                yield DataTable(id="table-iv3", cursor_type="row", zebra_stripes=True,
-                                header_height=2)
+                yield DataTable(id="table-iv3", cursor_type="row", zebra_stripes=True)
             with TabPane("IV-4 Orbit transfer", id="tab-iv4"):
                 yield Static(
                     "Table IV-4, NASA CR-121086 (1968), Sec. IV: required J for Earth-centred "
                     "orbit transfers from ρ₀ = 1.05 Earth radii, tangential steering (Eqs. "
                     "10-11). 'Avg.' rows are the printed averages over C. Enter: use as an "
                     "orbit-transfer mission.", classes="table-caption")
-                yield DataTable(id="table-iv4", cursor_type="row", zebra_stripes=True,
-                                header_height=2)
+                yield DataTable(id="table-iv4", cursor_type="row", zebra_stripes=True)
             with TabPane("III-1 Thruster fits", id="tab-iii1"):
                 yield Static(
                     "Table III-1, NASA CR-121086 (1968), Sec. III: thruster specific mass "
@@ -188,8 +185,7 @@ tables.
                     "Planet constants: μ from JPL DE440, equatorial radii IAU WGCCRE 2015, mean "
                     "distances JPL J2000 elements (engine/data/planets.csv). Enter/d: departure "
                     "planet; a: target planet.", classes="table-caption")
-                yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True,
-                                header_height=2)
+                yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True)
         yield Footer()
 
     def on_mount(self) -> None:
