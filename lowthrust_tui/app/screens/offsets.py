@@ -6,12 +6,15 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 from lowthrust_tui.engine import (
     PLANETS,
     hyperbolic_capture_mass_fraction,
     hyperbolic_departure_mass_fraction,
     hyperbolic_offsets,
     intercept_time,
+    offset_correction_factors,
 )
 
 from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
@@ -45,6 +48,7 @@ class OffsetsScreen(CalculatorScreen):
               "elliptic integrals; fits D = a r^x + b s^x (Eq. 24), C = a e^(-r x²) + "
               "b e^(-s x²) (Eq. 25), G fit Eq. B-18 (it does not reproduce G).")
     COLUMNS = (("exact", "Exact"), ("fit", "Fit"), ("error", "Error %"))
+    PLOT = True
     COLUMN_WIDTH = 11
     LABEL_WIDTH = 17
     UNIT_WIDTH = 5
@@ -102,4 +106,18 @@ class OffsetsScreen(CalculatorScreen):
             cells[f"error-{key}"] = _error_percent(cells[f"fit-{key}"], cells[f"exact-{key}"])
         if ex.feasible and ex.x > 3.0:
             notes.append(f"x = {ex.x:.3g} > 3: the printed fits miss their claimed 1 %.")
-        return CalcResult(cells=cells, notes=notes)
+        plot = None
+        if ex.feasible:
+            grid = np.linspace(0.0, max(8.0, 1.25 * ex.x), 161)
+            D_ex, C_ex = offset_correction_factors(grid, exact=True)
+            D_ft, C_ft = offset_correction_factors(grid, exact=False)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                d_err = 100.0 * (D_ft - D_ex) / D_ex
+                c_err = 100.0 * (C_ft - C_ex) / C_ex
+            plot = {"x": grid, "series": {"D fit (24) error %": d_err,
+                                          "C fit (25) error %": c_err,
+                                          "+1 %": np.full_like(grid, 1.0),
+                                          "-1 %": np.full_like(grid, -1.0)},
+                    "point": (ex.x, cells["error-D"]), "xlabel": "x = V∞ (fμ)^-¼",
+                    "title": "Error of the printed fits against the exact D and C [%]"}
+        return CalcResult(cells=cells, notes=notes, plot=plot)
