@@ -299,11 +299,12 @@ async def test_hub_opens_each_calculator_and_escape_comes_back():
         for i, screen in enumerate([SpiralScreen, OrbitTransferScreen, OffsetsScreen,
                                     ApproachScreen, EscapeScreen, CaptureScreen]):
             await pilot.press(str(i + 1))
-            await settle(pilot)
+            await pilot.pause()
             assert type(app.screen) is screen
-            await pilot.press("escape")
+            await pilot.press("escape")  # at once: a worker may still be computing
             await pilot.pause()
             assert isinstance(app.screen, CalculatorsScreen)
+        await settle(pilot)  # the late results of closed screens are dropped quietly
 
 
 def test_help_is_generated_in_handbook_terms():

@@ -263,7 +263,7 @@ class CalculatorScreen(Screen):
     CalculatorScreen .calc-head { text-style: bold; color: $text-primary; }
     CalculatorScreen .calc-heading { text-style: bold; color: $text-secondary; }
     CalculatorScreen .calc-sym { color: $text-accent; }
-    CalculatorScreen .calc-cell { width: 100%; text-align: right; }
+    CalculatorScreen .calc-cell { width: 100%; height: 1; text-align: right; }
     CalculatorScreen .calc-unitcell { color: $text-muted; }
     CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
     CalculatorScreen .calc-plot { height: 1fr; min-height: 12; }
@@ -469,6 +469,8 @@ class CalculatorScreen(Screen):
             self.app.call_from_thread(self._show_if_current, values, result)
 
     def _show_if_current(self, values: dict[str, Any], result: CalcResult) -> None:
+        if not self.is_attached:  # closed while the worker ran
+            return
         if values == self.values and not self.errors:
             self._show(result)
 
@@ -482,7 +484,10 @@ class CalculatorScreen(Screen):
             for column, _ in self.COLUMNS:
                 value = result.cells.get(self._cell_key(row.key, column))
                 cell = self.query_one("#" + self.cell_id(row.key, column), Label)
-                cell.update(format_value(value, digits.get(row.key, 5)))
+                text = format_value(value, digits.get(row.key, 5))
+                if str(cell.content) != text:
+                    # the grid fixes the cell's size: repaint it without a layout pass
+                    cell.update(text, layout=False)
         message = self.query_one(f"#calc-{self.NAME}-message", Static)
         message.update("\n".join(result.notes))
         results = self.query_one("#calc-results")
