@@ -289,6 +289,25 @@ async def test_capture_guided_beside_tangential():
         assert app.screen.query_one("#calc-capture-rho_c", Input).has_class("-invalid")
 
 
+@pilot_test
+async def test_constructor_values_prefill_the_form():
+    app = ScreenTestApp(lambda: SpiralScreen(planet="Mars", r_p=2, T=115.27, C=56.268))
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert app.screen.query_one("#calc-spirals-C", Input).value == "56.268"
+        _check_spirals(app, "mars", 2.0, 115.27, 56.268, 20.0)
+    app = ScreenTestApp(lambda: OrbitTransferScreen(T=-1.0))
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert app.screen.query_one("#calc-orbit-transfer-T", Input).has_class("-invalid")
+        assert "out of range" in str(app.screen.query_one("#calc-orbit-transfer-message")
+                                     .content)
+    with pytest.raises(ValueError):
+        SpiralScreen(planet="Vulcan")
+    with pytest.raises(ValueError):
+        SpiralScreen(colour="red")
+
+
 # ---------------------------------------------------------------------------- hub, help, modes
 
 @pilot_test

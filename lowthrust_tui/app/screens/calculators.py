@@ -283,11 +283,34 @@ class CalculatorScreen(Screen):
         if unknown:
             raise ValueError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
         self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
-        self.values.update(values)
         self.errors: dict[str, str] = {}
+        for key, value in values.items():
+            self._set_initial(self._params[key], value)
         self.result: CalcResult | None = None
         self._computing: dict[str, Any] | None = None
         self._by_widget_id = {self.input_id(p.key): p for p in self.PARAMS}
+
+    def _set_initial(self, param: Param, value: Any) -> None:
+        """A constructor value: a choice matched case-insensitively (ValueError if it is not
+        one), a number kept even when out of range (the field then opens marked invalid)."""
+        if param.is_choice:
+            for choice, _ in param.choices:
+                if choice == value or str(choice).casefold() == str(value).strip().casefold():
+                    self.values[param.key] = choice
+                    return
+            raise ValueError(f"{self.NAME}: {param.key}={value!r}; choose one of "
+                             + ", ".join(str(c) for c, _ in param.choices))
+        if value is None:
+            text = ""
+        elif isinstance(value, int | float) and not isinstance(value, bool):
+            text = f"{float(value):.12g}"
+        else:
+            text = str(value)
+        self.values[param.key] = value
+        try:
+            self.values[param.key] = param.parse(text)
+        except ValueError as error:
+            self.errors[param.key] = str(error)
 
     # ------------------------------------------------------------------ ids
     def input_id(self, key: str) -> str:
@@ -338,7 +361,8 @@ class CalculatorScreen(Screen):
                     compact=True,
                 )
             else:
-                text = "" if value is None else f"{value:g}"
+                text = "" if value is None else f"{value:.12g}" if isinstance(
+                    value, int | float) else str(value)
                 widget = Input(
                     text, id=self.input_id(param.key), validators=[RangeValidator(param)],
                     placeholder="blank" if param.optional else "", compact=True,
@@ -379,6 +403,9 @@ class CalculatorScreen(Screen):
                   + [str(self.COLUMN_WIDTH)] * n_cols + [str(self.UNIT_WIDTH)])
         grid.styles.grid_columns = " ".join(widths)
         self.sub_title = self.TITLE_TEXT
+        for key in self.errors:  # constructor values out of range: mark them at once
+            widget = self.query_one("#" + self.input_id(key), Input)
+            widget.validate(widget.value)
         self.recompute()
 
     # ------------------------------------------------------------------ editing
@@ -436,7 +463,9 @@ class CalculatorScreen(Screen):
         if self.errors:
             lines = [f"{self._params[k].symbol} ({self._params[k].label}): {why}"
                      for k, why in self.errors.items()]
-            message.update("\n".join(lines) + "\nResults are stale (last valid input).")
+            tail = ("Results are stale (last valid input)." if self.result is not None
+                    else "No results until the inputs are valid.")
+            message.update("\n".join(lines) + "\n" + tail)
             message.add_class("-error")
             results.add_class("-stale")
             results.border_title = "Results (stale)"
