@@ -68,6 +68,16 @@ async def test_iv3_row_of_the_target_sets_the_arrival():
 
 
 @pilot_test
+async def test_the_target_can_come_from_the_app():
+    app = ScreenTestApp(TablesScreen)
+    app.values = {"mission.target": "jupiter"}  # as the main app keeps its mission
+    async with app.run_test(size=SIZE) as pilot:
+        await _choose(pilot, "tab-iv3", "table-iv3", "jupiter-0")
+        assert app.received[0].path_values["arrival.parking_radius"] == float(
+            spiral_fits()["jupiter"]["r_p"][0])
+
+
+@pilot_test
 async def test_arrival_key_and_refusal_for_a_planet_without_heliocentric_data():
     app = ScreenTestApp(TablesScreen)
     async with app.run_test(size=SIZE) as pilot:

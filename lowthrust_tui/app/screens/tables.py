@@ -132,7 +132,8 @@ tables.
                  name: str | None = None, id: str | None = None,
                  classes: str | None = None) -> None:
         """``target``: the mission's target planet (Enter on its Table IV-3 rows then sets the
-        arrival); ``initial``: the tab shown first (a key of :data:`TABLE_IDS`)."""
+        arrival; default: the app's ``values["mission.target"]`` if it has one);
+        ``initial``: the tab shown first (a key of :data:`TABLE_IDS`)."""
         super().__init__(name=name, id=id, classes=classes)
         self.target = target.casefold() if target else None
         self.initial = initial
@@ -339,10 +340,19 @@ tables.
         departure, arrival = self._rows.get(table_id, {}).get(key, (None, None))
         planet = key.split("-")[0]
         if table_id in ("table-iv3", "table-planets") and arrival is not None and \
-                planet == self.target:
+                planet == self._target():
             self._apply(arrival, "this row")
         else:
             self._apply(departure, "this row")
+
+    def _target(self) -> str | None:
+        """The mission's target planet: the constructor's, else the app's current value of
+        ``mission.target`` (an app that keeps its mission as ``values`` by key path)."""
+        if self.target:
+            return self.target
+        values = getattr(self.app, "values", None)
+        target = values.get("mission.target") if isinstance(values, dict) else None
+        return str(target).casefold() if target else None
 
     def action_use(self, role: str) -> None:
         current = self._current()
