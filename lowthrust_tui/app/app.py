@@ -79,6 +79,8 @@ class LowThrustApp(App):
     revision = var(0)
     #: bumped when the committed values are replaced wholesale (a file was opened)
     generation = var(0)
+    #: paths whose committed values were set from outside the form (a table row)
+    cell_updates = var((), always_update=True)
 
     def __init__(self, mission_path: str | Path | None = None) -> None:
         super().__init__()
@@ -285,6 +287,41 @@ class LowThrustApp(App):
             return
         self.problem = bridge.MissionProblem(message.path, message.message)
         self._changed()
+
+    def apply_values(self, path_values: dict[str, Any]) -> list[str]:
+        """Commit several values at once (a table row); returns the refusals."""
+        refused, applied = [], []
+        for path, value in path_values.items():
+            field = schema.FIELDS_BY_PATH.get(path)
+            if field is None:
+                refused.append(f"{path}: not a mission-file field")
+                continue
+            try:
+                self.values[path] = field.validate(value)
+            except schema.FieldError as error:
+                refused.append(str(error))
+                continue
+            self.invalid.pop(path, None)
+            applied.append(path)
+        self._preview = None
+        self._update_title()
+        self.cell_updates = tuple(applied)
+        self._changed()
+        self.solve_now()
+        return refused
+
+    def on_use_table_row(self, message) -> None:
+        """A row chosen in the tables view: put it in the mission, show the sizing."""
+        refused = self.apply_values(dict(message.path_values))
+        shown = ", ".join(f"{schema.FIELDS_BY_PATH[p].label} = {v}"
+                          for p, v in message.path_values.items()
+                          if p in schema.FIELDS_BY_PATH)
+        if refused:
+            self.notify("Not used: " + "; ".join(refused), severity="error", timeout=8)
+        else:
+            self.notify(f"Mission: {shown}", timeout=5)
+        if self.current_mode != "sizing":
+            self.switch_mode("sizing")
 
     # --- screens -----------------------------------------------------------------------
 

@@ -99,3 +99,34 @@ async def test_plots_follow_edits_and_theme_changes():
         assert screen._drawn_for is app.report and app.report is not drawn
         x, curves = screen._curves["powerplant.specific_mass_kg_per_kw"]
         assert curves["mu_L"].shape == x.shape
+
+
+@pilot_test
+async def test_a_table_row_goes_into_the_mission():
+    from lowthrust_tui.app.screens.tables import UseTableRow
+
+    from .conftest import cell_text, expected_cells, saturn_mission, type_into
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        # text typed elsewhere survives the row being applied
+        await type_into(pilot, "powerplant-mass_kg", "abc", enter=False)
+        await pilot.press("f7")
+        await settle(pilot)
+        assert app.current_mode == "tables"
+        app.post_message(UseTableRow({"departure.planet": "mars",
+                                      "departure.parking_radius": 2.0}))
+        await settle(pilot)
+        assert app.current_mode == "sizing"
+        assert app.values["departure.planet"] == "mars"
+        assert app.screen.query_one("#departure-planet").value == "mars"
+        assert app.screen.query_one("#departure-parking_radius").value == "2"
+        assert app.screen.query_one("#powerplant-mass_kg").value == "abc"
+        app.screen.query_one("#powerplant-mass_kg").value = ""
+        await pilot.press("escape")
+        await settle(pilot)
+        mission = saturn_mission()
+        mission["departure"].update(planet="mars", parking_radius=2.0)
+        for widget_id, text in expected_cells(mission).items():
+            assert cell_text(app, widget_id) == text, widget_id

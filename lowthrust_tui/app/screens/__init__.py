@@ -34,4 +34,9 @@ SCREENS: tuple[ScreenEntry, ...] = (
                 "Mission forms with live sizing results"),
     ScreenEntry("plots", "f6", "Plots", "lowthrust_tui.app.screens.plots:PlotsScreen",
                 "μL, μw and optimum C against αw and against mission duration"),
+    ScreenEntry("tables", "f7", "Tables", "lowthrust_tui.app.screens.tables:TablesScreen",
+                "Tables IV-1, IV-3, IV-4, III-1, III-3 and the planets; Enter uses a row"),
+    ScreenEntry("calculators", "f8", "Calculators",
+                "lowthrust_tui.app.screens.calculators:CalculatorsScreen",
+                "Spirals, orbit transfer, hyperbolic offsets, approach, escape, capture"),
 )

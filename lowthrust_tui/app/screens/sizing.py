@@ -9,6 +9,7 @@ from textual.screen import Screen
 from textual.widgets import Footer, Header, Static
 
 from lowthrust_tui import schema
+from lowthrust_tui.app.bridge import format_input
 from lowthrust_tui.app.widgets import MissionForm, ResultsPanel
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 
@@ -50,6 +51,7 @@ class SizingScreen(Screen):
     def on_mount(self) -> None:
         self.watch(self.app, "revision", self._show_results, init=False)
         self.watch(self.app, "generation", self._reload, init=False)
+        self.watch(self.app, "cell_updates", self._update_cells, init=False)
         self._show_results()
         self.query_one(MissionForm).cell(schema.FIELDS[0]).focus()
         self.call_after_refresh(self.app.first_solve)
@@ -83,6 +85,17 @@ class SizingScreen(Screen):
     def on_resize(self, _event) -> None:
         self._fit_help()
 
+    def _update_cells(self, paths) -> None:
+        """Show committed values set from elsewhere; other cells keep what was typed."""
+        form = self.query_one(MissionForm)
+        for path in paths:
+            field = schema.FIELDS_BY_PATH[path]
+            cell = form.cell(field)
+            value = self.app.values.get(path)
+            cell.value = value if field.kind == "choice" else format_input(field, value)
+            self._marked.pop(path, None)
+            cell.show_problem("")
+
     def _reload(self, *_):
         self.query_one(MissionForm).show_values(self.app.values)
         self._marked = {}
@@ -113,8 +126,6 @@ class SizingScreen(Screen):
         f = event.field
         self.app.revert(f.path)
         cell = self.query_one(MissionForm).cell(f)
-        from lowthrust_tui.app.bridge import format_input
-
         cell.value = format_input(f, self.app.values.get(f.path))
         cell.show_problem("")
         self.say(f"{f.label}: reverted")
