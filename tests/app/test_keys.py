@@ -130,3 +130,18 @@ async def test_a_table_row_goes_into_the_mission():
         mission["departure"].update(planet="mars", parking_radius=2.0)
         for widget_id, text in expected_cells(mission).items():
             assert cell_text(app, widget_id) == text, widget_id
+
+
+@pilot_test
+async def test_bindings_can_be_rebound_by_id(tmp_path):
+    target = tmp_path / "m.toml"
+    target.write_text(SATURN.read_text())
+    app = LowThrustApp(target)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        app.set_keymap({"save": "ctrl+b"})
+        await pilot.pause()
+        app.values["mission.duration_days"] = 1111.0
+        await pilot.press("ctrl+b")
+        await settle(pilot)
+        assert "1111" in target.read_text() and not app.dirty
