@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 
+import pytest
 from textual.widgets import Input, Select
 
 from lowthrust_tui import schema
@@ -200,3 +201,35 @@ async def test_list_cells_take_comma_separated_numbers():
         mission["thruster"]["efficiency_table_C_km_s"] = [20.0, 40.0, 60.0, 80.0]
         mission["thruster"]["efficiency_table_eta"] = [0.5, 0.7, 0.8, 0.85]
         assert_results_match(app, mission)
+
+
+@pilot_test
+async def test_infeasible_variation_shows_its_reason():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "powerplant-specific_mass_kg_per_kw", "60")
+        mission = saturn_mission()
+        mission["powerplant"]["specific_mass_kg_per_kw"] = 60.0
+        from lowthrust_tui import analysis
+
+        report = analysis.solve(mission).to_dict()
+        assert report["A"]["feasible"] is False  # beyond αw,max ≈ 48 kg/kW
+        assert_results_match(app, mission)
+        assert cell_text(app, "result-A-mu_L") == "—"
+        assert report["A"]["reason"] in cell_text(app, "results-reasons")
+        assert "✗" in cell_text(app, "result-A-head")
+        assert "STALE" not in cell_text(app, "results-status")  # an answer, not an error
+
+
+@pytest.mark.slow
+@pilot_test
+async def test_every_preset_opens_and_shows_the_engine_numbers():
+    from lowthrust_tui import missionfile
+
+    for preset in missionfile.presets():
+        app = LowThrustApp(preset.path)
+        async with app.run_test(size=SIZE) as pilot:
+            await settle(pilot)
+            assert app.problem is None, preset.name
+            assert_results_match(app, missionfile.load(preset.path))

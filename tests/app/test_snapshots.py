@@ -32,8 +32,12 @@ async def _type(pilot, widget_id, text, enter=True):
     cell = pilot.app.screen.query_one(f"#{widget_id}")
     cell.focus()
     await pilot.pause()
-    cell.value = ""
-    await pilot.press(*list(text))
+    # all but the last character set directly, the last one typed: the keystroke path is
+    # exercised without paying Pilot's ~70 ms per key
+    cell.value = text[:-1]
+    cell.cursor_position = len(cell.value)
+    if text:
+        await pilot.press(text[-1])
     if enter:
         await pilot.press("enter")
     await settle(pilot)

@@ -59,7 +59,9 @@ def test_real_terminal_session(tmp_path):
         pane = _wait_for(session, mu_L)
         assert "Powerplant specific mass" in pane and "μL" in pane
         # focus starts on the first cell; Tab to the duration (third field) and retype it
-        _type(session, "Tab", "Tab", "1", "5", "0", "0", "Enter")
+        _type(session, "Tab", "Tab")
+        _wait_for(session, "Total duration T = T_D")  # the message line: focus has arrived
+        _type(session, "1", "5", "0", "0", "Enter")
         mission = saturn_mission()
         mission["mission"]["duration_days"] = 1500.0
         _wait_for(session, expected_cells(mission)["result-A-mu_L"])

@@ -1,0 +1,19 @@
+"""Cold-start hygiene: the app module loads neither scipy's solvers nor the plot library."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_importing_the_app_stays_light():
+    code = ("import sys, lowthrust_tui.app, lowthrust_tui.app.screens.sizing; "
+            "print(sorted(m for m in ('scipy.optimize', 'scipy.integrate', 'plotext', "
+            "'textual_plotext') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                         text=True, env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"},
+                         check=True)
+    assert out.stdout.strip() == "[]"
