@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shlex
 import shutil
 import subprocess
@@ -22,8 +23,13 @@ pytestmark = pytest.mark.skipif(shutil.which("tmux") is None,
                                 reason="tmux is not installed: the real-terminal test needs it")
 
 
-def _tmux(*args: str) -> str:
-    return subprocess.run(["tmux", *args], capture_output=True, text=True, check=False).stdout
+#: a private tmux server: nothing shared with other tmux users, default options
+SOCKET = f"lowthrust-test-{os.getpid()}"
+
+
+def _tmux(*args: str, check: bool = False) -> str:
+    return subprocess.run(["tmux", "-L", SOCKET, *args], capture_output=True, text=True,
+                          check=check).stdout
 
 
 def _type(session: str, *keys: str) -> None:
@@ -50,10 +56,12 @@ def test_real_terminal_session(tmp_path):
     work = tmp_path / "mission.toml"
     work.write_text(SATURN.read_text())
     # The environment goes in the command: a running tmux server ignores the client's.
-    command = (f"env PYTHONPATH={shlex.quote(str(ROOT))} TERM=xterm-256color "
+    # (COLUMNS/LINES from pytest's environment would override the pane's size)
+    command = (f"env -u COLUMNS -u LINES PYTHONPATH={shlex.quote(str(ROOT))} "
+               f"TERM=xterm-256color "
                f"{shlex.quote(sys.executable)} -m lowthrust_tui {shlex.quote(str(work))}")
-    subprocess.run(["tmux", "new-session", "-d", "-s", session, "-x", "120", "-y", "40",
-                    "-c", str(tmp_path), command], check=True)
+    _tmux("-f", "/dev/null", "new-session", "-d", "-s", session, "-x", "120", "-y", "40",
+          "-c", str(tmp_path), command, check=True)
     try:
         mu_L = expected_cells(saturn_mission())["result-A-mu_L"]
         pane = _wait_for(session, mu_L)
@@ -81,11 +89,11 @@ def test_real_terminal_session(tmp_path):
         _tmux("send-keys", "-t", session, "C-q")
         deadline = time.monotonic() + 10
         while time.monotonic() < deadline:
-            if subprocess.run(["tmux", "has-session", "-t", session],
+            if subprocess.run(["tmux", "-L", SOCKET, "has-session", "-t", session],
                               capture_output=True).returncode != 0:
                 break
             time.sleep(0.1)
         else:
             raise AssertionError("the app did not quit on ctrl+q")
     finally:
-        subprocess.run(["tmux", "kill-session", "-t", session], capture_output=True)
+        _tmux("kill-server")

@@ -17,11 +17,12 @@ from textual.app import ComposeResult
 from textual.containers import Grid
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import Footer, Header, Static
+from textual.widgets import Header, Static
 from textual_plotext import PlotextPlot
 
 from lowthrust_tui import analysis, schema
 from lowthrust_tui.app import bridge
+from lowthrust_tui.app.widgets.footer import QuietFooter
 
 HELP = """\
 ## Plots
@@ -84,7 +85,7 @@ class PlotsScreen(Screen):
             yield PlotextPlot(id="plot-alpha-C")
             yield PlotextPlot(id="plot-duration-mu")
             yield PlotextPlot(id="plot-duration-C")
-        yield Footer()
+        yield QuietFooter()
 
     def on_mount(self) -> None:
         self.watch(self.app, "revision", self._maybe_update, init=False)

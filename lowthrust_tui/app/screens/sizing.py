@@ -6,11 +6,12 @@ from textual.app import ComposeResult
 from textual.containers import Horizontal
 from textual.markup import escape
 from textual.screen import Screen
-from textual.widgets import Footer, Header, Static
+from textual.widgets import Header, Static
 
 from lowthrust_tui import schema
 from lowthrust_tui.app.bridge import format_input
 from lowthrust_tui.app.widgets import MissionForm, ResultsPanel
+from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 
 HELP = """\
@@ -46,7 +47,7 @@ class SizingScreen(Screen):
             yield MissionForm(self.app.values, id="forms")
             yield ResultsPanel(id="results")
         yield Static("", id="message-line")
-        yield Footer()
+        yield QuietFooter()
 
     def on_mount(self) -> None:
         self.watch(self.app, "revision", self._show_results, init=False)
@@ -104,7 +105,8 @@ class SizingScreen(Screen):
     def say(self, text: str) -> None:
         if text != getattr(self, "_said", None):
             self._said = text
-            self.query_one("#message-line", Static).update(text)
+            # fixed one-line size: no layout pass (focus moves stay quick)
+            self.query_one("#message-line", Static).update(text, layout=False)
 
     # --- what the user does --------------------------------------------------------------
 
