@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
 
 from .conftest import SATURN, SIZE, cell_text, pilot_test, saturn_mission, settle, type_into
 
 
+@pytest.mark.slow
 @pilot_test
 async def test_save_and_reopen_round_trip(tmp_path):
     target = tmp_path / "mission.toml"

@@ -185,6 +185,7 @@ async def test_tab_moves_between_cells_and_commits():
         assert app.values["mission.duration_days"] == 900.0
 
 
+@pytest.mark.slow
 @pilot_test
 async def test_list_cells_take_comma_separated_numbers():
     app = LowThrustApp(SATURN)
