@@ -30,7 +30,9 @@ from textual.containers import Grid, Horizontal, Vertical, VerticalScroll
 from textual.screen import Screen
 from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
-from textual.widgets import Footer, Header, Input, Label, Select, Static
+from textual.widgets import Header, Input, Label, Select, Static
+
+from lowthrust_tui.app.widgets.footer import QuietFooter
 
 __all__ = [
     "CALCULATOR_MODULES",
@@ -346,7 +348,7 @@ class CalculatorScreen(Screen):
 
                     yield PlotextPlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
                 yield from self.compose_extra()
-        yield Footer()
+        yield QuietFooter()
 
     def _compose_param(self, param: Param) -> ComposeResult:
         tooltip = f"{param.label}: {param.help}" if param.help else param.label
@@ -626,7 +628,7 @@ class CalculatorsScreen(Screen):
         menu = OptionList(*options, id="calc-menu")
         menu.border_title = "Calculators"
         yield menu
-        yield Footer()
+        yield QuietFooter()
 
     def on_mount(self) -> None:
         self.sub_title = "Calculators"

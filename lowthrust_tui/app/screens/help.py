@@ -6,10 +6,11 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import VerticalScroll
 from textual.screen import Screen
-from textual.widgets import Footer, Header, Markdown
+from textual.widgets import Header, Markdown
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
+from lowthrust_tui.app.widgets.footer import QuietFooter
 
 
 def _cell(text: str) -> str:
@@ -61,7 +62,7 @@ class HelpScreen(Screen):
             yield Markdown("\n\n".join(
                 part for part in (self.screen_help, results_markdown(), inputs_markdown())
                 if part))
-        yield Footer()
+        yield QuietFooter()
 
     def action_close(self) -> None:
         self.dismiss()

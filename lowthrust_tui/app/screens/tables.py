@@ -22,8 +22,9 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import DataTable, Footer, Header, Static, TabbedContent, TabPane
+from textual.widgets import DataTable, Header, Static, TabbedContent, TabPane
 
+from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.engine import (
     PLANETS,
     THRUSTER_MASS_MODEL_NAMES,
@@ -187,7 +188,7 @@ tables.
                     "distances JPL J2000 elements (engine/data/planets.csv). Enter/d: departure "
                     "planet; a: target planet.", classes="table-caption")
                 yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True)
-        yield Footer()
+        yield QuietFooter()
 
     def on_mount(self) -> None:
         self.sub_title = "Handbook tables"
