@@ -24,6 +24,48 @@ THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
 
 
 @dataclass(frozen=True)
+class NumberRange:
+    """An inclusive (or exclusive) range of numbers; the one rule for every numeric input."""
+
+    minimum: float | None = None
+    maximum: float | None = None
+    min_exclusive: bool = False
+    max_exclusive: bool = False
+
+    def text(self) -> str:
+        """The range in words, e.g. ``0 < value <= 500`` (``a number`` when unbounded)."""
+        parts = []
+        if self.minimum is not None:
+            parts.append(f"{_fmt(self.minimum)} {'<' if self.min_exclusive else '<='} ")
+        parts.append("value")
+        if self.maximum is not None:
+            parts.append(f" {'<' if self.max_exclusive else '<='} {_fmt(self.maximum)}")
+        return "".join(parts) if len(parts) > 1 else "a number"
+
+    def parse(self, value: Any) -> float:
+        """A finite number in the range, from a number or its text; ValueError says why not."""
+        if isinstance(value, bool):
+            raise ValueError("must be a number")
+        if isinstance(value, str):
+            try:
+                value = float(value.strip().replace("_", ""))
+            except ValueError:
+                raise ValueError("must be a number") from None
+        if not isinstance(value, int | float):
+            raise ValueError("must be a number")
+        number = float(value)
+        if not math.isfinite(number):
+            raise ValueError("must be a finite number")
+        low_bad = self.minimum is not None and (
+            number < self.minimum or (self.min_exclusive and number == self.minimum))
+        high_bad = self.maximum is not None and (
+            number > self.maximum or (self.max_exclusive and number == self.maximum))
+        if low_bad or high_bad:
+            raise ValueError(f"out of range: allowed {self.text()}")
+        return number
+
+
+@dataclass(frozen=True)
 class Field:
     """One mission-file input.
 
@@ -72,14 +114,13 @@ class Field:
             return "text"
         return self._number_range()
 
+    @property
+    def number_range(self) -> NumberRange:
+        """The allowed numbers (of every element, for ``floats``)."""
+        return NumberRange(self.minimum, self.maximum, self.min_exclusive, self.max_exclusive)
+
     def _number_range(self) -> str:
-        parts = []
-        if self.minimum is not None:
-            parts.append(f"{_fmt(self.minimum)} {'<' if self.min_exclusive else '<='} ")
-        parts.append("value")
-        if self.maximum is not None:
-            parts.append(f" {'<' if self.max_exclusive else '<='} {_fmt(self.maximum)}")
-        return "".join(parts) if len(parts) > 1 else "a number"
+        return self.number_range.text()
 
     def validate(self, value: Any) -> Any:
         """The value converted to its type, or :class:`FieldError` saying why it is refused."""
@@ -116,28 +157,10 @@ class Field:
         return numbers
 
     def _validate_number(self, value: Any, raw: Any) -> float:
-        if isinstance(value, bool):
-            raise FieldError(self, value, "must be a number")
-        if isinstance(value, str):
-            text = value.strip().replace("_", "")
-            try:
-                value = float(text)
-            except ValueError:
-                raise FieldError(self, value, "must be a number") from None
-        if not isinstance(value, int | float):
-            raise FieldError(self, value, "must be a number")
-        number = float(value)
-        if not math.isfinite(number):
-            raise FieldError(self, value, "must be a finite number")
-        low_bad = self.minimum is not None and (
-            number < self.minimum or (self.min_exclusive and number == self.minimum)
-        )
-        high_bad = self.maximum is not None and (
-            number > self.maximum or (self.max_exclusive and number == self.maximum)
-        )
-        if low_bad or high_bad:
-            raise FieldError(self, raw, f"out of range: allowed {self.range_text()}")
-        return number
+        try:
+            return self.number_range.parse(value)
+        except ValueError as exc:
+            raise FieldError(self, raw, str(exc)) from None
 
 
 class FieldError(ValueError):

@@ -33,6 +33,7 @@ from textual.widget import Widget
 from textual.widgets import Header, Input, Label, Select, Static
 
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.schema import NumberRange
 
 __all__ = [
     "CALCULATOR_MODULES",
@@ -105,39 +106,29 @@ class Param:
     def is_choice(self) -> bool:
         return bool(self.choices)
 
+    @property
+    def number_range(self) -> NumberRange:
+        """The allowed numbers: the schema's rule, shared with the mission form."""
+        return NumberRange(self.minimum, self.maximum, self.min_exclusive, self.max_exclusive)
+
     def range_text(self) -> str:
         """The allowed values in words, e.g. ``0 < value <= 500``."""
-        parts = []
-        if self.minimum is not None:
-            parts.append(f"{self.minimum:g} {'<' if self.min_exclusive else '<='} ")
-        parts.append("value")
-        if self.maximum is not None:
-            parts.append(f" {'<' if self.max_exclusive else '<='} {self.maximum:g}")
-        text = "".join(parts) if len(parts) > 1 else "any number"
+        text = self.number_range.text()
+        text = "any number" if text == "a number" else text
         return text + (" (or blank)" if self.optional else "")
 
     def parse(self, text: str) -> float | None:
         """The number typed (None for an allowed blank); ValueError if it is refused."""
-        text = text.strip().replace("_", "")
-        if not text:
+        if not text.strip():
             if self.optional:
                 return None
             raise ValueError("a value is needed")
         try:
-            number = float(text)
-        except ValueError:
-            raise ValueError("must be a number") from None
-        if not math.isfinite(number):
-            raise ValueError("must be a finite number")
-        low = self.minimum is not None and (
-            number < self.minimum or (self.min_exclusive and number == self.minimum)
-        )
-        high = self.maximum is not None and (
-            number > self.maximum or (self.max_exclusive and number == self.maximum)
-        )
-        if low or high:
-            raise ValueError(f"out of range: allowed {self.range_text()}")
-        return number
+            return self.number_range.parse(text)
+        except ValueError as exc:
+            if str(exc).startswith("out of range"):
+                raise ValueError(f"out of range: allowed {self.range_text()}") from None
+            raise
 
     def default_text(self) -> str:
         return "" if self.default is None else f"{self.default:g}"
