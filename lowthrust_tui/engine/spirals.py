@@ -250,6 +250,18 @@ def _parking(planet, r_p):
     return vc, g
 
 
+def _spiral_inputs(planet, r_p, T, C, d, eta):
+    """Broadcast spiral inputs; circular speed [km/s] and gravity [km/s^2] at the parking
+    orbit, the efficiency, and the mask of usable points."""
+    (r, t, c, dd), scalar = as_arrays(r_p, T, C, d)
+    vc, g = _parking(planet, r)
+    ok = (r > 0) & (t > 0) & (c > 0) & (dd >= 0)
+    ok &= np.isfinite(r) & np.isfinite(t) & np.isfinite(c) & np.isfinite(dd)
+    e = thruster_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
+    ok &= np.isfinite(e) & (e > 0)
+    return r, t, c, vc, g, e, ok, scalar
+
+
 def _spiral_outputs(mu_1, T, C, eta, A_parking, Gamma, ok, codes, scalar, method, direction):
     ok = ok & np.isfinite(mu_1)
     codes = np.where(ok, 0, np.where(codes == 0, 2, codes))
@@ -309,12 +321,7 @@ def spiral_melbourne(
     (0.8719, 18.145, 0.8958)
     """
     key = _direction(direction)
-    (r, t, c, dd), scalar = as_arrays(r_p, T, C, d)
-    vc, g = _parking(planet, r)
-    ok = (r > 0) & (t > 0) & (c > 0) & (dd >= 0)
-    ok &= np.isfinite(r) & np.isfinite(t) & np.isfinite(c) & np.isfinite(dd)
-    e = thruster_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
-    ok &= np.isfinite(e) & (e > 0)
+    r, t, c, vc, g, e, ok, scalar = _spiral_inputs(planet, r_p, T, C, d, eta)
     safe = np.where(ok, 1.0, np.nan)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         if key == "departure":
@@ -371,12 +378,7 @@ def spiral_breakwell_rauch(
     """
     key = _direction(direction)
     zeta = _zeta(steering)
-    (r, t, c, dd), scalar = as_arrays(r_p, T, C, d)
-    vc, g = _parking(planet, r)
-    ok = (r > 0) & (t > 0) & (c > 0) & (dd >= 0)
-    ok &= np.isfinite(r) & np.isfinite(t) & np.isfinite(c) & np.isfinite(dd)
-    e = thruster_efficiency(c, dd) if eta is None else np.broadcast_to(eta, r.shape) * 1.0
-    ok &= np.isfinite(e) & (e > 0)
+    r, t, c, vc, g, e, ok, scalar = _spiral_inputs(planet, r_p, T, C, d, eta)
     s = 1.0 if key == "departure" else 0.0
     scale = np.where(ok, c / (SECONDS_PER_DAY * t * g), np.nan)  # A_0 = scale (1 - mu_1)
     ratio = np.where(ok, vc / c, np.nan)
