@@ -41,6 +41,7 @@ from ._common import (
     finish,
 )
 from .planets import planet_mu_radius
+from .sizing import constant_thrust_alpha_w_max
 from .thrusters import thruster_efficiency
 
 __all__ = [
@@ -507,8 +508,8 @@ def zero_payload_limit(J_ref, T_ref, d, *, alpha_w=None, T=None) -> ZeroPayloadR
     (j, tr, dd, aw, t), scalar = as_arrays(*inputs)
     ok = np.isfinite(j) & np.isfinite(tr) & np.isfinite(dd) & (j > 0) & (tr > 0) & (dd >= 0)
     with np.errstate(invalid="ignore", divide="ignore"):
-        jt = np.where(ok, j * tr, np.nan)
-        per_t = 2000.0 / (jt * (1.0 + 2.0 * dd / np.sqrt(JT_TO_KM2_S2 * jt)))
+        # Eq. (20) of Section II at the reference point; J T is the same at every T (Eq. 12)
+        per_t = np.where(ok, constant_thrust_alpha_w_max(j, tr, dd) / tr, np.nan)
         T_min = np.where(aw > 0, aw / per_t, np.nan)
         alpha_max = np.where(t > 0, per_t * t, np.nan)
     codes = np.where(ok, 0, 1)
