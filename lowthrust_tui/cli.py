@@ -200,7 +200,24 @@ def _cmd_sweep(args) -> int:
     return 0
 
 
+def _new_file(name: str | None) -> bool:
+    """A .toml path that doesn't exist yet in an existing folder: the app starts a new
+    mission there (from the default preset) and Save creates the file."""
+    if name is None or not name.endswith(".toml"):
+        return False
+    path = os.path.abspath(name)
+    return not os.path.exists(path) and os.path.isdir(os.path.dirname(path))
+
+
 def _cmd_open(args) -> int:
+    if _new_file(args.file):
+        try:
+            from lowthrust_tui.app import LowThrustApp
+        except ImportError:
+            raise UsageError(f"{args.file}: no such file (the app is not available to "
+                             "start a new one)") from None
+        LowThrustApp(mission_path=args.file).run()
+        return 0
     source, mission = _load(args.file)  # a bad file is refused before anything opens
     try:
         from lowthrust_tui.app import LowThrustApp

@@ -172,6 +172,14 @@ def test_file_argument_opens_the_app_on_it(capsys, fake_app, tmp_path):
     assert fake_app == [str(path)]
 
 
+def test_a_new_toml_path_opens_the_app_to_create_it(capsys, fake_app, tmp_path):
+    path = tmp_path / "new-mission.toml"
+    assert run(capsys, str(path))[0] == 0
+    assert fake_app == [str(path)] and not path.exists()
+    status, _, err = run(capsys, str(tmp_path / "no-such-folder" / "x.toml"))
+    assert status == 2 and "no such file" in err
+
+
 def test_bad_file_does_not_open_the_app(capsys, fake_app, tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text("[nope]\n")
