@@ -339,8 +339,14 @@ class LowThrustApp(App):
 
     # --- files -------------------------------------------------------------------------
 
+    def _commit_pending(self) -> None:
+        """A valid value still being typed counts as typed: Save and the guard see it."""
+        if self._preview is not None:
+            self.commit(*self._preview)
+
     def _guard(self, doing: str, proceed: Callable[[], Any]) -> None:
         """Run ``proceed`` now, or after asking save/discard/cancel when edits are unsaved."""
+        self._commit_pending()
         if not self.dirty:
             proceed()
             return
@@ -363,6 +369,7 @@ class LowThrustApp(App):
         self._save_as()
 
     def _save(self, then: Callable[[], Any] | None = None) -> None:
+        self._commit_pending()
         if self.path is None:
             self._save_as(then)
         elif self.save_to(self.path) and then is not None:

@@ -1,0 +1,38 @@
+"""QA regressions found by using the app as a mission analyst would (tmux, then Pilot)."""
+
+from __future__ import annotations
+
+from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.screens.dialogs import UnsavedDialog
+
+from .conftest import SATURN, SIZE, pilot_test, settle, type_into
+
+
+@pilot_test
+async def test_ctrl_s_saves_the_value_still_being_typed(tmp_path):
+    # typed 800 (valid, results already show it), no Enter, then ctrl+s: the file and the
+    # title must agree with the screen
+    target = tmp_path / "m.toml"
+    target.write_text(SATURN.read_text())
+    app = LowThrustApp(target)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "mission-duration_days", "800", enter=False)
+        await pilot.press("ctrl+s")
+        await settle(pilot)
+        assert "duration_days = 800" in target.read_text()
+        assert not app.dirty
+
+
+@pilot_test
+async def test_quit_asks_about_a_value_still_being_typed():
+    app = LowThrustApp(SATURN)
+    exits = []
+    app.exit = lambda *a, **k: exits.append(a)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "mission-duration_days", "800", enter=False)
+        await pilot.press("ctrl+q")
+        await settle(pilot)
+        assert isinstance(app.screen, UnsavedDialog)
+        assert not exits
