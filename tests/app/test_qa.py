@@ -36,3 +36,16 @@ async def test_quit_asks_about_a_value_still_being_typed():
         await settle(pilot)
         assert isinstance(app.screen, UnsavedDialog)
         assert not exits
+
+
+@pilot_test
+async def test_values_stay_on_screen_at_80_columns():
+    # at 80x24 with variations A-C the results panel left the form no room for the value
+    # column: names were shown, values not
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await settle(pilot)
+        form = app.screen.query_one("#forms")
+        cell = app.screen.query_one("#mission-duration_days")
+        assert cell.region.width >= 8
+        assert cell.region.right <= form.region.right

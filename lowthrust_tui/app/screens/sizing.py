@@ -82,6 +82,9 @@ class SizingScreen(Screen):
         width = results.styles.width.value if results.styles.width else 42
         room = self.size.width - int(width) - 2 - self.ROW_FIXED
         form.set_class(room < self.HELP_MIN, "-no-help")
+        # too narrow for symbol + name + value (80 columns with B and C shown): the name
+        # and unit columns give way so the values stay on screen
+        form.set_class(room < -11, "-narrow")
 
     def on_resize(self, _event) -> None:
         self._fit_help()
