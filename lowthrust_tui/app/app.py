@@ -85,6 +85,8 @@ class LowThrustApp(App):
     def __init__(self, mission_path: str | Path | None = None) -> None:
         super().__init__()
         self.path: Path | None = None
+        #: the shipped preset shown (opened unsaved: Save asks for a name), if any
+        self.preset_name: str | None = bridge.PRESET_NAME
         self.report: dict | None = None
         self.invalid: dict[str, str] = {}
         self.problem: bridge.MissionProblem | None = None
@@ -100,6 +102,10 @@ class LowThrustApp(App):
     def _initial(self, mission_path):
         if mission_path is not None:
             path = Path(mission_path)
+            if path.exists() and bridge.shipped_preset_name(path) is not None:
+                # the CLI passes a preset's file path: never save over the shipped file
+                mission_path = bridge.shipped_preset_name(path)
+                path = Path(mission_path)
             if path.exists():
                 try:
                     mission = bridge.load_mission(path)
@@ -110,6 +116,7 @@ class LowThrustApp(App):
                     return mission, True
             elif (preset := bridge.preset_named(str(mission_path))) is not None:
                 try:  # a preset by name: opened unsaved, so Save asks where
+                    self.preset_name = preset.stem
                     return bridge.load_mission(preset), True
                 except bridge.FileProblem as error:
                     self._startup_notes.append(("error", f"Could not open: {error.message}"))
@@ -154,8 +161,8 @@ class LowThrustApp(App):
     def _update_title(self) -> None:
         if self.path is not None:
             name = self.path.name
-        elif bridge.preset_path() is not None:
-            name = f"{bridge.PRESET_NAME} (preset, not saved)"
+        elif self.preset_name is not None and bridge.preset_named(self.preset_name):
+            name = f"{self.preset_name} (preset, not saved)"
         else:
             name = "new mission (not saved)"
         self.sub_title = f"{name}{' ●' if self.dirty else ''}"
@@ -420,7 +427,8 @@ class LowThrustApp(App):
             self.notify(f"Not opened: {error.message}", severity="error", timeout=10,
                         title="Open failed")
             return False
-        self.path = Path(path)
+        self.preset_name = bridge.shipped_preset_name(path)
+        self.path = None if self.preset_name else Path(path)  # a preset: Save asks where
         self.values = bridge.flatten(mission)
         self.saved_values = dict(self.values)
         self.invalid.clear()

@@ -131,6 +131,16 @@ def preset_named(name: str) -> Path | None:
         return None
 
 
+def shipped_preset_name(path: Path) -> str | None:
+    """The preset's name when ``path`` is one of the shipped preset files, else None."""
+    try:
+        if Path(path).resolve().parent == missionfile.PRESET_DIR.resolve():
+            return Path(path).stem
+    except OSError:
+        pass
+    return None
+
+
 def preset_path() -> Path | None:
     """The Saturn preset the app opens on, if the presets are installed."""
     return preset_named(PRESET_NAME)

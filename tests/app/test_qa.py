@@ -49,3 +49,44 @@ async def test_values_stay_on_screen_at_80_columns():
         cell = app.screen.query_one("#mission-duration_days")
         assert cell.region.width >= 8
         assert cell.region.right <= form.region.right
+
+
+@pilot_test
+async def test_a_preset_opened_by_name_is_titled_by_its_name():
+    app = LowThrustApp("jupiter-orbiter")
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert app.sub_title.startswith("jupiter-orbiter (preset")
+
+
+@pilot_test
+async def test_the_cli_path_of_a_preset_is_never_saved_over():
+    # `lowthrust` and `lowthrust jupiter-orbiter` hand the app the shipped preset's file
+    # path (cli._load): ctrl+s must ask for a name, not overwrite the package's preset
+    from lowthrust_tui import missionfile
+
+    preset = missionfile.preset_path("jupiter-orbiter")
+    before = preset.read_text()
+    app = LowThrustApp(str(preset))
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert app.path is None
+        assert app.sub_title.startswith("jupiter-orbiter (preset")
+        await type_into(pilot, "mission-duration_days", "900")
+        await pilot.press("ctrl+s")
+        await settle(pilot)
+        assert type(app.screen).__name__ == "PathDialog"
+    assert preset.read_text() == before
+
+
+@pilot_test
+async def test_opening_a_shipped_preset_file_keeps_it_unsaved():
+    from lowthrust_tui import missionfile
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert app.open_path(missionfile.preset_path("uranus-flyby"))
+        await settle(pilot)
+        assert app.path is None
+        assert app.sub_title.startswith("uranus-flyby (preset")
