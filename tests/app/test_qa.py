@@ -90,3 +90,18 @@ async def test_opening_a_shipped_preset_file_keeps_it_unsaved():
         await settle(pilot)
         assert app.path is None
         assert app.sub_title.startswith("uranus-flyby (preset")
+
+
+@pilot_test
+async def test_calculator_results_are_on_screen_at_80_columns():
+    # at 80x24 the 50-column form left the results 30 columns: names only, no numbers
+    from tests.app.harness import ScreenTestApp, screen_class
+    from tests.app.harness import settle as settle_screen
+
+    app = ScreenTestApp(screen_class("spirals"))
+    async with app.run_test(size=(80, 24)) as pilot:
+        await settle_screen(pilot)
+        for column in ("melbourne", "breakwell_rauch"):
+            cells = [c for c in app.screen.query(".calc-cell") if c.id and column in c.id]
+            assert cells, column
+            assert all(c.region.width > 0 and c.region.right <= 80 for c in cells[:3])

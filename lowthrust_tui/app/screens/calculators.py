@@ -260,7 +260,13 @@ class CalculatorScreen(Screen):
     CalculatorScreen .calc-unitcell { color: $text-muted; }
     CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
     CalculatorScreen .calc-plot { height: 1fr; min-height: 12; }
+    /* under 100 columns the results would be cut off beside the form: stack them */
+    CalculatorScreen.-narrow #calc-body { layout: vertical; }
+    CalculatorScreen.-narrow #calc-form { width: 100%; height: 2fr; }
+    CalculatorScreen.-narrow #calc-right { height: 3fr; }
+    CalculatorScreen.-narrow .calc-plot { min-height: 8; }
     """
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-wide")]
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
