@@ -368,6 +368,11 @@ def cross_check(mission: dict[str, dict[str, Any]]) -> list[tuple[str, str]]:
         problems.append(("thruster.efficiency_table_eta",
                          f"{len(table_eta)} efficiencies for {len(table_C)} exhaust velocities"))
     if get("mission", "kind") == "orbit-transfer":
+        rho_0, rho_1 = get("departure", "parking_radius"), get("arrival", "parking_radius")
+        if rho_0 is not None and rho_0 == rho_1:
+            problems.append(("arrival.parking_radius",
+                             f"the final orbit ({rho_1:g} radii) is the parking orbit: an "
+                             "orbit transfer needs a different arrival.parking_radius"))
         return problems
     helio = get("mission", "heliocentric")
     arrival = get("arrival", "mode")

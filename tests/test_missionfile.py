@@ -223,6 +223,11 @@ def given_missions(draw):
     if schema.cross_check(complete):  # make it consistent the way a user would
         mission.setdefault("mission", {})["heliocentric"] = "rendezvous"
         mission["mission"]["target"] = "saturn"
+        if complete["mission"]["kind"] == "orbit-transfer":
+            rho_0 = complete["departure"]["parking_radius"]
+            mission.setdefault("arrival", {})["parking_radius"] = min(100.0, rho_0 + 1.0)
+            if rho_0 == 100.0:
+                mission["arrival"]["parking_radius"] = 50.0
     return mission
 
 

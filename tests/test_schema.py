@@ -55,3 +55,11 @@ def test_cross_checks():
     m = defaults()
     m["departure"]["J_ref"] = 13.0
     assert cross_check(m)[0][0] == "departure.T_ref_days"
+
+
+def test_orbit_transfer_needs_two_different_orbits():
+    m = defaults()
+    m["mission"]["kind"] = "orbit-transfer"
+    assert cross_check(m)[0][0] == "arrival.parking_radius"  # both default to 1.05
+    m["arrival"]["parking_radius"] = 6.63
+    assert cross_check(m) == []

@@ -62,8 +62,8 @@ async def test_iv3_row_of_the_target_sets_the_arrival():
         saturn = spiral_fits()["saturn"]
         await _choose(pilot, "tab-iv3", "table-iv3", "saturn-1")
         assert app.received[0].path_values == {
-            "mission.target": "saturn", "arrival.mode": "spiral",
-            "arrival.parking_radius": float(saturn["r_p"][1]),
+            "mission.target": "saturn", "mission.heliocentric": "rendezvous",
+            "arrival.mode": "spiral", "arrival.parking_radius": float(saturn["r_p"][1]),
         }
 
 

@@ -241,9 +241,10 @@ tables.
                 departure = {"departure.mode": "spiral", "departure.planet": planet,
                              "departure.parking_radius": float(r_p)}
                 arrival = None
-                if planet in _HELIOCENTRIC_TARGETS:
-                    arrival = {"mission.target": planet, "arrival.mode": "spiral",
-                               "arrival.parking_radius": float(r_p)}
+                if planet in heliocentric_fits()["rendezvous"]:
+                    # a capture spiral needs a rendezvous transfer (a flyby doesn't stop)
+                    arrival = {"mission.target": planet, "mission.heliocentric": "rendezvous",
+                               "arrival.mode": "spiral", "arrival.parking_radius": float(r_p)}
                 self._add("table-iv3", [
                     planet.capitalize(), _fmt(float(r_p)), _fmt(fit["J_hat"][i]),
                     _fmt(fit["m"][i]), _fmt(fit["T_hat"]), f"{fit['T_min']:g}-{fit['T_max']:g}",
