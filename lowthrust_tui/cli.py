@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import io
+import math
 import os
 import sys
 
@@ -182,7 +183,7 @@ def _cmd_sweep(args) -> int:
     out = analysis.sweep(mission, args.field, values)
     names = ("C_km_s", "mu_w", "mu_L", "mu_1", "J")
     rows = [[v] + [float(out[n][i]) for n in names] for i, v in enumerate(values)]
-    clean = [[None if x != x else x for x in row] for row in rows]
+    clean = [[x if math.isfinite(x) else None for x in row] for row in rows]
     if args.format == "json":
         print(json.dumps({"field": args.field, "unit": field.unit, "columns": [args.field, *names],
                           "rows": clean}, allow_nan=False))

@@ -1,0 +1,50 @@
+"""QA: command-line inputs users get wrong (one stderr line, status 2) and outputs that must
+stay valid (JSON without NaN/Infinity)."""
+
+import json
+from pathlib import Path
+
+from lowthrust_tui.cli import main
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "staging-example.toml"
+
+
+def _strict_json(text):
+    def refuse(constant):
+        raise ValueError(f"not JSON: {constant}")
+    return json.loads(text, parse_constant=refuse)
+
+
+def _one_line_error(capsys):
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    return err
+
+
+def test_sweep_json_stays_valid_when_J_is_infinite(capsys):
+    # a duration so short that the fits overflow: J = inf must be null, not a traceback
+    code = main(["sweep", "saturn-flyby-snap50", "--field", "mission.duration_days",
+                 "--values", "1e-300,1000", "--json"])
+    out = capsys.readouterr()
+    assert code == 0, out.err
+    rows = _strict_json(out.out)["rows"]
+    assert rows[0][1:] == [None] * 5  # no trajectory at all: nothing is a number
+    assert rows[1][3] > 0
+
+
+def test_staging_binary_file_is_one_line_error(tmp_path, capsys):
+    path = tmp_path / "binary.toml"
+    path.write_bytes(b"\xc4\x80\xff\xfe garbage \x00\x01")
+    assert main(["staging", str(path)]) == 2
+    assert str(path) in _one_line_error(capsys)
+
+
+def test_staging_without_capture_but_a_two_dimensional_table(tmp_path, capsys):
+    # the example says to omit [capture] for a flyby; leaving V_C_km_s and the 2-D table
+    text = EXAMPLE.read_text()
+    start = text.index("[capture]")
+    end = text.index("[electric]")
+    path = tmp_path / "flyby.toml"
+    path.write_text(text[:start] + text[end:])
+    assert main(["staging", str(path)]) == 2
+    assert "capture" in _one_line_error(capsys)
