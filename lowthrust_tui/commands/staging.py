@@ -71,6 +71,9 @@ def load_staging(path: str) -> dict:
         raise StagingFileError(f"{path}: {exc.strerror}") from None
     except tomllib.TOMLDecodeError as exc:
         raise StagingFileError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise StagingFileError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") \
+            from None
     electric = data.get("electric")
     if not isinstance(electric, dict):
         raise StagingFileError(f"{path}: missing section [electric]")
