@@ -91,6 +91,9 @@ def load_staging(path: str) -> dict:
     if np.any((mu_h <= 0) | (mu_h >= 1)):
         raise StagingFileError(f"{path}: electric: mu_H values must lie in (0, 1)")
     capture = _stage(data, "capture", path) if "capture" in data else None
+    if capture is None and v_c.size > 1:
+        raise StagingFileError(f"{path}: electric: without a [capture] section (a flyby) mu_H "
+                               "takes one value per V_D_km_s; drop V_C_km_s or add [capture]")
     return {"V_D": v_d, "V_C": v_c if capture else None, "mu_H": mu_h,
             "departure": _stage(data, "departure", path), "capture": capture}
 
