@@ -620,6 +620,8 @@ class CoastCorrection(EngineResult):
 def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
     from scipy.integrate import solve_ivp
 
+    if not all(math.isfinite(x) for x in (alpha, coast_at_rev, delta_theta_deg)):
+        return (math.nan,) * 8  # a NaN coast length would never end the integration
     nominal = _escape_point(alpha, psi, 5.0)
     if nominal[-1]:
         return (math.nan,) * 8
