@@ -48,3 +48,14 @@ def test_staging_without_capture_but_a_two_dimensional_table(tmp_path, capsys):
     path.write_text(text[:start] + text[end:])
     assert main(["staging", str(path)]) == 2
     assert "capture" in _one_line_error(capsys)
+
+
+def test_own_fit_with_powered_time_beyond_travel_time_is_infeasible(tmp_path, capsys):
+    path = tmp_path / "fit.toml"
+    path.write_text('[mission]\nduration_days = 1000.0\n[powerplant]\n'
+                    'specific_mass_kg_per_kw = 20.0\n[heliocentric]\nJ_ref = 10.0\n'
+                    'T_ref_days = 1000.0\nm = -1.5\nTp_ref_days = 5000.0\nm_p = 1.0\n')
+    assert main(["solve", str(path), "--json"]) == 0
+    report = _strict_json(capsys.readouterr().out)
+    assert report["A"]["feasible"] is False
+    assert any("T_HP" in w for w in report["warnings"])

@@ -33,3 +33,22 @@ def test_coast_corrected_escape_array_with_a_nan_keeps_the_good_points(deadline)
     good = engine.coast_corrected_escape(0.01, 30.0, 1.0)
     assert c.rotation_deg[0] == pytest.approx(good.rotation_deg)
     assert np.isnan(c.rotation_deg[1])
+
+
+def test_time_split_refuses_a_powered_time_longer_than_the_travel_time():
+    # own fit constants can give T_HP > T_H (e.g. Tp_ref_days > T_ref_days): thrusting
+    # longer than the heliocentric leg lasts is not a trajectory
+    split = engine.optimum_time_split(
+        1000.0, lambda t: 12.0 * (np.asarray(t) / 1000.0) ** -1.5,
+        lambda t: 5.0 * np.asarray(t), lambda t: 4.0 * (np.asarray(t) / 100.0) ** -1.0)
+    assert not split.feasible
+    assert "T_HP" in split.reason
+    assert math.isnan(split.J)
+
+
+def test_time_split_with_built_in_fits_still_feasible():
+    r = lambda t: engine.heliocentric_requirement("saturn", "flyby", t)  # noqa: E731
+    split = engine.optimum_time_split(
+        1000.0, lambda t: r(t).J_H, lambda t: r(t).T_HP,
+        lambda t: engine.spiral_requirement("earth", 1.05, t).J)
+    assert split.feasible and split.T_HP_days <= split.T_H_days
