@@ -108,7 +108,7 @@ def heliocentric_requirement(target: str, kind: str = "rendezvous", T_H=None) ->
         values = finish(scalar, values)
         return HeliocentricResult(T_min=np.nan, T_max=np.nan, reason=reason, **values)
     ok = np.isfinite(t) & (t > 0)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         ratio = np.where(ok, t, np.nan) / fit["T_hat_H"]
         J_H = fit["J_hat_H"] * ratio ** fit["m_H"]
         T_HP = fit["T_hat_HP"] * ratio ** fit["m_HP"]

@@ -61,7 +61,8 @@ class PowerLaw:
     m: float
 
     def __call__(self, T_days):
-        return self.y_ref * (np.asarray(T_days, dtype=float) / self.T_ref_days) ** self.m
+        with np.errstate(over="ignore", divide="ignore"):  # extreme T: inf, an answer
+            return self.y_ref * (np.asarray(T_days, dtype=float) / self.T_ref_days) ** self.m
 
     def derivative(self, T_days):
         """dy/dT per day."""
@@ -157,7 +158,9 @@ def optimum_time_split(
     values = dict(T_D_days=t_d, T_H_days=t_h, T_C_days=t_c, T_HP_days=t_hp,
                   T_p_days=t_d + t_hp + t_c, J_D=j_d, J_H=j_h, J_C=j_c, J=j_d + j_h + j_c)
     ok = all(math.isfinite(v) for v in values.values())
-    if ok and t_hp > t_h * (1.0 + 1e-9):
+    if not ok:
+        return _infeasible_split("no finite optimum split")
+    if t_hp > t_h * (1.0 + 1e-9):
         return _infeasible_split(f"the heliocentric powered time T_HP = {t_hp:.1f} d exceeds "
                                  f"the travel time T_H = {t_h:.1f} d (check the T_HP fit)")
     return TimeSplit(**values, feasible=ok, reason="" if ok else "no finite optimum split")

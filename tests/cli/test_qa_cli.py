@@ -2,6 +2,7 @@
 stay valid (JSON without NaN/Infinity)."""
 
 import json
+import warnings
 from pathlib import Path
 
 from lowthrust_tui.cli import main
@@ -59,3 +60,19 @@ def test_own_fit_with_powered_time_beyond_travel_time_is_infeasible(tmp_path, ca
     report = _strict_json(capsys.readouterr().out)
     assert report["A"]["feasible"] is False
     assert any("T_HP" in w for w in report["warnings"])
+
+
+def test_valid_file_with_an_overflowing_duration_is_quiet_and_infeasible(tmp_path, capsys):
+    # 1e-300 days is inside the schema's range (0 < T): the fits overflow; that is an
+    # infeasible answer, with nothing on stderr and no 280-digit "J_D"
+    path = tmp_path / "short.toml"
+    path.write_text("[mission]\nduration_days = 1e-300\n[powerplant]\n"
+                    "specific_mass_kg_per_kw = 20.0\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)  # a warning would print on stderr
+        assert main(["solve", str(path), "--json"]) == 0
+    out = capsys.readouterr()
+    assert out.err == ""
+    report = _strict_json(out.out)
+    assert report["A"]["feasible"] is False
+    assert report["trajectory"]["J_D"] is None and report["trajectory"]["J"] is None
