@@ -159,6 +159,8 @@ def _sweep_values(args, field: schema.Field, mission: dict) -> list[float]:
         if args.steps < 2 or args.steps > 1000:
             raise UsageError("--steps must be between 2 and 1000")
         values = [start + (stop - start) * i / (args.steps - 1) for i in range(args.steps)]
+    if not values:
+        raise UsageError(f"--values: no numbers in {args.values!r}")
     for value in values:
         try:
             field.validate(value)

@@ -76,3 +76,8 @@ def test_valid_file_with_an_overflowing_duration_is_quiet_and_infeasible(tmp_pat
     report = _strict_json(out.out)
     assert report["A"]["feasible"] is False
     assert report["trajectory"]["J_D"] is None and report["trajectory"]["J"] is None
+
+
+def test_sweep_with_no_values_is_a_usage_error(capsys):
+    assert main(["sweep", "saturn-flyby-snap50", "--values", ","]) == 2
+    _one_line_error(capsys)
