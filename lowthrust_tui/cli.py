@@ -166,6 +166,10 @@ def _sweep_values(args, field: schema.Field, mission: dict) -> list[float]:
             field.validate(value)
         except schema.FieldError as exc:
             raise UsageError(str(exc)) from None
+    trial = {s: dict(v) for s, v in mission.items()}
+    trial.setdefault(field.section, {})[field.key] = values[0]
+    for path, message in schema.cross_check(trial):  # e.g. one own fit constant of three
+        raise UsageError(f"--field {field.path}: {path}: {message}")
     return values
 
 

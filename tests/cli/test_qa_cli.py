@@ -78,6 +78,15 @@ def test_valid_file_with_an_overflowing_duration_is_quiet_and_infeasible(tmp_pat
     assert report["trajectory"]["J_D"] is None and report["trajectory"]["J"] is None
 
 
+def test_sweep_of_one_own_fit_constant_is_refused_like_the_file(capsys):
+    # a file with only departure.J_ref is refused (partial fit group); the sweep that sets it
+    # printed a table of dashes with status 0
+    code = main(["sweep", "saturn-flyby-snap50", "--field", "departure.J_ref",
+                 "--values", "1,2"])
+    assert code == 2
+    assert "own fit constants" in _one_line_error(capsys)
+
+
 def test_sweep_with_no_values_is_a_usage_error(capsys):
     assert main(["sweep", "saturn-flyby-snap50", "--values", ","]) == 2
     _one_line_error(capsys)
