@@ -158,6 +158,9 @@ def _sweep_values(args, field: schema.Field, mission: dict) -> list[float]:
         stop = args.stop if args.stop is not None else (current or 1.0) * 3.0
         if args.steps < 2 or args.steps > 1000:
             raise UsageError("--steps must be between 2 and 1000")
+        for option, value in (("--from", start), ("--to", stop)):
+            if not math.isfinite(value):
+                raise UsageError(f"{option} must be a finite number, not {value!r}")
         values = [start + (stop - start) * i / (args.steps - 1) for i in range(args.steps)]
     if not values:
         raise UsageError(f"--values: no numbers in {args.values!r}")

@@ -90,3 +90,10 @@ def test_sweep_of_one_own_fit_constant_is_refused_like_the_file(capsys):
 def test_sweep_with_no_values_is_a_usage_error(capsys):
     assert main(["sweep", "saturn-flyby-snap50", "--values", ","]) == 2
     _one_line_error(capsys)
+
+
+def test_sweep_infinite_range_end_is_named_as_given(capsys):
+    # --from inf was reported as "= nan" (inf + (5 - inf) * 0)
+    assert main(["sweep", "saturn-flyby-snap50", "--from", "inf", "--to", "5"]) == 2
+    err = _one_line_error(capsys)
+    assert "inf" in err and "nan" not in err
