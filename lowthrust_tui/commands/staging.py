@@ -86,6 +86,10 @@ def load_staging(path: str) -> dict:
     except (TypeError, ValueError):
         raise StagingFileError(f"{path}: electric: mu_H must be a table of numbers, one row per "
                                "V_D_km_s value and one column per V_C_km_s value") from None
+    for name, speeds in (("V_D_km_s", v_d), ("V_C_km_s", v_c)):
+        if not np.all(np.isfinite(speeds) & (speeds >= 0) & (speeds <= 1000)):
+            raise StagingFileError(f"{path}: electric: {name} values must lie in "
+                                   "0 <= V <= 1000 km/s")
     if v_d.size < 2 or np.any(np.diff(v_d) <= 0) or np.any(np.diff(v_c) <= 0):
         raise StagingFileError(f"{path}: electric: the speeds must increase (2+ values of V_D)")
     if np.any((mu_h <= 0) | (mu_h >= 1)):

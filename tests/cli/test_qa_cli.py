@@ -97,3 +97,24 @@ def test_sweep_infinite_range_end_is_named_as_given(capsys):
     assert main(["sweep", "saturn-flyby-snap50", "--from", "inf", "--to", "5"]) == 2
     err = _one_line_error(capsys)
     assert "inf" in err and "nan" not in err
+
+
+def _staging_with_speeds(tmp_path, speeds):
+    text = EXAMPLE.read_text().replace("V_D_km_s = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]",
+                                       f"V_D_km_s = [{', '.join(speeds)}]")
+    path = tmp_path / "speeds.toml"
+    path.write_text(text)
+    return path
+
+
+def test_staging_nan_or_absurd_speed_is_one_line_error(tmp_path, capsys):
+    for last in ("nan", "5e300", "inf"):
+        path = _staging_with_speeds(tmp_path, ["0.0", "1.0", "2.0", "3.0", "4.0", last])
+        assert main(["staging", str(path)]) == 2, last
+        assert "V_D_km_s" in _one_line_error(capsys)
+
+
+def test_staging_negative_hyperbolic_speed_is_refused(tmp_path, capsys):
+    path = _staging_with_speeds(tmp_path, ["-5.0", "1.0", "2.0", "3.0", "4.0", "5.0"])
+    assert main(["staging", str(path)]) == 2
+    _one_line_error(capsys)
