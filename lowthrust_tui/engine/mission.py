@@ -288,7 +288,8 @@ def _finish_variation(cls, scalar, feasible, valid, mean, values, infeasible_rea
     out = finish(scalar, out)
     if scalar:
         reason = "" if bool(feasible) else (
-            infeasible_reason if bool(valid) else "invalid input: all inputs must be positive")
+            infeasible_reason if bool(valid) else "invalid input: alpha_w, J and the masses "
+            "must be positive and d > 0 (a perfect thruster, d = 0, has no optimum here)")
     else:
         n_bad = int(np.size(feasible) - np.count_nonzero(feasible))
         reason = "" if n_bad == 0 else f"{infeasible_reason} (infeasible at {n_bad} points)"

@@ -52,3 +52,14 @@ def test_time_split_with_built_in_fits_still_feasible():
         1000.0, lambda t: r(t).J_H, lambda t: r(t).T_HP,
         lambda t: engine.spiral_requirement("earth", 1.05, t).J)
     assert split.feasible and split.T_HP_days <= split.T_H_days
+
+
+def test_perfect_thruster_in_fixed_power_variations_names_d():
+    # d = 0 is valid in a mission file ("a perfect thruster"); B-D have no optimum there
+    for r in (engine.fixed_power_system(20.0, 17.645, 5750.0, 0.0, T_p=568.47),
+              engine.fixed_power_and_gross_mass(20.0, 17.645, 5750.0, 27400.0, 0.0,
+                                                T_p=568.47),
+              engine.given_powerplant_and_net_mass(20.0, 17.645, 5750.0, 5000.0, 0.0,
+                                                   T_p=568.47)):
+        assert not r.feasible and "d" in r.reason.split(":")[-1]
+        assert "d > 0" in r.reason
