@@ -351,10 +351,12 @@ def fixed_power_and_gross_mass(alpha_w, J, m_w_kg, m_0_kg, d, *, T_p=None, a_bar
         eta = u * u / (1.0 + u * u)
         mu_1 = 1.0 / (1.0 + gamma2 / (eta * mu_w))
         mu_L = mu_1 - mu_w
-    valid = (alpha_w > 0) & (J > 0) & (m_w > 0) & (m_0 > m_w) & (d > 0)
-    feasible = valid & np.isfinite(C) & (C > 0) & (mu_L > 0)
+    valid = (alpha_w > 0) & (J > 0) & (m_w > 0) & (m_0 > 0) & (d > 0)
+    heavy = valid & (m_0 <= m_w)
+    feasible = valid & ~heavy & np.isfinite(C) & (C > 0) & (mu_L > 0)
     return _finish_variation(FixedGrossMass, scalar, feasible, valid, mean, dict(
         C_km_s=C, eta=eta, mu_w=mu_w, mu_1=mu_1, mu_L=mu_L, m_L_kg=mu_L * m_0),
+        "the gross mass does not exceed the powerplant mass" if np.all(heavy) else
         "no exhaust velocity on the locus of maxima for this powerplant fraction "
         "(or no net mass)", keep=("mu_w",))
 

@@ -54,6 +54,12 @@ def test_time_split_with_built_in_fits_still_feasible():
     assert split.feasible and split.T_HP_days <= split.T_H_days
 
 
+def test_gross_mass_below_powerplant_mass_says_so():
+    c = engine.fixed_power_and_gross_mass(20.0, 17.645, 5750.0, 1000.0, 20.0, T_p=568.47)
+    assert not c.feasible and math.isnan(c.mu_L)
+    assert "gross mass" in c.reason  # was "invalid input: all inputs must be positive"
+
+
 def test_perfect_thruster_in_fixed_power_variations_names_d():
     # d = 0 is valid in a mission file ("a perfect thruster"); B-D have no optimum there
     for r in (engine.fixed_power_system(20.0, 17.645, 5750.0, 0.0, T_p=568.47),
