@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import io
+import math
 import os
 import sys
 
@@ -157,12 +158,21 @@ def _sweep_values(args, field: schema.Field, mission: dict) -> list[float]:
         stop = args.stop if args.stop is not None else (current or 1.0) * 3.0
         if args.steps < 2 or args.steps > 1000:
             raise UsageError("--steps must be between 2 and 1000")
+        for option, value in (("--from", start), ("--to", stop)):
+            if not math.isfinite(value):
+                raise UsageError(f"{option} must be a finite number, not {value!r}")
         values = [start + (stop - start) * i / (args.steps - 1) for i in range(args.steps)]
+    if not values:
+        raise UsageError(f"--values: no numbers in {args.values!r}")
     for value in values:
         try:
             field.validate(value)
         except schema.FieldError as exc:
             raise UsageError(str(exc)) from None
+    trial = {s: dict(v) for s, v in mission.items()}
+    trial.setdefault(field.section, {})[field.key] = values[0]
+    for path, message in schema.cross_check(trial):  # e.g. one own fit constant of three
+        raise UsageError(f"--field {field.path}: {path}: {message}")
     return values
 
 
@@ -182,7 +192,7 @@ def _cmd_sweep(args) -> int:
     out = analysis.sweep(mission, args.field, values)
     names = ("C_km_s", "mu_w", "mu_L", "mu_1", "J")
     rows = [[v] + [float(out[n][i]) for n in names] for i, v in enumerate(values)]
-    clean = [[None if x != x else x for x in row] for row in rows]
+    clean = [[x if math.isfinite(x) else None for x in row] for row in rows]
     if args.format == "json":
         print(json.dumps({"field": args.field, "unit": field.unit, "columns": [args.field, *names],
                           "rows": clean}, allow_nan=False))

@@ -71,6 +71,9 @@ def load_staging(path: str) -> dict:
         raise StagingFileError(f"{path}: {exc.strerror}") from None
     except tomllib.TOMLDecodeError as exc:
         raise StagingFileError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise StagingFileError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") \
+            from None
     electric = data.get("electric")
     if not isinstance(electric, dict):
         raise StagingFileError(f"{path}: missing section [electric]")
@@ -83,11 +86,18 @@ def load_staging(path: str) -> dict:
     except (TypeError, ValueError):
         raise StagingFileError(f"{path}: electric: mu_H must be a table of numbers, one row per "
                                "V_D_km_s value and one column per V_C_km_s value") from None
+    for name, speeds in (("V_D_km_s", v_d), ("V_C_km_s", v_c)):
+        if not np.all(np.isfinite(speeds) & (speeds >= 0) & (speeds <= 1000)):
+            raise StagingFileError(f"{path}: electric: {name} values must lie in "
+                                   "0 <= V <= 1000 km/s")
     if v_d.size < 2 or np.any(np.diff(v_d) <= 0) or np.any(np.diff(v_c) <= 0):
         raise StagingFileError(f"{path}: electric: the speeds must increase (2+ values of V_D)")
     if np.any((mu_h <= 0) | (mu_h >= 1)):
         raise StagingFileError(f"{path}: electric: mu_H values must lie in (0, 1)")
     capture = _stage(data, "capture", path) if "capture" in data else None
+    if capture is None and v_c.size > 1:
+        raise StagingFileError(f"{path}: electric: without a [capture] section (a flyby) mu_H "
+                               "takes one value per V_D_km_s; drop V_C_km_s or add [capture]")
     return {"V_D": v_d, "V_C": v_c if capture else None, "mu_H": mu_h,
             "departure": _stage(data, "departure", path), "capture": capture}
 

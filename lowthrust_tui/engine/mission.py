@@ -61,7 +61,8 @@ class PowerLaw:
     m: float
 
     def __call__(self, T_days):
-        return self.y_ref * (np.asarray(T_days, dtype=float) / self.T_ref_days) ** self.m
+        with np.errstate(over="ignore", divide="ignore"):  # extreme T: inf, an answer
+            return self.y_ref * (np.asarray(T_days, dtype=float) / self.T_ref_days) ** self.m
 
     def derivative(self, T_days):
         """dy/dT per day."""
@@ -157,6 +158,11 @@ def optimum_time_split(
     values = dict(T_D_days=t_d, T_H_days=t_h, T_C_days=t_c, T_HP_days=t_hp,
                   T_p_days=t_d + t_hp + t_c, J_D=j_d, J_H=j_h, J_C=j_c, J=j_d + j_h + j_c)
     ok = all(math.isfinite(v) for v in values.values())
+    if not ok:
+        return _infeasible_split("no finite optimum split")
+    if t_hp > t_h * (1.0 + 1e-9):
+        return _infeasible_split(f"the heliocentric powered time T_HP = {t_hp:.1f} d exceeds "
+                                 f"the travel time T_H = {t_h:.1f} d (check the T_HP fit)")
     return TimeSplit(**values, feasible=ok, reason="" if ok else "no finite optimum split")
 
 
@@ -282,7 +288,8 @@ def _finish_variation(cls, scalar, feasible, valid, mean, values, infeasible_rea
     out = finish(scalar, out)
     if scalar:
         reason = "" if bool(feasible) else (
-            infeasible_reason if bool(valid) else "invalid input: all inputs must be positive")
+            infeasible_reason if bool(valid) else "invalid input: alpha_w, J and the masses "
+            "must be positive and d > 0 (a perfect thruster, d = 0, has no optimum here)")
     else:
         n_bad = int(np.size(feasible) - np.count_nonzero(feasible))
         reason = "" if n_bad == 0 else f"{infeasible_reason} (infeasible at {n_bad} points)"
@@ -344,10 +351,12 @@ def fixed_power_and_gross_mass(alpha_w, J, m_w_kg, m_0_kg, d, *, T_p=None, a_bar
         eta = u * u / (1.0 + u * u)
         mu_1 = 1.0 / (1.0 + gamma2 / (eta * mu_w))
         mu_L = mu_1 - mu_w
-    valid = (alpha_w > 0) & (J > 0) & (m_w > 0) & (m_0 > m_w) & (d > 0)
-    feasible = valid & np.isfinite(C) & (C > 0) & (mu_L > 0)
+    valid = (alpha_w > 0) & (J > 0) & (m_w > 0) & (m_0 > 0) & (d > 0)
+    heavy = valid & (m_0 <= m_w)
+    feasible = valid & ~heavy & np.isfinite(C) & (C > 0) & (mu_L > 0)
     return _finish_variation(FixedGrossMass, scalar, feasible, valid, mean, dict(
         C_km_s=C, eta=eta, mu_w=mu_w, mu_1=mu_1, mu_L=mu_L, m_L_kg=mu_L * m_0),
+        "the gross mass does not exceed the powerplant mass" if np.all(heavy) else
         "no exhaust velocity on the locus of maxima for this powerplant fraction "
         "(or no net mass)", keep=("mu_w",))
 
