@@ -11,7 +11,7 @@ from textual.widgets import Input
 
 from lowthrust_tui.app import LowThrustApp
 
-from .conftest import SATURN, SIZE
+from .conftest import SATURN, SIZE, type_into
 from .conftest import settle as _settle
 
 
@@ -29,18 +29,8 @@ def _app():
 
 
 async def _type(pilot, widget_id, text, enter=True):
-    cell = pilot.app.screen.query_one(f"#{widget_id}")
-    cell.focus()
-    await pilot.pause()
-    # all but the last character set directly, the last one typed: the keystroke path is
-    # exercised without paying Pilot's ~70 ms per key
-    cell.value = text[:-1]
-    cell.cursor_position = len(cell.value)
-    if text:
-        await pilot.press(text[-1])
-    if enter:
-        await pilot.press("enter")
-    await settle(pilot)
+    await type_into(pilot, widget_id, text, enter=enter)
+    await settle(pilot)  # and hold the cursors still
 
 
 def test_sizing_screen(snap_compare):
