@@ -115,10 +115,18 @@ _LINE_RE = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
 _EOF_RE = re.compile(r"\s*\(at end of document\)\s*$")
 
 
+MAX_FILE_BYTES = 10_000_000
+
+
 def load(path) -> dict[str, dict[str, Any]]:
     """Read and validate a mission file; the complete mission or :class:`MissionFileError`."""
     try:
-        data = Path(path).read_bytes()
+        with open(path, "rb") as handle:
+            # a mission file is a few kilobytes; a device or a huge file is not one
+            data = handle.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise MissionFileError(path, message=f"not a mission file: larger than "
+                                                 f"{MAX_FILE_BYTES // 1_000_000} MB")
     except OSError as exc:
         raise MissionFileError(path, message=f"cannot read: {exc.strerror or exc}") from None
     try:

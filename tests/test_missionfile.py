@@ -428,3 +428,9 @@ def test_none_in_a_mission_dict_means_absent():
     mission["powerplant"]["mass_kg"] = None
     assert "mass_kg" not in missionfile.validate(mission)["powerplant"]
     assert "\nmass_kg" not in missionfile.dumps(mission)
+
+
+def test_an_endless_file_is_refused_not_read_forever():
+    """/dev/zero would be read for ever; the load stops at the size limit."""
+    with pytest.raises(missionfile.MissionFileError, match="larger than 10 MB"):
+        missionfile.load("/dev/zero")
