@@ -202,6 +202,11 @@ def _sizing_options(m: dict) -> dict:
                 thruster_mass=None if model in (None, "none") else model)
 
 
+def _is_simplified(options: dict) -> bool:
+    """The simplified payload definition (Eq. 2): no tanks, structure or thruster mass."""
+    return options["rho"] == 1.0 and options["sigma"] == 0.0 and not options["thruster_mass"]
+
+
 def _efficiency_table(m: dict):
     thruster = m["thruster"]
     if thruster.get("efficiency_table_C_km_s") is None:
@@ -222,7 +227,7 @@ def _variation_a(m: dict, J, T_p):
     mean = m["options"]["mean"]
     options = _sizing_options(m)
     table = _efficiency_table(m)
-    simplified = options["rho"] == 1.0 and options["sigma"] == 0.0 and not options["thruster_mass"]
+    simplified = _is_simplified(options)
     if table is not None:
         return engine.constant_thrust_optimum_iterative(
             alpha_w, J, T_c=T_p, mean=mean, efficiency=engine.TabulatedEfficiency(*table),
@@ -294,8 +299,7 @@ def solve(mission: dict) -> Report:
         A["m_L_kg"] = A["mu_L"] * A["m_0_kg"]
     report.variations["A"] = A
 
-    simplified = _sizing_options(m)["thruster_mass"] is None and \
-        m["vehicle"]["tank_fraction"] == 1.0 and m["vehicle"]["structure_factor"] == 0.0
+    simplified = _is_simplified(_sizing_options(m))
     if m_w is None:
         return report
     if not simplified:
