@@ -179,6 +179,11 @@ def _fmt(number: float) -> str:
 
 
 _FIT_HELP = "Own fit constants instead of the built-in table (as deck F668 takes them)"
+_J_RANGE = ("; 0.001 to 100,000 m²/s³ (the printed Ĵ run from 0.2, a spiral from 8 Mercury "
+            "radii, to 180, a Mercury rendezvous).")
+_T_RANGE = "; 1 to 20,000 days, like the mission duration."
+_M_RANGE = ("; -6 to -0.1 (negative: a longer trip needs less J; the printed fits have -0.67 "
+            "to -2.9).")
 
 FIELDS: tuple[Field, ...] = (
     # --- mission -----------------------------------------------------------------------
@@ -190,8 +195,10 @@ FIELDS: tuple[Field, ...] = (
                "spiral between two circular orbits of the departure planet.",
           reference="Sec. IV, V"),
     Field("mission", "duration_days", "Mission duration", symbol="T", unit="days",
-          default=1000.0, required=True, minimum=0.0, maximum=20000.0, min_exclusive=True,
-          help="Total duration T = T_D + T_H + T_C (orbit transfer: the thrusting time).",
+          default=1000.0, required=True, minimum=1.0, maximum=20000.0,
+          help="Total duration T = T_D + T_H + T_C (orbit transfer: the thrusting time). "
+               "1 day (a short orbit raising) to 20,000 days (55 years, beyond any probe's "
+               "design life).",
           reference="Sec. V Eq. 1"),
     Field("mission", "target", "Target planet", kind="choice", default="saturn",
           choices=HELIOCENTRIC_TARGETS,
@@ -210,14 +217,15 @@ FIELDS: tuple[Field, ...] = (
           choices=SPIRAL_PLANETS, help="Planet the spiral leaves.", reference="Table IV-3"),
     Field("departure", "parking_radius", "Departure parking radius", symbol="r_p",
           unit="planet radii", default=1.05, minimum=1.0, maximum=100.0,
-          help="Circular parking-orbit radius in planet radii.", reference="Table IV-3"),
+          help="Circular parking-orbit radius in planet radii: from the surface (1) to 100 "
+               "(beyond the Moon's orbit, 60 Earth radii).", reference="Table IV-3"),
     Field("departure", "J_ref", "Departure reference J", symbol="Ĵ_D", unit="m²/s³",
-          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ": J = Ĵ (T/T̂)^m.",
+          minimum=1e-3, maximum=1e5, help=_FIT_HELP + ": J = Ĵ (T/T̂)^m" + _J_RANGE,
           reference="Table IV-3"),
     Field("departure", "T_ref_days", "Departure reference time", symbol="T̂_D", unit="days",
-          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".", reference="Table IV-3"),
-    Field("departure", "m", "Departure fit exponent", symbol="m_D", minimum=-10.0,
-          maximum=0.0, max_exclusive=True, help=_FIT_HELP + " (negative).",
+          minimum=1.0, maximum=20000.0, help=_FIT_HELP + _T_RANGE, reference="Table IV-3"),
+    Field("departure", "m", "Departure fit exponent", symbol="m_D", minimum=-6.0,
+          maximum=-0.1, help=_FIT_HELP + _M_RANGE,
           reference="Table IV-3"),
     # --- arrival -----------------------------------------------------------------------
     Field("arrival", "mode", "Arrival mode", kind="choice", default="none",
@@ -231,73 +239,83 @@ FIELDS: tuple[Field, ...] = (
                "transfer: the final orbit of the departure planet).",
           reference="Table IV-3"),
     Field("arrival", "J_ref", "Capture reference J", symbol="Ĵ_C", unit="m²/s³",
-          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ": J = Ĵ (T/T̂)^m.",
+          minimum=1e-3, maximum=1e5, help=_FIT_HELP + ": J = Ĵ (T/T̂)^m" + _J_RANGE,
           reference="Table IV-3"),
     Field("arrival", "T_ref_days", "Capture reference time", symbol="T̂_C", unit="days",
-          minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".", reference="Table IV-3"),
-    Field("arrival", "m", "Capture fit exponent", symbol="m_C", minimum=-10.0, maximum=0.0,
-          max_exclusive=True, help=_FIT_HELP + " (negative).", reference="Table IV-3"),
+          minimum=1.0, maximum=20000.0, help=_FIT_HELP + _T_RANGE, reference="Table IV-3"),
+    Field("arrival", "m", "Capture fit exponent", symbol="m_C", minimum=-6.0, maximum=-0.1,
+          help=_FIT_HELP + _M_RANGE, reference="Table IV-3"),
     # --- heliocentric fit override ------------------------------------------------------
     Field("heliocentric", "J_ref", "Heliocentric reference J", symbol="Ĵ_H", unit="m²/s³",
-          minimum=0.0, min_exclusive=True,
-          help=_FIT_HELP + ": J_H = Ĵ_H (T_H/T̂_H)^m_H.", reference="Table IV-1"),
+          minimum=1e-3, maximum=1e5,
+          help=_FIT_HELP + ": J_H = Ĵ_H (T_H/T̂_H)^m_H" + _J_RANGE, reference="Table IV-1"),
     Field("heliocentric", "T_ref_days", "Heliocentric reference time", symbol="T̂_H",
-          unit="days", minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".",
+          unit="days", minimum=1.0, maximum=20000.0, help=_FIT_HELP + _T_RANGE,
           reference="Table IV-1"),
-    Field("heliocentric", "m", "Heliocentric J exponent", symbol="m_H", minimum=-10.0,
-          maximum=0.0, max_exclusive=True, help=_FIT_HELP + " (negative).",
+    Field("heliocentric", "m", "Heliocentric J exponent", symbol="m_H", minimum=-6.0,
+          maximum=-0.1, help=_FIT_HELP + _M_RANGE,
           reference="Table IV-1"),
     Field("heliocentric", "Tp_ref_days", "Reference powered time", symbol="T̂_HP",
-          unit="days", minimum=0.0, min_exclusive=True,
-          help=_FIT_HELP + ": T_HP = T̂_HP (T_H/T̂_H)^m_HP.", reference="Table IV-1"),
-    Field("heliocentric", "m_p", "Powered-time exponent", symbol="m_HP", minimum=0.0,
-          maximum=3.0, min_exclusive=True, help=_FIT_HELP + " (positive).",
+          unit="days", minimum=1.0, maximum=20000.0,
+          help=_FIT_HELP + ": T_HP = T̂_HP (T_H/T̂_H)^m_HP" + _T_RANGE, reference="Table IV-1"),
+    Field("heliocentric", "m_p", "Powered-time exponent", symbol="m_HP", minimum=0.1,
+          maximum=3.0, help=_FIT_HELP + " (positive; the printed fits have 0.89 to 1.29).",
           reference="Table IV-1"),
     # --- power plant -------------------------------------------------------------------
     Field("powerplant", "specific_mass_kg_per_kw", "Powerplant specific mass", symbol="α_w",
-          unit="kg/kW", default=20.0, required=True, minimum=0.0, maximum=1000.0,
-          min_exclusive=True, help="Powerplant mass per unit output power, α_w = m_w/P.",
+          unit="kg/kW", default=20.0, required=True, minimum=0.1, maximum=1000.0,
+          help="Powerplant mass per unit output power, α_w = m_w/P: 0.1 kg/kW (beyond any "
+               "foreseen nuclear-electric plant; the handbook studies 3-30) to 1000 kg/kW "
+               "(heavier than the first solar arrays).",
           reference="Sec. II"),
-    Field("powerplant", "mass_kg", "Powerplant mass", symbol="m_w", unit="kg", minimum=0.0,
-          maximum=1e7, min_exclusive=True,
-          help="Given powerplant mass: enables variation B (fixed power system).",
+    Field("powerplant", "mass_kg", "Powerplant mass", symbol="m_w", unit="kg", minimum=1.0,
+          maximum=1e7,
+          help="Given powerplant mass: enables variation B (fixed power system). 1 kg to "
+               "10,000 t.",
           reference="Sec. V, B"),
-    Field("powerplant", "power_kw", "Powerplant power", symbol="P", unit="kW", minimum=0.0,
-          maximum=1e7, min_exclusive=True,
-          help="Output power; with the mass it is checked against α_w = m_w/P.",
+    Field("powerplant", "power_kw", "Powerplant power", symbol="P", unit="kW", minimum=0.01,
+          maximum=1e5,
+          help="Output power; with the mass it is checked against α_w = m_w/P. 10 W (a "
+               "cubesat) to 100 MW (far beyond any flown or designed plant).",
           reference="Sec. V, B"),
     # --- thruster ----------------------------------------------------------------------
     Field("thruster", "efficiency_parameter_km_s", "Efficiency parameter", symbol="d",
-          unit="km/s", default=20.0, minimum=0.0, maximum=500.0,
-          help="η(C) = 1/(1 + (d/C)²); d = 0 is a perfect thruster.", reference="Sec. II"),
+          unit="km/s", default=20.0, minimum=0.0, maximum=200.0,
+          help="η(C) = 1/(1 + (d/C)²); d = 0 is a perfect thruster. Up to 200 km/s (η = 1/2 "
+               "at C = 200 km/s; ion and arc jets of the handbook have 10-30).",
+          reference="Sec. II"),
     Field("thruster", "efficiency_table_C_km_s", "Efficiency table: exhaust velocities",
-          symbol="C_i", unit="km/s", kind="floats", minimum=0.0, maximum=1000.0,
-          min_exclusive=True, increasing=True,
+          symbol="C_i", unit="km/s", kind="floats", minimum=1.0, maximum=1000.0, increasing=True,
           help="Your thruster's η(C) as a table (with the η values); replaces the "
-               "hypothetical curve in variation A.", reference="Sec. II, Fig. II-1"),
+               "hypothetical curve in variation A. 1 km/s (a resistojet, Isp 100 s) to "
+               "1000 km/s (Isp 100,000 s).", reference="Sec. II, Fig. II-1"),
     Field("thruster", "efficiency_table_eta", "Efficiency table: efficiencies", symbol="η_i",
-          kind="floats", minimum=0.0, maximum=1.0, min_exclusive=True,
+          kind="floats", minimum=0.01, maximum=1.0,
           help="η at each tabulated C (interpolated smoothly, PCHIP); d is fitted to it for "
-               "B-D.", reference="Sec. III"),
+               "B-D. 0.01 to 1.", reference="Sec. III"),
     Field("thruster", "specific_mass_model", "Thruster specific-mass model", symbol="α_F(C)",
           kind="choice", default="none", choices=THRUSTER_MASS_MODELS,
           help="α_F(C) for the improved payload definition (Tables III-1, III-3).",
           reference="Tables III-1, III-3"),
     # --- vehicle -----------------------------------------------------------------------
-    Field("vehicle", "gross_mass_kg", "Gross mass", symbol="m_0", unit="kg", minimum=0.0,
-          maximum=1e8, min_exclusive=True,
-          help="Given gross mass (with the powerplant mass): enables variation C.",
+    Field("vehicle", "gross_mass_kg", "Gross mass", symbol="m_0", unit="kg", minimum=1.0,
+          maximum=1e8,
+          help="Given gross mass (with the powerplant mass): enables variation C. 1 kg to "
+               "100,000 t.",
           reference="Sec. V, C"),
-    Field("vehicle", "net_mass_kg", "Net mass", symbol="m_L", unit="kg", minimum=0.0,
-          maximum=1e8, min_exclusive=True,
-          help="Given net spacecraft mass (with the powerplant mass): enables variation D.",
+    Field("vehicle", "net_mass_kg", "Net mass", symbol="m_L", unit="kg", minimum=1.0,
+          maximum=1e8,
+          help="Given net spacecraft mass (with the powerplant mass): enables variation D. "
+               "1 kg to 100,000 t.",
           reference="Sec. V, D"),
     Field("vehicle", "tank_fraction", "Tank propellant fraction", symbol="ρ", default=1.0,
-          minimum=0.0, maximum=1.0, min_exclusive=True,
-          help="ρ = m_p/(m_p + m_t); 1 means no tankage.", reference="Sec. II Eq. 3"),
+          minimum=0.5, maximum=1.0,
+          help="ρ = m_p/(m_p + m_t); 1 means no tankage. Down to 0.5 (tanks as heavy as the "
+               "propellant; real tankage is a few per cent).", reference="Sec. II Eq. 3"),
     Field("vehicle", "structure_factor", "Structure factor", symbol="σ", default=0.0,
-          minimum=0.0, maximum=1.0,
-          help="σ = m_s/(m_f + m_t + m_p + m_w); 0 means no structure.",
+          minimum=0.0, maximum=0.5,
+          help="σ = m_s/(m_f + m_t + m_p + m_w); 0 means no structure. Up to 0.5 (structure "
+               "half of what it carries; typical is 0.05-0.15).",
           reference="Sec. II Eq. 3"),
     # --- options -----------------------------------------------------------------------
     Field("options", "mean", "Average-acceleration mean", kind="choice", default="GM",

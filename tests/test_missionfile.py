@@ -52,17 +52,17 @@ def test_out_of_range_names_file_key_value_and_range_with_unit():
     error = error_of(MINIMAL.replace("specific_mass_kg_per_kw = 20",
                                      "specific_mass_kg_per_kw = -5"))
     assert str(error) == ("saturn.toml: powerplant.specific_mass_kg_per_kw = -5: out of range: "
-                          "allowed 0 < value <= 1000 kg/kW")
+                          "allowed 0.1 <= value <= 1000 kg/kW")
     assert (error.path, error.key, error.value) == (
         "saturn.toml", "powerplant.specific_mass_kg_per_kw", -5)
-    assert error.message == "out of range: allowed 0 < value <= 1000 kg/kW"
+    assert error.message == "out of range: allowed 0.1 <= value <= 1000 kg/kW"
     assert isinstance(error, ValueError)
 
 
 def test_exclusive_bound_is_refused():
     error = error_of(MINIMAL.replace("duration_days = 1000", "duration_days = 0"))
     assert error.key == "mission.duration_days"
-    assert "0 < value <= 20000 days" in str(error)
+    assert "1 <= value <= 20000 days" in str(error)
 
 
 def test_syntax_error_names_file_and_line():
@@ -210,7 +210,7 @@ def given_missions(draw):
         etas = draw(st.lists(st.floats(0.01, 1.0), min_size=2, max_size=6))
         steps = draw(st.lists(st.floats(0.5, 50.0), min_size=len(etas), max_size=len(etas)))
         mission.setdefault("thruster", {}).update(
-            efficiency_table_C_km_s=[float(c) for c in np.cumsum(steps)],
+            efficiency_table_C_km_s=[float(c) for c in 1.0 + np.cumsum(steps)],
             efficiency_table_eta=etas)
     for section, keys in schema.FIT_GROUPS.items():
         if draw(st.booleans()):

@@ -20,7 +20,7 @@ def test_numbers_from_text_and_ranges():
     for bad in ("-3", "0", "abc", "nan", True, "1e9"):
         with pytest.raises(FieldError):
             f.validate(bad)
-    with pytest.raises(FieldError, match=r"allowed 0 < value <= 1000"):
+    with pytest.raises(FieldError, match=r"allowed 0.1 <= value <= 1000"):
         f.validate("-3")
 
 

@@ -110,7 +110,7 @@ def test_bad_file_is_one_line_exit_2(capsys, fake_analysis, tmp_path):
     status, out, err = run(capsys, "solve", str(path))
     assert status == 2 and out == ""
     assert err == (f"lowthrust: error: {path}: powerplant.specific_mass_kg_per_kw = -5: "
-                   "out of range: allowed 0 < value <= 1000 kg/kW\n")
+                   "out of range: allowed 0.1 <= value <= 1000 kg/kW\n")
 
 
 @pytest.mark.parametrize("text, words", [

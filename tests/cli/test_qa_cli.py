@@ -23,9 +23,10 @@ def _one_line_error(capsys):
 
 
 def test_sweep_json_stays_valid_when_J_is_infinite(capsys):
-    # a duration so short that the fits overflow: J = inf must be null, not a traceback
+    # the shortest allowed duration has no time split: every number must be null, not NaN
+    # (1e-300 days, which overflowed the fits, is now outside the schema's range)
     code = main(["sweep", "saturn-flyby-snap50", "--field", "mission.duration_days",
-                 "--values", "1e-300,1000", "--json"])
+                 "--values", "1,1000", "--json"])
     out = capsys.readouterr()
     assert code == 0, out.err
     rows = _strict_json(out.out)["rows"]
@@ -63,10 +64,10 @@ def test_own_fit_with_powered_time_beyond_travel_time_is_infeasible(tmp_path, ca
 
 
 def test_valid_file_with_an_overflowing_duration_is_quiet_and_infeasible(tmp_path, capsys):
-    # 1e-300 days is inside the schema's range (0 < T): the fits overflow; that is an
-    # infeasible answer, with nothing on stderr and no 280-digit "J_D"
+    # 1 day is the shortest duration the schema allows: no time split exists; that is an
+    # infeasible answer, with nothing on stderr and no NaN in the JSON
     path = tmp_path / "short.toml"
-    path.write_text("[mission]\nduration_days = 1e-300\n[powerplant]\n"
+    path.write_text("[mission]\nduration_days = 1\n[powerplant]\n"
                     "specific_mass_kg_per_kw = 20.0\n")
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)  # a warning would print on stderr
