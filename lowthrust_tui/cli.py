@@ -18,11 +18,13 @@ infeasible mission is an answer (reported, status 0).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import io
 import math
 import os
 import sys
+import warnings
 
 from lowthrust_tui import __version__, missionfile, schema
 
@@ -328,10 +330,11 @@ def main(argv: list[str] | None = None) -> int:
         argv = ["open", *argv]
     try:
         args = parser.parse_args(argv)
-        if args.command in _HANDLERS:
-            return _HANDLERS[args.command](args)
-        if args.command in calculators:
-            return int(calculators[args.command].run(args) or 0)
+        with _quiet_numerics():
+            if args.command in _HANDLERS:
+                return _HANDLERS[args.command](args)
+            if args.command in calculators:
+                return int(calculators[args.command].run(args) or 0)
         parser.print_help(sys.stderr)
         return 2
     except SystemExit as exc:  # --help, --version
@@ -345,6 +348,18 @@ def main(argv: list[str] | None = None) -> int:
         except (OSError, ValueError, io.UnsupportedOperation):
             pass
         return 0
+
+
+@contextlib.contextmanager
+def _quiet_numerics():
+    """No numpy/scipy RuntimeWarning on stderr: an overflow or a NaN inside the engine is
+    already an answer (infeasible, with its reason, or null in JSON); the user reads the
+    report's own warnings, not Python's."""
+    import numpy as np
+
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore", RuntimeWarning)
+        yield
 
 
 def _one_line(exc: Exception) -> str:

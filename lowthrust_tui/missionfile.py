@@ -148,6 +148,9 @@ def loads(text: str, source: str = "<string>") -> dict[str, dict[str, Any]]:
     """
     try:
         data = tomllib.loads(text)
+    except RecursionError:  # tomllib recurses per nesting level: ~500 levels exhaust it
+        raise MissionFileError(source, message="invalid TOML: values nested too deeply "
+                                               "(a mission file nests at most 2 levels)") from None
     except tomllib.TOMLDecodeError as exc:
         message = str(exc)
         line = None
@@ -406,9 +409,83 @@ def _current(item: Any) -> Any:
     return float(value) if isinstance(value, int) and not isinstance(value, bool) else value
 
 
+_IN_PROGRESS: set[str] = set()  # temp files this process is writing now (any thread)
+_HOST = re.sub(r"[^A-Za-z0-9-]", "-", os.uname().nodename if hasattr(os, "uname") else "")[:32]
+STALE_LEGACY_TMP_SECONDS = 3600.0  # a temp file without an owner older than this is stale
+
+
+def _tmp_prefix(target: Path) -> str:
+    """``.NAME.HOST-PID.``: a temp file names the process that writes it."""
+    return f".{target.name}.{_HOST}-{os.getpid()}."
+
+
+def _stale_tmp_files(target: Path) -> list[Path]:
+    """Temp files of earlier saves of ``target`` that were killed before ``os.replace``.
+
+    A file is provably a leftover when its name is one this module makes for ``target``
+    (``.NAME.HOST-PID.XXXXXXXX.tmp``), the host is this one and the process PID is no longer
+    running (or is this process, which is not writing it now). A temp file of the older
+    pattern ``.NAME.XXXXXXXX.tmp`` (no owner in the name) counts as a leftover only after
+    :data:`STALE_LEGACY_TMP_SECONDS`, since no save takes that long.
+    """
+    name = re.escape(target.name)
+    owned = re.compile(
+        rf"\.{name}\.(?P<host>[A-Za-z0-9-]*)-(?P<pid>\d+)\.[A-Za-z0-9_]{{8}}\.tmp")
+    legacy = re.compile(rf"\.{name}\.[a-z0-9_]{{8}}\.tmp")
+    stale = []
+    try:
+        entries = list(os.scandir(target.parent))
+    except OSError:
+        return []
+    for entry in entries:
+        if not entry.name.startswith(f".{target.name}.") or not entry.name.endswith(".tmp"):
+            continue
+        with contextlib.suppress(OSError):
+            if not entry.is_file(follow_symlinks=False):
+                continue
+            found = owned.fullmatch(entry.name)
+            if found:
+                pid = int(found.group("pid"))
+                if found.group("host") != _HOST:
+                    continue
+                if pid == os.getpid():
+                    if entry.path not in _IN_PROGRESS:
+                        stale.append(Path(entry.path))
+                elif not _running(pid):
+                    stale.append(Path(entry.path))
+            elif legacy.fullmatch(entry.name):
+                import time
+
+                if time.time() - entry.stat(follow_symlinks=False).st_mtime \
+                        > STALE_LEGACY_TMP_SECONDS:
+                    stale.append(Path(entry.path))
+    return stale
+
+
+def _running(pid: int) -> bool:
+    """Whether a process ``pid`` exists (a permission error means it does)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, OSError):
+        return True
+    return True
+
+
 def _atomic_write(target: Path, text: str) -> None:
+    """Write ``text`` to a temp file beside ``target``, fsync, then ``os.replace`` it.
+
+    The file is either the old one or the new one, never a part. Temp files left by earlier
+    saves of the same target that were killed midway are removed first (see
+    :func:`_stale_tmp_files`).
+    """
     directory = target.parent
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{target.name}.", suffix=".tmp")
+    for leftover in _stale_tmp_files(target):
+        with contextlib.suppress(OSError):
+            os.unlink(leftover)
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=_tmp_prefix(target), suffix=".tmp")
+    _IN_PROGRESS.add(tmp)
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
             handle.write(text)
@@ -426,6 +503,8 @@ def _atomic_write(target: Path, text: str) -> None:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+    finally:
+        _IN_PROGRESS.discard(tmp)
 
 
 # --- presets ----------------------------------------------------------------------------------

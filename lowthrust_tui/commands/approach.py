@@ -24,9 +24,44 @@ from lowthrust_tui.engine.approach import (
     miss_distance_coefficients,
 )
 
+from lowthrust_tui.schema import NumberRange
+
 PROG = "lowthrust approach"
 SPEED_UNITS = {"km/s": 1.0, "ft/s": 0.0003048}  # km/s per unit
 DIRECTION_CHOICES = (*APPROACH_DIRECTIONS, "all")
+
+#: Physically sensible ranges of the inputs (issue 11), by argparse dest; lengths in km,
+#: --v-inf in km/s (checked after the unit conversion). The normalised ranges are also
+#: checked on the values the dimensional inputs give.
+RANGES: dict[str, tuple[NumberRange, str]] = {
+    # Phobos (7e-4 km^3/s^2) divided by 7 to the Sun (1.327e11) times 7.5
+    "mu_km3_s2": (NumberRange(1e-4, 1e12), "km^3/s^2"),
+    "radius_km": (NumberRange(1.0, 1e6), "km"),  # a 1-km asteroid to the Sun (696,000 km)
+    "perigee_altitude_km": (NumberRange(0.0, 1e9), "km"),
+    "perigee_radius_km": (NumberRange(1.0, 1e9), "km"),
+    "initial_perigee_altitude_km": (NumberRange(0.0, 1e9), "km"),
+    "initial_perigee_radius_km": (NumberRange(0.0, 1e9), "km"),  # 0: a collision course
+    # beyond any planet's sphere of influence (Jupiter's: 4.8e7 km) by a factor of 20
+    "range_km": (NumberRange(1.0, 1e9), "km"),
+    "v_inf": (NumberRange(0.0, 100.0), "km/s"),  # 3x a fast solar-system escape
+    "entry_altitude_km": (NumberRange(0.0, 1e4), "km"),  # an atmosphere's top
+    # E1 < 0: an elliptic approach (the engine says when its apogee is short of R);
+    # 1e8 = (100 km/s / 0.01 km/s)^2, a fast pass of a rock
+    "E1": (NumberRange(-1.0, 1e8), ""),
+    "Rp1": (NumberRange(0.0, 1e8), ""),
+    "R": (NumberRange(1e-6, 1e9), ""),
+    "R_entry": (NumberRange(1.0, 1e4), ""),
+}
+
+
+def _in_range(name: str, value: float, label: str, shown: str | None = None) -> float:
+    """``value`` if it is in ``RANGES[name]``, else :class:`UsageError` naming the range."""
+    allowed, unit = RANGES[name]
+    try:
+        return allowed.parse(value)
+    except ValueError as exc:
+        unit_text = f" {unit}" if unit else ""
+        raise UsageError(f"{label} = {shown or f'{value:g}'}: {exc}{unit_text}") from None
 
 class UsageError(Exception):
     """Bad command-line input: reported in one line, exit status 2."""
@@ -90,6 +125,8 @@ def _number(args, name: str, label: str) -> float | None:
         raise UsageError(f"{label} must be a number, got {text!r}") from None
     if not math.isfinite(value):
         raise UsageError(f"{label} must be finite, got {text!r}")
+    if name in RANGES and name not in ("v_inf", "R_entry"):  # these two: checked later
+        _in_range(name, value, label, text)
     return value
 
 
@@ -146,6 +183,8 @@ def _inputs(args) -> dict:
         _number(args, "initial_perigee_altitude_km", "--initial-perigee-altitude-km"),
         _number(args, "initial_perigee_radius_km", "--initial-perigee-radius-km"),
         "--initial-perigee-altitude-km", "--initial-perigee-radius-km")
+    if radius is not None:  # also the table's radius when --radius-km is given or not
+        _in_range("radius_km", radius, "--radius-km")
     if (alt2 is not None or alt1 is not None) and radius is None:
         raise UsageError("altitudes need the planet radius: give --radius-km")
     if radius is not None and not radius > 0:
@@ -167,7 +206,10 @@ def _inputs(args) -> dict:
     if not r > 0:
         raise UsageError(f"--range-km must be positive, got {r:g}")
     unit = SPEED_UNITS[args.speed_unit]
+    _in_range("v_inf", v_inf * unit, "--v-inf", f"{v_inf:g} {args.speed_unit}")
     c = approach_conditions(mu, rp2, v_inf * unit, rp1, r)
+    for name in ("E1", "Rp1", "R"):  # what the dimensional inputs give, normalised
+        _in_range(name, float(getattr(c, name)), f"these inputs give {name}")
     dims = {
         "planet": planet,
         "mu_km3_s2": mu,
@@ -195,6 +237,8 @@ def _entry(r_entry):
     if r_entry is not None and not r_entry >= 1.0:
         raise UsageError(f"the entry radius must be at least the target perigee (R_entry = "
                          f"{r_entry:g} < 1)")
+    if r_entry is not None:
+        _in_range("R_entry", r_entry, "R_entry")
     return r_entry
 
 

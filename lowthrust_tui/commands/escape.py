@@ -23,7 +23,13 @@ import json
 import math
 import sys
 
+# alpha = thrust acceleration / gravity of the circular orbit: the handbook expects 1e-5 to
+# 1e-3 of g for advanced electric systems (Sec. IV); 100 is a high-thrust burn
 ALPHA_RANGE = (1e-5, 100.0)
+# --sensitivities integrates 11 escape spirals (their cost grows as 1/alpha: 2-3 s each at
+# 1e-5); below this alpha they follow Perkins' similarity instead (see the error message)
+SENSITIVITY_ALPHA_MIN = 2e-4
+HOHMANN_RHO2_RANGE = (1e-3, 1e4)  # final / initial orbit radius
 
 
 class InputError(ValueError):
@@ -113,6 +119,12 @@ def _escape_payload(args) -> dict:
     from ..engine import escape as esc
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
+    if args.sensitivities and alpha < SENSITIVITY_ALPHA_MIN:
+        raise InputError(
+            f"--sensitivities needs --alpha >= {SENSITIVITY_ALPHA_MIN:g} (it integrates 11 "
+            f"spirals); below it Perkins' similarity gives d ln rho = -1/2, d ln v = 1/4, "
+            f"d ln phi = 0, d ln theta ~ -1 per d ln alpha"
+        )
     if args.steering not in esc.STEERINGS:
         raise InputError(
             f"--steering must be one of {', '.join(esc.STEERINGS)}, got {args.steering!r}"
@@ -136,7 +148,7 @@ def _escape_payload(args) -> dict:
             )
         out["coast"] = esc.coast_corrected_escape(alpha, dtheta, rev, args.steering).as_dict()
     if args.hohmann_rho2 is not None:
-        rho2 = _number(args.hohmann_rho2, "--hohmann-rho2", 0.0, open_lo=True)
+        rho2 = _number(args.hohmann_rho2, "--hohmann-rho2", *HOHMANN_RHO2_RANGE)
         out["hohmann"] = {"rho2": rho2, "char_velocity": esc.hohmann_char_velocity(rho2)}
     return out
 

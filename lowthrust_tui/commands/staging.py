@@ -17,9 +17,25 @@ import tomllib
 import numpy as np
 
 from lowthrust_tui.engine import PLANETS, optimum_mixed_staging
+from lowthrust_tui.schema import NumberRange
 
 PROG = "lowthrust staging"
 _STAGE_KEYS = ("isp_s", "inert_fraction", "planet", "parking_radius")
+
+#: What each number of a staging file may be (physically sensible, issue 11).
+RANGES = {
+    # a high-thrust stage: storable or cryogenic chemistry (200-470 s) to nuclear-thermal
+    # (about 900 s), with a margin
+    "isp_s": NumberRange(100.0, 3000.0),
+    # inert mass / (propellant + inert): real stages have 0.05-0.2
+    "inert_fraction": NumberRange(0.0, 0.5),
+    "parking_radius": NumberRange(1.0, 100.0),  # planet radii, as in mission files
+    # hyperbolic excess speeds a high-thrust stage gives: 0 (parabolic) to 100 km/s, three
+    # times a fast solar-system escape
+    "speed_km_s": NumberRange(0.0, 100.0),
+    "mu_H": NumberRange(0.0, 1.0, min_exclusive=True, max_exclusive=True),
+}
+MAX_TABLE_VALUES = 1000  # speeds per axis
 
 
 class StagingFileError(ValueError):
@@ -47,19 +63,69 @@ def _stage(data: dict, section: str, source: str) -> dict:
     if unknown:
         raise StagingFileError(f"{source}: unknown key {section}.{sorted(unknown)[0]}; "
                                f"allowed: {', '.join(_STAGE_KEYS)}")
-    try:
-        planet = PLANETS[str(stage["planet"])]
-        isp, delta, r_p = (float(stage[k]) for k in ("isp_s", "inert_fraction",
-                                                     "parking_radius"))
-    except KeyError as exc:
-        raise StagingFileError(f"{source}: {section}: missing or unknown {exc}") from None
-    except (TypeError, ValueError):
-        raise StagingFileError(f"{source}: {section}: numbers expected") from None
-    if not (isp > 0 and 0 <= delta < 1 and r_p >= 1):
-        raise StagingFileError(f"{source}: {section}: need isp_s > 0, 0 <= inert_fraction < 1, "
-                               "parking_radius >= 1 (planet radii)")
+    missing = [k for k in _STAGE_KEYS if k not in stage]
+    if missing:
+        raise StagingFileError(f"{source}: {section}: missing {missing[0]}")
+    planet = PLANETS.get(stage["planet"]) if isinstance(stage["planet"], str) else None
+    if planet is None:
+        names = ", ".join(n for n in PLANETS if n != "Sun")
+        raise StagingFileError(f"{source}: {section}.planet = {stage['planet']!r}: "
+                               f"must be one of {names}")
+    numbers = []
+    for key in ("isp_s", "inert_fraction", "parking_radius"):
+        value = stage[key]
+        try:
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise ValueError("must be a number")
+            numbers.append(RANGES[key].parse(value))
+        except ValueError as exc:
+            raise StagingFileError(f"{source}: {section}.{key} = {value!r}: {exc}") from None
+    isp, delta, r_p = numbers
+    if delta >= 1.0:  # unreachable with RANGES; the stage equation divides by 1 - delta
+        raise StagingFileError(f"{source}: {section}.inert_fraction must be below 1")
     return {"isp_s": isp, "inert_fraction": delta, "r_parking_km": r_p * planet.radius,
             "mu_km3_s2": planet.mu}
+
+
+def _number_list(value) -> bool:
+    return isinstance(value, list) and all(
+        isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+
+
+def _speeds(value, name: str, path: str, minimum: int = 2) -> np.ndarray:
+    """An increasing 1-D list of hyperbolic speeds [km/s] in :data:`RANGES`."""
+    if not _number_list(value) or not minimum <= len(value) <= MAX_TABLE_VALUES:
+        raise StagingFileError(f"{path}: electric: {name} must be a flat list of numbers "
+                               f"(km/s), {minimum} to {MAX_TABLE_VALUES} of them")
+    speeds = []
+    for v in value:
+        try:
+            speeds.append(RANGES["speed_km_s"].parse(v))
+        except ValueError as exc:
+            raise StagingFileError(f"{path}: electric: {name} value {v!r}: {exc} km/s") \
+                from None
+    speeds = np.asarray(speeds, dtype=float)
+    if np.any(np.diff(speeds) <= 0):
+        raise StagingFileError(f"{path}: electric: the speeds of {name} must increase")
+    return speeds
+
+
+def _mu_h_table(value, rows: int, columns: int, path: str) -> np.ndarray:
+    """mu_H: one row per V_D, one column per V_C (a flat list when there is one column)."""
+    shape_text = (f"mu_H must be a table of numbers, one row per V_D_km_s value ({rows}) "
+                  f"and one column per V_C_km_s value ({columns})")
+    if columns == 1 and _number_list(value):
+        value = [[v] for v in value]
+    if not (isinstance(value, list) and len(value) == rows
+            and all(_number_list(row) and len(row) == columns for row in value)):
+        raise StagingFileError(f"{path}: electric: {shape_text}")
+    for row in value:
+        for v in row:
+            try:
+                RANGES["mu_H"].parse(v)
+            except ValueError as exc:
+                raise StagingFileError(f"{path}: electric: mu_H value {v!r}: {exc}") from None
+    return np.asarray(value, dtype=float)
 
 
 def load_staging(path: str) -> dict:
@@ -71,29 +137,22 @@ def load_staging(path: str) -> dict:
         raise StagingFileError(f"{path}: {exc.strerror}") from None
     except tomllib.TOMLDecodeError as exc:
         raise StagingFileError(f"{path}: not valid TOML: {exc}") from None
+    except RecursionError:
+        raise StagingFileError(f"{path}: not valid TOML: values nested too deeply") from None
     except UnicodeDecodeError as exc:
         raise StagingFileError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") \
             from None
     electric = data.get("electric")
     if not isinstance(electric, dict):
         raise StagingFileError(f"{path}: missing section [electric]")
-    try:
-        v_d = np.asarray(electric["V_D_km_s"], dtype=float)
-        v_c = np.asarray(electric.get("V_C_km_s", [0.0]), dtype=float)
-        mu_h = np.asarray(electric["mu_H"], dtype=float).reshape(v_d.size, v_c.size)
-    except KeyError as exc:
-        raise StagingFileError(f"{path}: electric: missing {exc}") from None
-    except (TypeError, ValueError):
-        raise StagingFileError(f"{path}: electric: mu_H must be a table of numbers, one row per "
-                               "V_D_km_s value and one column per V_C_km_s value") from None
-    for name, speeds in (("V_D_km_s", v_d), ("V_C_km_s", v_c)):
-        if not np.all(np.isfinite(speeds) & (speeds >= 0) & (speeds <= 1000)):
-            raise StagingFileError(f"{path}: electric: {name} values must lie in "
-                                   "0 <= V <= 1000 km/s")
-    if v_d.size < 2 or np.any(np.diff(v_d) <= 0) or np.any(np.diff(v_c) <= 0):
-        raise StagingFileError(f"{path}: electric: the speeds must increase (2+ values of V_D)")
-    if np.any((mu_h <= 0) | (mu_h >= 1)):
-        raise StagingFileError(f"{path}: electric: mu_H values must lie in (0, 1)")
+    if "V_D_km_s" not in electric or "mu_H" not in electric:
+        missing = "V_D_km_s" if "V_D_km_s" not in electric else "mu_H"
+        raise StagingFileError(f"{path}: electric: missing {missing!r}")
+    v_d = _speeds(electric["V_D_km_s"], "V_D_km_s", path)
+    v_c = _speeds(electric.get("V_C_km_s", [0.0]), "V_C_km_s", path, minimum=1)
+    if v_d.size < 2:
+        raise StagingFileError(f"{path}: electric: V_D_km_s needs 2 or more speeds")
+    mu_h = _mu_h_table(electric["mu_H"], v_d.size, v_c.size, path)
     capture = _stage(data, "capture", path) if "capture" in data else None
     if capture is None and v_c.size > 1:
         raise StagingFileError(f"{path}: electric: without a [capture] section (a flyby) mu_H "

@@ -133,7 +133,7 @@ def test_dimensional_planet_numbers(parser, capsys):
         (["--planet", "Earth", "--perigee-radius-km", "7000",
           "--initial-perigee-radius-km", "9000", "--range-km", "1e5"], "missing --v-inf"),
         (["--mu-km3-s2", "-5", "--perigee-radius-km", "7000", "--v-inf", "1",
-          "--initial-perigee-radius-km", "9000", "--range-km", "1e5"], "positive"),
+          "--initial-perigee-radius-km", "9000", "--range-km", "1e5"], "0.0001 <= value"),
     ],
 )
 def test_bad_input_is_one_line_and_status_2(parser, capsys, argv, words):
