@@ -23,7 +23,6 @@ from lowthrust_tui.engine.approach import (
     circular_orbit_entry,
     miss_distance_coefficients,
 )
-
 from lowthrust_tui.schema import NumberRange
 
 PROG = "lowthrust approach"
