@@ -1,0 +1,281 @@
+"""Regression tests for the defects of issue 11 (3-9; 1-2 are the app's), each written to
+fail before its fix."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import pytest
+
+from lowthrust_tui import analysis, missionfile
+from lowthrust_tui.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "examples" / "staging-example.toml"
+SATURN = missionfile.preset_path("saturn-flyby-snap50")
+
+
+def one_line_error(capsys) -> str:
+    out = capsys.readouterr()
+    assert out.out == "" and out.err.count("\n") == 1 and "Traceback" not in out.err, out.err
+    return out.err
+
+
+# --- 3. deep nesting ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("value", ["[" * 600 + "]" * 600, "{a = " * 600 + "1" + "}" * 600,
+                                   "[" * 20000 + "]" * 20000])
+def test_deeply_nested_value_is_one_line_error(tmp_path, capsys, value):
+    path = tmp_path / "deep.toml"
+    path.write_text(f"[mission]\nduration_days = 1000\n[powerplant]\n"
+                    f"specific_mass_kg_per_kw = 20\nx = {value}\n")
+    with pytest.raises(missionfile.MissionFileError, match="nested too deeply"):
+        missionfile.load(path)
+    assert main(["solve", str(path)]) == 2
+    assert "nested too deeply" in one_line_error(capsys)
+
+
+def test_deeply_nested_staging_file_is_one_line_error(tmp_path, capsys):
+    path = tmp_path / "deep.toml"
+    path.write_text(EXAMPLE.read_text() + "x = " + "[" * 600 + "]" * 600 + "\n")
+    assert main(["staging", str(path)]) == 2
+    assert "nested too deeply" in one_line_error(capsys)
+
+
+# --- 4. specific masses the schema accepted but the engine could not use -------------------
+
+@pytest.mark.parametrize("alpha", ["5e-324", "1e-310", "0.0999"])
+def test_absurd_specific_mass_is_refused_with_its_range(tmp_path, capsys, alpha):
+    text = SATURN.read_text().replace("specific_mass_kg_per_kw = 20.0",
+                                      f"specific_mass_kg_per_kw = {alpha}")
+    path = tmp_path / "tiny.toml"
+    path.write_text(text.replace('mean = "GM"', 'mean = "AM"'))
+    assert main(["solve", str(path), "--json"]) == 2
+    assert "allowed 0.1 <= value <= 1000 kg/kW" in one_line_error(capsys)
+
+
+@pytest.mark.parametrize("mean", ["GM", "AM"])
+@pytest.mark.parametrize("alpha", [0.1, 1000.0])
+def test_specific_mass_at_the_ends_of_its_range_answers(mean, alpha):
+    mission = missionfile.load(SATURN)
+    mission["powerplant"]["specific_mass_kg_per_kw"] = alpha
+    mission["options"]["mean"] = mean
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        report = analysis.solve(missionfile.validate(mission)).to_dict()
+    for name in ("A", "B", "C"):
+        block = report[name]
+        # an answer: a payload fraction in (0, 1), or infeasible with its reason
+        assert (block["feasible"] and 0.0 < block["mu_L"] < 1.0) or block["reason"], block
+    # 0.1 kg/kW: nearly all the gross mass can be payload; 1000 kg/kW: none
+    assert report["A"]["feasible"] is (alpha == 0.1)
+
+
+# --- 5. approach: gravitational parameters of no body -------------------------------------
+
+@pytest.mark.parametrize("mu", ["1e308", "5e-324", "1e13", "9e-5"])
+def test_approach_absurd_mu_is_one_line_error_naming_the_range(capsys, mu):
+    code = main(["approach", "--mu-km3-s2", mu, "--radius-km", "6378",
+                 "--perigee-altitude-km", "200", "--v-inf", "3",
+                 "--initial-perigee-altitude-km", "500", "--range-km", "100000"])
+    assert code == 2
+    assert "0.0001 <= value <= 1e+12 km^3/s^2" in one_line_error(capsys)
+
+
+def test_approach_small_body_inside_the_range_answers(capsys):
+    # Phobos: mu = 7.1e-4 km^3/s^2, radius 11 km, a 10 m/s approach
+    code = main(["approach", "--mu-km3-s2", "7.1e-4", "--radius-km", "11",
+                 "--perigee-altitude-km", "5", "--v-inf", "0.01",
+                 "--initial-perigee-altitude-km", "20", "--range-km", "200", "--json"])
+    out = capsys.readouterr()
+    assert code == 0 and out.err == ""
+    result = json.loads(out.out)
+    v_star = (2 * 7.1e-4 / 16.0) ** 0.5  # escape speed at the target perigee [km/s]
+    assert result["dimensional"]["escape_speed"] == pytest.approx(v_star, rel=1e-12)
+    assert result["inputs"]["E1"] == pytest.approx((0.01 / v_star) ** 2, rel=1e-12)
+
+
+# --- 6. staging tables ----------------------------------------------------------------------
+
+def _staging(tmp_path, old, new):
+    text = EXAMPLE.read_text()
+    assert old in text
+    path = tmp_path / "staging.toml"
+    path.write_text(text.replace(old, new))
+    return path
+
+
+def test_staging_nan_in_the_mu_h_table_is_one_line_error(tmp_path, capsys):
+    path = _staging(tmp_path, "[0.6115, 0.6406,", "[nan, 0.6406,")
+    assert main(["staging", str(path)]) == 2
+    assert "mu_H" in one_line_error(capsys)
+
+
+def test_staging_nested_speeds_are_one_line_error(tmp_path, capsys):
+    path = _staging(tmp_path, "V_D_km_s = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]",
+                    "V_D_km_s = [[0.0, 1.0], [2.0, 3.0], [4.0, 5.0]]")
+    assert main(["staging", str(path)]) == 2
+    assert "V_D_km_s must be a flat list" in one_line_error(capsys)
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ("isp_s = 450.0", "isp_s = 1e308", "allowed 100 <= value <= 3000"),
+    ("isp_s = 450.0", 'isp_s = "450"', "must be a number"),
+    ("inert_fraction = 0.10", "inert_fraction = 0.9999999", "allowed 0 <= value <= 0.5"),
+    ('planet = "earth"', 'planet = ["earth"]', "must be one of"),
+    ("V_D_km_s = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]", "V_D_km_s = [0.0, 1.0, 2.0, 3.0, 4.0, 500.0]",
+     "allowed 0 <= value <= 100"),
+])
+def test_staging_values_outside_their_ranges(tmp_path, capsys, old, new, words):
+    assert main(["staging", str(_staging(tmp_path, old, new))]) == 2
+    assert words in one_line_error(capsys)
+
+
+# --- 7. escape sensitivities at the smallest alpha ---------------------------------------
+
+def test_escape_sensitivities_below_their_alpha_are_refused_at_once(capsys):
+    start = time.process_time()
+    assert main(["escape", "--alpha", "1e-5", "--sensitivities"]) == 2
+    assert time.process_time() - start < 1.0  # it took 21-24 s
+    assert "--alpha >= 0.0002" in one_line_error(capsys)
+
+
+# --- 8. numpy warnings on stderr ------------------------------------------------------------
+
+WARNING_MISSION = """\
+[mission]
+duration_days = 1.0
+target = "mercury"
+[departure]
+J_ref = 1314.1
+T_ref_days = 1.02
+m = -6.0
+[powerplant]
+specific_mass_kg_per_kw = 376.3
+[thruster]
+specific_mass_model = "contact-1"
+efficiency_table_C_km_s = [1.75, 1000.0]
+efficiency_table_eta = [0.516, 1.0]
+[vehicle]
+tank_fraction = 0.617
+"""
+
+
+def test_solve_prints_no_runtime_warning(tmp_path):
+    path = tmp_path / "warns.toml"
+    path.write_text(WARNING_MISSION)
+    mission = missionfile.load(path)
+    with warnings.catch_warnings(record=True) as caught:  # the engine does overflow here...
+        warnings.simplefilter("always")
+        analysis.solve(mission)
+    assert any(issubclass(w.category, RuntimeWarning) for w in caught)
+    run = subprocess.run([sys.executable, "-m", "lowthrust_tui.cli", "solve", str(path),
+                          "--json"], capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert run.returncode == 0 and run.stderr == ""  # ...and the user is not shown it
+    report = json.loads(run.stdout)
+    assert report["A"]["feasible"] is False and report["A"]["reason"]
+
+
+def test_approach_overflowing_inputs_give_one_line(capsys):
+    code = main(["approach", "--planet", "earth", "--perigee-altitude-km", "200",
+                 "--v-inf", "1e308", "--initial-perigee-altitude-km", "500",
+                 "--range-km", "1e308"])
+    assert code == 2
+    assert "allowed" in one_line_error(capsys)
+
+
+# --- 9. saves killed midway -----------------------------------------------------------------
+
+_KILLED_SAVE = """
+import os, signal, sys
+from lowthrust_tui import missionfile
+def die(*args):
+    os.kill(os.getpid(), signal.SIGKILL)
+os.replace = die
+mission = missionfile.load(sys.argv[1])
+mission["mission"]["duration_days"] = 1234.0
+missionfile.save(mission, sys.argv[1])
+"""
+
+
+def _temp_files(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir() if p.name.endswith(".tmp"))
+
+
+def test_a_later_save_removes_what_a_killed_save_left(tmp_path):
+    path = tmp_path / "mission.toml"
+    original = SATURN.read_text()
+    path.write_text(original)
+    run = subprocess.run([sys.executable, "-c", _KILLED_SAVE, str(path)], cwd=ROOT,
+                         capture_output=True, timeout=60)
+    assert run.returncode == -signal.SIGKILL
+    left = _temp_files(tmp_path)
+    assert len(left) == 1 and left[0].startswith(".mission.toml.")  # the complete new text
+    assert path.read_text() == original  # the killed save did not touch the file
+    missionfile.save(missionfile.load(path), path)
+    assert _temp_files(tmp_path) == []
+    assert missionfile.load(path) == missionfile.load(SATURN)
+
+
+def test_a_save_keeps_temp_files_it_cannot_prove_are_leftovers(tmp_path):
+    path = tmp_path / "mission.toml"
+    path.write_text(SATURN.read_text())
+    host = missionfile._HOST
+    keep = [
+        f".mission.toml.{host}-{os.getppid()}.abcd1234.tmp",  # a live process is saving
+        f".mission.toml.otherhost-1.abcd1234.tmp",  # another machine's (shared folder)
+        ".mission.toml.abcd1234.tmp",  # the older naming, but fresh
+        ".other.toml.abcd1234.tmp",  # another file's
+        ".mission.toml.notes.tmp",  # not a name save makes
+    ]
+    gone = [".mission.toml.efgh5678.tmp"]  # older naming, an hour old
+    for name in keep + gone:
+        (tmp_path / name).write_text("x")
+    old = time.time() - missionfile.STALE_LEGACY_TMP_SECONDS - 60
+    os.utime(tmp_path / gone[0], (old, old))
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    gone.append(f".mission.toml.{host}-{int(dead.stdout)}.ijkl9012.tmp")  # a dead process's
+    (tmp_path / gone[-1]).write_text("x")
+    missionfile.save(missionfile.load(path), path)
+    assert _temp_files(tmp_path) == sorted(keep)
+
+
+_SAVE_LOOP = """
+import sys
+from lowthrust_tui import missionfile
+mission = missionfile.load(sys.argv[1])
+print("ready", flush=True)
+i = 0
+while True:
+    mission["mission"]["duration_days"] = 1000.0 + (i % 2)
+    missionfile.save(mission, sys.argv[1])
+    i += 1
+"""
+
+
+def test_killing_saves_at_random_moments_never_truncates_the_file(tmp_path):
+    import random
+
+    rng = random.Random(11)
+    path = tmp_path / "mission.toml"
+    path.write_text(SATURN.read_text())
+    for _ in range(8):
+        child = subprocess.Popen([sys.executable, "-c", _SAVE_LOOP, str(path)], cwd=ROOT,
+                                 stdout=subprocess.PIPE, text=True)
+        assert child.stdout.readline() == "ready\n"
+        time.sleep(rng.uniform(0.0, 0.3))
+        child.send_signal(signal.SIGKILL)
+        child.wait(timeout=30)
+        child.stdout.close()
+        mission = missionfile.load(path)  # complete and valid, whatever the moment
+        assert mission["mission"]["duration_days"] in (1000.0, 1001.0)
+    missionfile.save(missionfile.load(path), path)
+    assert _temp_files(tmp_path) == []
