@@ -23,11 +23,15 @@ import json
 import math
 import sys
 
-# alpha = thrust acceleration / gravity of the circular orbit: the handbook expects 1e-5 to
-# 1e-3 of g for advanced electric systems (Sec. IV); 100 is a high-thrust burn
-ALPHA_RANGE = (1e-5, 100.0)
-# --sensitivities integrates 11 escape spirals (their cost grows as 1/alpha: 2-3 s each at
-# 1e-5); below this alpha they follow Perkins' similarity instead (see the error message)
+# alpha = thrust acceleration / gravity of the circular orbit. The handbook expects 1e-5 to
+# 1e-3 of g for advanced electric systems (Sec. IV), but each escape is integrated exactly
+# (DOP853, rtol 1e-10) over ~0.04/alpha revolutions: at 1e-5 (4000 revolutions) one run
+# takes 4-15 s of CPU, at 1e-4 (400) under 1.5 s. The calculator therefore starts at 1e-4,
+# where Perkins' similarity (alpha rho_E^2, alpha^-1/4 v_E, phi_E nearly constant for
+# alpha < 1e-2) already carries the results to smaller alpha. 100 is a high-thrust burn.
+ALPHA_RANGE = (1e-4, 100.0)
+# --sensitivities integrates 11 escape spirals (their cost grows as 1/alpha: 0.2-0.3 s each
+# at 1e-4); below this alpha they follow Perkins' similarity instead (see the error message)
 SENSITIVITY_ALPHA_MIN = 2e-4
 HOHMANN_RHO2_RANGE = (1e-3, 1e4)  # final / initial orbit radius
 

@@ -140,11 +140,23 @@ def test_staging_values_outside_their_ranges(tmp_path, capsys, old, new, words):
 
 # --- 7. escape sensitivities at the smallest alpha ---------------------------------------
 
-def test_escape_sensitivities_below_their_alpha_are_refused_at_once(capsys):
+@pytest.mark.parametrize("alpha, words", [("1e-5", "--alpha must be >= 0.0001"),
+                                          ("1.5e-4", "--alpha >= 0.0002")])
+def test_escape_sensitivities_below_their_alpha_are_refused_at_once(capsys, alpha, words):
     start = time.process_time()
-    assert main(["escape", "--alpha", "1e-5", "--sensitivities"]) == 2
-    assert time.process_time() - start < 1.0  # it took 21-24 s
-    assert "--alpha >= 0.0002" in one_line_error(capsys)
+    assert main(["escape", "--alpha", alpha, "--sensitivities"]) == 2
+    assert time.process_time() - start < 1.0  # 1e-5 took 21-24 s
+    assert words in one_line_error(capsys)
+
+
+def test_escape_sensitivities_at_their_smallest_alpha_follow_perkins_similarity(capsys):
+    # alpha rho_E^2, alpha^-1/4 v_E and phi_E nearly independent of alpha (alpha < 1e-2)
+    assert main(["escape", "--alpha", "2e-4", "--sensitivities", "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)["sensitivities"]
+    assert s["d_rho"] == pytest.approx(-0.5, abs=0.02)
+    assert s["d_v"] == pytest.approx(0.25, abs=0.01)
+    assert s["d_phi"] == pytest.approx(0.0, abs=0.02)
+    assert s["d_theta"] == pytest.approx(-1.0, abs=0.05)
 
 
 # --- 8. numpy warnings on stderr ------------------------------------------------------------
@@ -230,7 +242,7 @@ def test_a_save_keeps_temp_files_it_cannot_prove_are_leftovers(tmp_path):
     host = missionfile._HOST
     keep = [
         f".mission.toml.{host}-{os.getppid()}.abcd1234.tmp",  # a live process is saving
-        f".mission.toml.otherhost-1.abcd1234.tmp",  # another machine's (shared folder)
+        ".mission.toml.otherhost-1.abcd1234.tmp",  # another machine's (shared folder)
         ".mission.toml.abcd1234.tmp",  # the older naming, but fresh
         ".other.toml.abcd1234.tmp",  # another file's
         ".mission.toml.notes.tmp",  # not a name save makes
