@@ -8,6 +8,7 @@ machine the tests run on may be shared, and a run that waits is not a run that c
 
 from __future__ import annotations
 
+import collections
 import contextlib
 import io
 import os
@@ -30,6 +31,14 @@ MAX_SECONDS = 5.0
 #: --count N``) for the longer run before a release. Always derandomised: the same count
 #: tries the same cases, so a failure is reproduced by running the test again.
 EXAMPLES = int(os.environ.get("LOWTHRUST_FUZZ_EXAMPLES", "0")) or None
+
+#: Cases tried in this process, by area (read by ``benchmarks/fuzz.py``).
+TALLY: collections.Counter = collections.Counter()
+
+
+def tally(area: str, n: int = 1) -> None:
+    """Count ``n`` cases tried in ``area`` (cli, files, missions, app, app-keys)."""
+    TALLY[area] += n
 
 
 def fuzz_settings(ci_examples: int) -> settings:
@@ -73,6 +82,7 @@ class Run:
 def run_in_process(argv: list[str]) -> Run:
     """``lowthrust ARGV`` through :func:`lowthrust_tui.cli.main`; an escaping exception is
     a traceback (the console script would print it), any Python warning a stderr line."""
+    tally("cli-runs")
     out, err = io.StringIO(), io.StringIO()
     start = time.process_time()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
@@ -90,6 +100,7 @@ def run_in_process(argv: list[str]) -> Run:
 
 def run_subprocess(argv: list[str], timeout: float = 60.0) -> Run:
     """``python -m lowthrust_tui.cli ARGV`` as a real process (CPU time of the child)."""
+    tally("cli-runs")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.run([sys.executable, "-m", "lowthrust_tui.cli", *argv], cwd=ROOT,
                           capture_output=True, text=True, timeout=timeout,

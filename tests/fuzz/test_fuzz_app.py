@@ -32,7 +32,7 @@ from textual import events  # noqa: E402
 
 from tests.app.conftest import SATURN, pilot_test  # noqa: E402
 
-from .rule import EXAMPLES  # noqa: E402
+from .rule import EXAMPLES, tally  # noqa: E402
 
 WORKER_SECONDS = 30.0
 SIZE = (120, 40)
@@ -145,6 +145,8 @@ def test_random_keys_do_not_crash_the_app(tmp_path, monkeypatch, name, start):
     known = []
     for seed in seeds(name):
         steps = sequence(seed, LENGTH)
+        tally("app-sequences")
+        tally("app-keys", sum(len(keys) for _, keys in steps))
         try:
             asyncio.run(play(tmp_path, start, steps))
         except Exception as exc:  # noqa: BLE001 - that is the finding

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 from lowthrust_tui import analysis, missionfile, report
 
-from .rule import fuzz_settings, run_in_process
+from .rule import fuzz_settings, run_in_process, tally
 from .strategies import hostile_documents, mutated_missions, to_toml, valid_missions
 
 
@@ -46,6 +46,7 @@ def _solve_quietly(mission: dict) -> dict:
 @fuzz_settings(15)
 @given(valid_missions())
 def test_every_valid_mission_is_answered(user):
+    tally("valid-missions")
     mission = missionfile.validate(user)
     result = _solve_quietly(mission)
     _check_answer(result)
@@ -58,6 +59,7 @@ def test_every_valid_mission_is_answered(user):
 @fuzz_settings(25)
 @given(mutated_missions())
 def test_mutated_missions_load_or_refuse_in_one_line(user):
+    tally("mutated-missions")
     text = to_toml(user)
     try:
         mission = missionfile.loads(text, "fuzz.toml")
@@ -70,6 +72,7 @@ def test_mutated_missions_load_or_refuse_in_one_line(user):
 @fuzz_settings(40)
 @given(hostile_documents())
 def test_hostile_files_keep_the_cli_rule(tmp_path_factory, data):
+    tally("hostile-files")
     path = tmp_path_factory.mktemp("fuzz") / "mission.toml"
     path.write_bytes(data)
     run = run_in_process(["solve", str(path), "--json"]).check()
@@ -80,6 +83,7 @@ def test_hostile_files_keep_the_cli_rule(tmp_path_factory, data):
 @fuzz_settings(20)
 @given(valid_missions(), st.sampled_from(["GM", "AM"]))
 def test_save_load_of_any_valid_mission_is_exact(tmp_path_factory, user, mean):
+    tally("saves")
     user.setdefault("options", {})["mean"] = mean
     mission = missionfile.validate(user)
     path = tmp_path_factory.mktemp("save") / "m.toml"
