@@ -371,11 +371,13 @@ def _largest_positive_root(a, b, c, e):
     a, b, c, e = (v.ravel() for v in (a, b, c, e))
     ok = np.isfinite(a) & np.isfinite(b) & np.isfinite(c) & np.isfinite(e) & (a != 0)
     safe_a = np.where(ok, a, 1.0)
+    with np.errstate(over="ignore", invalid="ignore"):
+        top = -np.stack([b, c, e], axis=-1) / safe_a[:, None]
+    ok &= np.isfinite(top).all(axis=-1)  # b/a overflowing (a ~ 1e-310): no usable root
     companion = np.zeros((a.size, 3, 3))
-    companion[:, 0, :] = -np.stack([b, c, e], axis=-1) / safe_a[:, None]
+    companion[:, 0, :] = np.where(ok[:, None], top, 0.0)
     companion[:, 1, 0] = 1.0
     companion[:, 2, 1] = 1.0
-    companion[~ok, 0, :] = 0.0
     roots = np.linalg.eigvals(companion)
     real = np.abs(roots.imag) <= 1e-9 * np.maximum(1.0, np.abs(roots.real))
     candidates = np.where(real & (roots.real > 0), roots.real, -np.inf).max(axis=-1)

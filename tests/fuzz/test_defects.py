@@ -4,6 +4,7 @@ fail before its fix."""
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -291,3 +292,12 @@ def test_killing_saves_at_random_moments_never_truncates_the_file(tmp_path):
         assert mission["mission"]["duration_days"] in (1000.0, 1001.0)
     missionfile.save(missionfile.load(path), path)
     assert _temp_files(tmp_path) == []
+
+
+def test_cubic_root_with_overflowing_coefficient_ratios_is_nan_not_linalgerror():
+    # variation D's cubic at alpha_w ~ 1e-310 had b/a = inf in its companion matrix
+    from lowthrust_tui.engine.mission import _largest_positive_root
+
+    roots = _largest_positive_root([1e-310, 1.0], [1e300, -6.0], [1.0, 11.0], [1.0, -6.0])
+    assert math.isnan(roots[0])
+    assert roots[1] == pytest.approx(3.0, rel=1e-12)  # (u - 1)(u - 2)(u - 3)
