@@ -133,6 +133,25 @@ def _escape_event(_t, y):
 _escape_event.terminal = True
 _escape_event.direction = 1.0
 
+DECAY_RADIUS = 0.5  # [r0]: a spiral that falls this low has decayed (thrust against motion)
+MAX_REVOLUTIONS = 3000.0  # give up (infeasible): 7x the tangential spiral at alpha = 1e-4
+
+
+def _decay_event(_t, y):
+    return y[2] - DECAY_RADIUS
+
+
+_decay_event.terminal = True
+_decay_event.direction = -1.0
+
+
+def _revolutions_event(_t, y):
+    return y[3] - 2.0 * math.pi * MAX_REVOLUTIONS
+
+
+_revolutions_event.terminal = True
+_revolutions_event.direction = 1.0
+
 
 def _asymptote_deg(v, phi, rho, theta) -> float:
     """Direction of the escape asymptote Phi [deg, 0-360) of the parabola at E = 0.
@@ -170,11 +189,12 @@ def _escape_point(alpha: float, psi: float | None, max_char_velocity: float):
         method="DOP853",
         rtol=_RTOL,
         atol=_ATOL,
-        events=_escape_event,
+        events=(_escape_event, _decay_event, _revolutions_event),
     )
     tau, y = _hit(sol)
     if tau is None:
-        return (nan,) * 6 + (2,)
+        code = 3 if _hit(sol, 1)[0] is not None else 4 if _hit(sol, 2)[0] is not None else 2
+        return (nan,) * 6 + (code,)
     v, phi, rho, theta = y
     return (tau, v, phi, rho, theta, _asymptote_deg(v, phi, rho, theta), 0)
 
@@ -182,6 +202,8 @@ def _escape_point(alpha: float, psi: float | None, max_char_velocity: float):
 _ESCAPE_REASONS = {
     1: "the thrust acceleration alpha must be positive and finite",
     2: "no escape (zero energy not reached within the characteristic-velocity limit)",
+    3: f"no escape: the orbit decays (radius below {DECAY_RADIUS:g} of the initial one)",
+    4: f"no escape within {MAX_REVOLUTIONS:g} revolutions",
 }
 
 

@@ -301,3 +301,19 @@ def test_cubic_root_with_overflowing_coefficient_ratios_is_nan_not_linalgerror()
     roots = _largest_positive_root([1e-310, 1.0], [1e300, -6.0], [1.0, 11.0], [1.0, -6.0])
     assert math.isnan(roots[0])
     assert roots[1] == pytest.approx(3.0, rel=1e-12)  # (u - 1)(u - 2)(u - 3)
+
+
+@pytest.mark.parametrize("alpha, psi, words", [
+    (7.43e-3, -96.05, "the orbit decays"),  # thrust against the motion: took 11.6 s of CPU
+    (2.06e-4, 303.1, "the orbit decays"),  # took 14.4 s
+    (1e-4, 1.0, "within 3000 revolutions"),  # almost radial: barely gains energy
+])
+def test_escape_that_never_comes_is_an_answer_within_the_time(capsys, alpha, psi, words):
+    start = time.process_time()
+    code = main(["escape", "--alpha", repr(alpha), "--steering", "fixed-angle", "--psi-deg",
+                 repr(psi), "--json"])
+    assert time.process_time() - start < 5.0
+    out = capsys.readouterr()
+    assert code == 0 and out.err == ""
+    escape = json.loads(out.out)["escape"]
+    assert escape["feasible"] is False and words in escape["reason"]
