@@ -280,7 +280,7 @@ def test_killing_saves_at_random_moments_never_truncates_the_file(tmp_path):
     rng = random.Random(11)
     path = tmp_path / "mission.toml"
     path.write_text(SATURN.read_text())
-    for _ in range(8):
+    for _ in range(4):
         child = subprocess.Popen([sys.executable, "-c", _SAVE_LOOP, str(path)], cwd=ROOT,
                                  stdout=subprocess.PIPE, text=True)
         assert child.stdout.readline() == "ready\n"

@@ -78,7 +78,7 @@ VALUE = st.one_of(NUMBER_TEXT, NUMBER_TEXT, HOSTILE_TEXT)
 @st.composite
 def hostile_argv(draw, command: str) -> list[str]:
     """A working command line of ``command`` with hostile edits."""
-    argv = list(draw(st.sampled_from(BASELINES[command])))
+    argv = list(draw(st.sampled_from(BASELINES.get(command, [[]]))))
     options = _options(command)
     for _ in range(draw(st.integers(1, 4))):
         edit = draw(st.sampled_from(["set", "set", "set", "add-flag", "drop", "positional"]))
@@ -100,6 +100,13 @@ def hostile_argv(draw, command: str) -> list[str]:
     return [command, *argv]
 
 
+def _commands() -> list[str]:
+    """Every subcommand the parser has (calculators included), except ``open`` (the app)."""
+    parser = cli.build_parser(cli._calculators())
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return sorted(set(sub.choices) - {"open"})
+
+
 @pytest.mark.parametrize("command", sorted(BASELINES))
 def test_baselines_work(command):
     for argv in BASELINES[command]:
@@ -107,13 +114,14 @@ def test_baselines_work(command):
         assert run.code == 0, run.err
 
 
-COMMANDS_CI_EXAMPLES = {"solve": 15, "sweep": 25, "approach": 60, "escape": 30,
-                        "staging": 15, "presets": 5, "fields": 5}
+#: CI examples per subcommand (20 for one this file has no entry for yet)
+CI_EXAMPLES = {"solve": 15, "sweep": 25, "approach": 60, "escape": 30, "staging": 15,
+               "presets": 5, "fields": 5}
 
 
-@pytest.mark.parametrize("command", sorted(COMMANDS_CI_EXAMPLES))
+@pytest.mark.parametrize("command", _commands())
 def test_hostile_arguments_keep_the_rule(command):
-    @fuzz_settings(COMMANDS_CI_EXAMPLES[command])
+    @fuzz_settings(CI_EXAMPLES.get(command, 20))
     @given(hostile_argv(command))
     def case(argv):
         run_in_process(argv).check()
@@ -126,7 +134,7 @@ def test_hostile_arguments_keep_the_rule(command):
 def test_any_words_at_all_keep_the_rule(words):
     # what a user might type after `lowthrust` (no subcommand means "open": not fuzzed here,
     # it would start the app)
-    if not words or words[0] not in set(BASELINES):
+    if not words or words[0] not in set(_commands()):
         words = ["solve", *words]
     run_in_process(words).check()
 
@@ -163,8 +171,8 @@ SUBPROCESS_CASES = [
      "--v-inf", "1", "--initial-perigee-radius-km", "3", "--range-km", "9"],
     ["approach", "--planet", "earth", "--perigee-altitude-km", "200", "--v-inf", "1e308",
      "--initial-perigee-altitude-km", "500", "--range-km", "1e308"],
-    ["escape", "--alpha", "1e-4", "--steering", "fixed-angle", "--psi-deg", "10"],
-    ["escape", "--alpha", "2e-4", "--sensitivities"],
+    ["escape", "--alpha", "1e-3", "--steering", "fixed-angle", "--psi-deg", "45"],
+    ["escape", "--alpha", "1e-5", "--sensitivities"],
     ["staging", str(ROOT / "presets")],
     ["fields", "--markdown"],
     ["no-such-command", "--json"],
