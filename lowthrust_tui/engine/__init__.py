@@ -12,5 +12,6 @@ from .mission import *  # noqa: F401,F403
 from .offsets import *  # noqa: F401,F403
 from .planets import *  # noqa: F401,F403
 from .sizing import *  # noqa: F401,F403
+from .spiral_constants import *  # noqa: F401,F403
 from .spirals import *  # noqa: F401,F403
 from .thrusters import *  # noqa: F401,F403
