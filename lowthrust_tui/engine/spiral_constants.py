@@ -60,10 +60,11 @@ PRINTED_SPIRAL_CONSTANTS = {
     "p": 0.76382,
     "q": 0.24323,
 }
-#: A_0 range of the Gamma refit [g at the parking orbit] (Fig. IV-4's span; the text quotes
-#: 1e-5 ... 1e-3 as typical)
-GAMMA_FIT_A0_RANGE = (1e-5, 1e-1)
+#: A_0 range of the Gamma refit [g at the parking orbit]: the text quotes 1e-5 ... 1e-3 as the
+#: range of interest; above 1e-2 escape takes a few revolutions and Gamma leaves the power law
+GAMMA_FIT_A0_RANGE = (1e-5, 1e-2)
 #: Vc/C of the Gamma refit: typical of the handbook's cases (Earth at 1.05 radii, C = 50-80 km/s)
+#: and the value whose integrated Gamma the printed Eq. (2) follows most closely (0.3 %)
 GAMMA_FIT_VC_OVER_C = 0.1
 #: where the integrations start on the circular branch: Y = 8, i.e. thrust/gravity = 8^-4
 _Y_START = 8.0
@@ -217,7 +218,7 @@ def _spiral_start(A0: float, x: float):
 
     a_start = _Y_START**-4
     if A0 >= a_start:
-        return 0.0, 1.0, 2.0 * A0, 1.0
+        return 0.0, 1.0, 0.0, 1.0  # the circular orbit itself (thrust starts there)
 
     def local(dv):  # thrust/gravity after spending dv: (A0/m) r^2 with r = 1/v^2, v = 1 - dv
         return A0 * math.exp(x * dv) / (1.0 - dv) ** 4 - a_start
@@ -301,6 +302,7 @@ class MelbourneGammaFit(EngineResult):
     """The refit of Eq. (IV-2), Gamma = 1 - p A_0^q, to integrated escapes.
 
     p, q : refitted constants [-]; p_printed, q_printed : the handbook's;
+    p_at_printed_q : p refitted with q held at the printed value [-];
     A0, Gamma : the integrated points [-]; Gamma_printed : Eq. (IV-2) as printed at A0;
     max_fit_error : largest |refit - integrated| / integrated [-];
     max_printed_error : largest |printed - integrated| / integrated [-];
@@ -309,6 +311,7 @@ class MelbourneGammaFit(EngineResult):
 
     p: float
     q: float
+    p_at_printed_q: float
     p_printed: float
     q_printed: float
     max_fit_error: float
@@ -321,17 +324,20 @@ class MelbourneGammaFit(EngineResult):
 
 
 def melbourne_gamma_fit(
-    v_c_over_C=GAMMA_FIT_VC_OVER_C, A0_range=GAMMA_FIT_A0_RANGE, n_points=17, method="relative"
+    v_c_over_C=GAMMA_FIT_VC_OVER_C, A0_range=GAMMA_FIT_A0_RANGE, n_points=13, method="log"
 ) -> MelbourneGammaFit:
     """Refit Melbourne's Gamma = 1 - p A_0^q (Eq. IV-2) to integrated escape spirals.
 
-    ``method="relative"`` minimises the relative error of Gamma (of the escape time);
-    ``method="log"`` is a straight line through log(1 - Gamma) against log A_0 (the text's
-    "essentially a straight line on log paper"). Points are log-spaced over ``A0_range``.
+    ``method="log"`` (default) is a least-squares straight line through log(1 - Gamma)
+    against log A_0 (the text: "essentially a straight line on log paper");
+    ``method="relative"`` minimises the relative error of Gamma (of the escape time).
+    Points are log-spaced over ``A0_range``. The integrated exponent is 1/4 (the
+    quasi-circular theory: Delta V to escape = V_c - 0.808 (a mu)^1/4), not the printed
+    0.24323; the printed pair (p, q) still follows the integrated Gamma within 0.3 %.
 
-    >>> f = melbourne_gamma_fit(n_points=9)
-    >>> abs(f.p / f.p_printed - 1) < 0.01, abs(f.q / f.q_printed - 1) < 0.01
-    (True, True)
+    >>> f = melbourne_gamma_fit(n_points=7)
+    >>> round(f.q, 3), f.max_printed_error < 0.005
+    (0.25, True)
     """
     if method not in ("relative", "log"):
         raise ValueError(f"unknown method {method!r}; choose 'relative' or 'log'")
@@ -349,10 +355,14 @@ def melbourne_gamma_fit(
             lambda c: (1.0 - c[0] * A0 ** c[1]) / G - 1.0, [p, q], xtol=1e-14, ftol=1e-14
         )
         p, q = (float(v) for v in sol.x)
-    printed = 1.0 - PRINTED_SPIRAL_CONSTANTS["p"] * A0 ** PRINTED_SPIRAL_CONSTANTS["q"]
+    q_pr = PRINTED_SPIRAL_CONSTANTS["q"]
+    printed = 1.0 - PRINTED_SPIRAL_CONSTANTS["p"] * A0**q_pr
+    # q held at the printed value: the p minimising the same log residuals
+    p_fixed_q = math.exp(float(np.mean(np.log(1.0 - G) - q_pr * np.log(A0))))
     return MelbourneGammaFit(
         p=p,
         q=q,
+        p_at_printed_q=p_fixed_q,
         p_printed=PRINTED_SPIRAL_CONSTANTS["p"],
         q_printed=PRINTED_SPIRAL_CONSTANTS["q"],
         max_fit_error=float(np.max(np.abs((1.0 - p * A0**q) / G - 1.0))),
@@ -386,8 +396,8 @@ def spiral_constants_report(v_c_over_C=GAMMA_FIT_VC_OVER_C) -> tuple[SpiralConst
     >>> rows = spiral_constants_report()
     >>> [r.name for r in rows]
     ['circular_to_escape', 'switch_to_escape', 'switch_Y', 'p', 'q']
-    >>> all(abs(r.difference_pct) < 1.0 for r in rows)
-    True
+    >>> [abs(r.difference_pct) < 1.0 for r in rows]
+    [True, True, True, False, False]
     """
     c = edelbaum_spiral_constants()
     fit = melbourne_gamma_fit(v_c_over_C)
