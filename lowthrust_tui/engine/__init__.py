@@ -16,3 +16,4 @@ from .sizing import *  # noqa: F401,F403
 from .spiral_constants import *  # noqa: F401,F403
 from .spirals import *  # noqa: F401,F403
 from .thrusters import *  # noqa: F401,F403
+from .transition import *  # noqa: F401,F403

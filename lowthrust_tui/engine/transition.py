@@ -1,0 +1,352 @@
+"""The Sun-planet transition region on arrival (Auelmann & Lane, NAS8-20150, Section 5).
+
+An arrival at a planet is integrated in the rotating (Hill) frame of Sec. 2.5 with the
+planet's attraction added (Eq. 5-1), through the region where solar and planetary forces are
+of the same order, and handed to the capture guidance law of Sec. 4.3
+(:func:`lowthrust_tui.engine.capture_trajectory`) once the vehicle is captured (zero energy
+relative to the planet, "condition B"). The Jacobi energy (Eq. 5-2) is reported along the whole
+path (Fig. 5-1).
+
+Units (Sec. 2.5): xi = x/r_i, eta = y/r_i with the origin at the planet, x outward from the
+Sun and y along the planet's motion; tau = n t (n the planet's mean motion); the thrust
+acceleration alpha = f/(n^2 r_i) (f over the Sun's gravity at the planet; the scan's
+"alpha = f r_i^2" drops the k m); m = mu_p/mu_sun. Equations of motion, derived again:
+
+    xi''  - 2 eta' - 3 xi + m xi / rho^3 = alpha cos psi*             (5-1)
+    eta'' + 2 xi'         + m eta / rho^3 = alpha sin psi*
+    H = (xi'^2 + eta'^2)/2 - (3/2) xi^2 - m/rho                       (5-2, corrected)
+
+The scan prints + k m_i/rho in H; with the attraction of Eq. (5-1) the integral has -m/rho
+(dH/dtau = alpha (xi' cos psi* + eta' sin psi*), zero without thrust; a test checks it).
+
+The run, as in the report's Fig. 5-1:
+
+1. approach: psi* = pi/2 (thrust along the planet's motion) from initial conditions that would
+   bring the vehicle to rest at a *massless* planet (condition A), found by integrating the
+   planet-free Eq. (5-1) backwards from rest at the origin for ``tau_approach``;
+2. terminal guidance from eta = ``eta_guidance``: beta = pi + K(E)(pi/2 - phi) with
+   K(E) = K1 (|E| - E) (4-14); before capture E > 0 and this is pure thrust against the
+   velocity (beta = pi), integrated in Eq. (5-1);
+3. at capture (planetocentric two-body energy zero) the state goes to the capture guidance law
+   itself, :func:`capture_trajectory`, about the planet (the solar tide is left out from there
+   on; ``tide_ratio_at_capture`` says how small it is), down to the circular orbit whose
+   thrust/gravity ratio is ``alpha_final``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._common import EngineResult
+from .planets import get_planet
+
+__all__ = ["TransitionArrival", "transition_arrival", "jacobi_energy"]
+
+_RTOL = 1e-11
+_ATOL = 1e-14
+
+
+def jacobi_energy(xi, eta, dxi, deta, m):
+    """Jacobi energy H of Eq. (5-2) (corrected sign of the planet term) [-].
+
+    xi, eta : position from the planet [r_i]; dxi, deta : velocity in the rotating frame
+    [n r_i]; m : planet/Sun mass ratio [-].
+
+    >>> round(jacobi_energy(0.0, 0.01, 0.0, 0.0, 1e-6), 6)
+    -0.0001
+    """
+    xi, eta, dxi, deta = (np.asarray(v, dtype=float) for v in (xi, eta, dxi, deta))
+    rho = np.hypot(xi, eta)
+    with np.errstate(divide="ignore"):
+        return 0.5 * (dxi**2 + deta**2) - 1.5 * xi**2 - m / rho
+
+
+def _hill_rhs(alpha, m, steer):
+    """Eq. (5-1); ``steer(state)`` gives the thrust angle psi* from the x axis [rad]."""
+
+    def rhs(_t, s):
+        xi, eta, dxi, deta = s
+        g = m / (xi * xi + eta * eta) ** 1.5 if m else 0.0  # planet attraction / rho
+        psi = steer(s)
+        return [
+            dxi,
+            deta,
+            2.0 * deta + 3.0 * xi - g * xi + alpha * math.cos(psi),
+            -2.0 * dxi - g * eta + alpha * math.sin(psi),
+        ]
+
+    return rhs
+
+
+def _along_track(_s):
+    return 0.5 * math.pi
+
+
+def _retrograde(s):  # beta = pi: against the velocity in the rotating frame
+    return math.atan2(-s[3], -s[2])
+
+
+def _two_body_energy(s, m):
+    """Energy relative to the planet with its inertial (non-rotating) velocity [-]."""
+    xi, eta, dxi, deta = s
+    vx, vy = dxi - eta, deta + xi
+    return 0.5 * (vx * vx + vy * vy) - m / math.hypot(xi, eta)
+
+
+@dataclass(frozen=True)
+class TransitionArrival(EngineResult):
+    """An arrival through the Sun-planet transition region into the capture guidance.
+
+    Normalised as in the module docstring (r_i, 1/n). ``phase`` labels the samples:
+    0 approach (psi* = pi/2), 1 guidance before capture (Eq. 5-1), 2 the capture guidance
+    law about the planet (:func:`capture_trajectory`).
+
+    tau, xi, eta, H, phase : the path and its Jacobi energy (Fig. 5-1) [-]
+    xi_massless, eta_massless : the same approach with a massless planet (condition A) [-]
+    locus_xi, locus_eta : where the solar force 3 n^2 x equals the planet's m/rho^2 [-]
+    tau_guidance, tau_capture, tau_end : when guidance starts, capture happens, the run ends
+    tau_massless_arrival : when the massless planet is reached (= tau_approach) [-]
+    rho_capture : capture distance from the planet [r_i]; rho_capture_km [km]
+    rho_equal_accel : where thrust equals the planet's gravity, sqrt(m/alpha) [r_i]
+    phi_capture_deg : heading at capture from the outward radial (inertial frame) [deg]
+    tide_ratio_at_capture : solar tidal force over planet gravity at capture [-]
+    H_guidance, H_capture : Jacobi energy at guidance start and at capture [-]
+    capture_char_velocity : alpha tau of the capture phase in units of the final orbit's
+        circular speed; final_eccentricity, rho_final_km : the capture's end
+    converged : reached the final circular orbit; reason : why not, in words
+    """
+
+    planet: str
+    alpha: float
+    mass_ratio: float
+    K1: float
+    alpha_final: float
+    r_i_km: float
+    tau_guidance: float
+    tau_capture: float
+    tau_end: float
+    tau_massless_arrival: float
+    rho_capture: float
+    rho_capture_km: float
+    rho_equal_accel: float
+    phi_capture_deg: float
+    tide_ratio_at_capture: float
+    H_guidance: float
+    H_capture: float
+    capture_char_velocity: float
+    final_eccentricity: float
+    rho_final_km: float
+    converged: bool
+    reason: str
+    tau: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    xi: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    eta: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    H: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    phase: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    xi_massless: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    eta_massless: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    locus_xi: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    locus_eta: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+
+
+def _approach_start(alpha, tau_approach):
+    """State that reaches the massless planet at rest at tau = tau_approach (psi* = pi/2)."""
+    from scipy.integrate import solve_ivp
+
+    back = solve_ivp(
+        _hill_rhs(alpha, 0.0, _along_track), (0.0, -tau_approach), [0.0, 0.0, 0.0, 0.0],
+        method="DOP853", rtol=_RTOL, atol=_ATOL,
+    )
+    return back.y[:, -1]
+
+
+def transition_arrival(
+    planet="mars",
+    alpha=0.225,
+    *,
+    K1=30.0,
+    gain="linear",
+    eta_guidance=0.012,
+    tau_approach=0.6,
+    alpha_final=1e-2,
+    n_points=800,
+) -> TransitionArrival:
+    """Arrival through the Sun-planet transition region into capture guidance (Sec. 5, Fig. 5-1).
+
+    Parameters
+    ----------
+    planet : str
+        Target planet (its mass ratio and distance from the planet table).
+    alpha : float
+        Thrust acceleration over the Sun's gravity at the planet, f/(n^2 r_i) [-]
+        (the report's case: 0.225).
+    K1, gain : capture guidance gain and law (Eqs. 4-9 ... 4-14; the report: K1 = 30, linear).
+    eta_guidance : float
+        Along-track distance at which the terminal guidance starts [r_i] (the report: 0.012).
+    tau_approach : float
+        Time from the start to the massless planet on the nominal approach [1/n].
+    alpha_final : float
+        Thrust over the planet's gravity at the final circular orbit [-] (fixes its radius,
+        r_i sqrt(m alpha_final/alpha)).
+    n_points : int
+        Samples of the approach and of the capture phase.
+
+    Returns
+    -------
+    TransitionArrival
+        ``converged`` False with a ``reason`` when capture or the final orbit is not reached.
+
+    >>> r = transition_arrival()
+    >>> r.converged, r.rho_capture < r.rho_equal_accel, r.tau_capture < r.tau_massless_arrival
+    (True, True, True)
+    """
+    from scipy.integrate import solve_ivp
+
+    from . import capture_guidance, capture_trajectory  # public names (Sec. 4.3)
+
+    body = get_planet(planet)
+    m = float(body.mass_ratio)
+    alpha, K1, alpha_final = float(alpha), float(K1), float(alpha_final)
+    if not (alpha > 0 and math.isfinite(alpha) and 0 < alpha_final < 1 and tau_approach > 0
+            and eta_guidance > 0 and math.isfinite(K1)):
+        raise ValueError("alpha, tau_approach and eta_guidance must be positive and "
+                         "0 < alpha_final < 1")
+    r_i_km = body.distance_au * 149_597_870.7
+    s0 = _approach_start(alpha, float(tau_approach))
+    opts = dict(method="DOP853", rtol=_RTOL, atol=_ATOL, dense_output=True)
+    nan = math.nan
+
+    # the massless reference (condition A)
+    ref = solve_ivp(_hill_rhs(alpha, 0.0, _along_track), (0.0, tau_approach), s0, **opts)
+    t_ref = np.linspace(0.0, tau_approach, int(n_points))
+    ref_xy = ref.sol(t_ref)[:2]
+
+    # 1. approach with the planet, psi* = pi/2, until eta = eta_guidance
+    def at_guidance(_t, s):
+        return s[1] - eta_guidance
+
+    at_guidance.terminal = True
+    at_guidance.direction = -1.0
+    horizon = 3.0 * tau_approach
+    if s0[1] <= eta_guidance:
+        raise ValueError(f"the approach starts at eta = {s0[1]:.4g}, inside eta_guidance; "
+                         "lengthen tau_approach or lower eta_guidance")
+    s_app = solve_ivp(_hill_rhs(alpha, m, _along_track), (0.0, horizon), s0,
+                      events=at_guidance, **opts)
+    pieces = [(0, s_app, 0.0, s_app.t[-1])]
+    if len(s_app.t_events[0]) == 0:
+        return _stopped(locals(), "the approach never came within eta_guidance of the planet")
+    t_g, y_g = float(s_app.t_events[0][0]), s_app.y_events[0][0]
+
+    # 2. guidance before capture: beta = pi in Eq. (5-1) until the two-body energy is zero
+    def captured(_t, s):
+        return _two_body_energy(s, m)
+
+    def stall(_t, s):
+        return math.hypot(s[2], s[3]) - 1e-9
+
+    captured.terminal = True
+    captured.direction = -1.0
+    stall.terminal = True
+    if _two_body_energy(y_g, m) <= 0.0:  # already captured when the guidance starts
+        return _stopped(locals(), "captured before the guidance started: start it farther "
+                        "out (a larger eta_guidance)")
+    s_g = solve_ivp(_hill_rhs(alpha, m, _retrograde), (t_g, t_g + horizon), y_g,
+                    events=[captured, stall], **opts)
+    pieces.append((1, s_g, t_g, s_g.t[-1]))
+    if len(s_g.t_events[0]) == 0:
+        return _stopped(locals(), "not captured: zero energy relative to the planet never "
+                        "reached under the guidance law")
+    t_c, y_c = float(s_g.t_events[0][0]), s_g.y_events[0][0]
+
+    # 3. the capture guidance law about the planet, normalised on the final orbit r0
+    xi_c, eta_c, dxi_c, deta_c = (float(v) for v in y_c)
+    r0 = math.sqrt(m * alpha_final / alpha)  # [r_i]
+    rho_c = math.hypot(xi_c, eta_c)
+    vx, vy = dxi_c - eta_c, deta_c + xi_c  # inertial velocity relative to the planet
+    h_sign = 1.0 if xi_c * vy - eta_c * vx >= 0 else -1.0
+    phi_c = math.atan2(abs(xi_c * vy - eta_c * vx), xi_c * vx + eta_c * vy)
+    cap = capture_guidance(alpha_final, rho_c / r0, math.degrees(phi_c), K1, gain)
+    tr = capture_trajectory(alpha_final, rho_c / r0, math.degrees(phi_c), K1, gain,
+                            n_points=int(n_points))
+    t_unit = math.sqrt(r0**3 / m)  # [1/n]
+    v_unit = math.sqrt(m / r0)  # [n r_i]
+    tau_cap = t_c + np.asarray(tr.tau) * t_unit
+    ang = math.atan2(eta_c, xi_c) + h_sign * np.radians(np.asarray(tr.theta_deg))
+    R = np.asarray(tr.rho) * r0
+    X, Y = R * np.cos(ang), R * np.sin(ang)
+    phi = np.radians(np.asarray(tr.phi_deg))
+    speed = np.asarray(tr.v) * v_unit
+    vr, vt = speed * np.cos(phi), h_sign * speed * np.sin(phi)
+    VX = vr * np.cos(ang) - vt * np.sin(ang)
+    VY = vr * np.sin(ang) + vt * np.cos(ang)
+    d = tau_cap - t_c  # the rotating frame turns by d after capture
+    c, s = np.cos(d), np.sin(d)
+    xi3, eta3 = c * X + s * Y, -s * X + c * Y
+    vxr, vyr = c * VX + s * VY, -s * VX + c * VY
+    dxi3, deta3 = vxr + eta3, vyr - xi3  # v_rot = v_in - z x r
+
+    # samples of phases 0 and 1
+    t01 = np.concatenate([np.linspace(0.0, t_g, int(n_points)),
+                          np.linspace(t_g, t_c, int(n_points))])
+    ph01 = np.repeat([0, 1], int(n_points))
+    y01 = np.where(ph01 == 0, s_app.sol(np.minimum(t01, t_g)), s_g.sol(np.maximum(t01, t_g)))
+    tau = np.concatenate([t01, tau_cap])
+    xi = np.concatenate([y01[0], xi3])
+    eta = np.concatenate([y01[1], eta3])
+    H = np.concatenate([jacobi_energy(*y01, m), jacobi_energy(xi3, eta3, dxi3, deta3, m)])
+    phase = np.concatenate([ph01, np.full(len(tau_cap), 2)])
+    tide = 3.0 * abs(xi_c) * rho_c**2 / m
+    converged = bool(cap.feasible)
+    lx, ly = _equal_force_locus(m)
+    return TransitionArrival(
+        planet=body.name, alpha=alpha, mass_ratio=m, K1=K1, alpha_final=alpha_final,
+        r_i_km=r_i_km, tau_guidance=t_g, tau_capture=t_c, tau_end=float(tau_cap[-1]),
+        tau_massless_arrival=float(tau_approach), rho_capture=rho_c,
+        rho_capture_km=rho_c * r_i_km, rho_equal_accel=math.sqrt(m / alpha),
+        phi_capture_deg=math.degrees(phi_c), tide_ratio_at_capture=tide,
+        H_guidance=float(jacobi_energy(*y_g, m)), H_capture=float(jacobi_energy(*y_c, m)),
+        capture_char_velocity=float(cap.char_velocity), final_eccentricity=float(cap.eccentricity),
+        rho_final_km=float(cap.rho_final) * r0 * r_i_km if converged else nan,
+        converged=converged, reason="" if converged else cap.reason,
+        tau=tau, xi=xi, eta=eta, H=H, phase=phase,
+        xi_massless=ref_xy[0], eta_massless=ref_xy[1], locus_xi=lx, locus_eta=ly,
+    )
+
+
+def _equal_force_locus(m, n=181):
+    """Points where 3 |xi| = m/rho^2 (the report's dashed lines): rho = (m/(3|cos t|))^1/3."""
+    t = np.linspace(-0.45 * math.pi, 0.45 * math.pi, n)
+    rho = (m / (3.0 * np.abs(np.cos(t)))) ** (1.0 / 3.0)
+    xs, ys = rho * np.cos(t), rho * np.sin(t)
+    return np.concatenate([xs, [np.nan], -xs]), np.concatenate([ys, [np.nan], ys])
+
+
+def _stopped(scope, reason):
+    """A run that stopped before capture: the path so far, NaN for what was not reached."""
+    m, alpha = scope["m"], scope["alpha"]
+    pieces = scope["pieces"]
+    taus, ys, phases = [], [], []
+    for label, sol, a, b in pieces:
+        t = np.linspace(a, b, int(scope["n_points"]))
+        taus.append(t)
+        ys.append(sol.sol(t))
+        phases.append(np.full(len(t), label))
+    y = np.concatenate(ys, axis=1)
+    nan = math.nan
+    lx, ly = _equal_force_locus(m)
+    return TransitionArrival(
+        planet=scope["body"].name, alpha=alpha, mass_ratio=m, K1=scope["K1"],
+        alpha_final=scope["alpha_final"], r_i_km=scope["r_i_km"],
+        tau_guidance=float(scope.get("t_g", nan)), tau_capture=nan, tau_end=float(taus[-1][-1]),
+        tau_massless_arrival=float(scope["tau_approach"]), rho_capture=nan, rho_capture_km=nan,
+        rho_equal_accel=math.sqrt(m / alpha), phi_capture_deg=nan, tide_ratio_at_capture=nan,
+        H_guidance=nan, H_capture=nan, capture_char_velocity=nan, final_eccentricity=nan,
+        rho_final_km=nan, converged=False, reason=reason,
+        tau=np.concatenate(taus), xi=y[0], eta=y[1], H=jacobi_energy(*y, m),
+        phase=np.concatenate(phases), xi_massless=scope["ref_xy"][0],
+        eta_massless=scope["ref_xy"][1], locus_xi=lx, locus_eta=ly,
+    )
