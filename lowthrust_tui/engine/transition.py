@@ -55,7 +55,7 @@ def jacobi_energy(xi, eta, dxi, deta, m):
     xi, eta : position from the planet [r_i]; dxi, deta : velocity in the rotating frame
     [n r_i]; m : planet/Sun mass ratio [-].
 
-    >>> round(jacobi_energy(0.0, 0.01, 0.0, 0.0, 1e-6), 6)
+    >>> round(float(jacobi_energy(0.0, 0.01, 0.0, 0.0, 1e-6)), 6)
     -0.0001
     """
     xi, eta, dxi, deta = (np.asarray(v, dtype=float) for v in (xi, eta, dxi, deta))
