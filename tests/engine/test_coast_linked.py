@@ -180,3 +180,31 @@ def test_printed_table_reads_back():
     assert printed["rho_b"][(0.5, 1.228)] == 1.2279
     assert math.isnan(printed["tau_p"][(0.05, 10.0)])
     assert len(printed["E_ab"]) == 25
+
+
+def _kepler_coast(E_table, h, rho_a, rho_b):
+    """Coast time from rho_a to rho_b, both outbound, on the ellipse (E = -E_table/2, h)."""
+    a = 1.0 / E_table
+    e = math.sqrt(1.0 - h * h / a)
+
+    def t_peri(r):
+        nu = math.acos((h * h / r - 1.0) / e)
+        ecc = 2.0 * math.atan(math.sqrt((1 - e) / (1 + e)) * math.tan(nu / 2))
+        return (ecc - e * math.sin(ecc)) * a**1.5
+
+    return t_peri(rho_b) - t_peri(rho_a)
+
+
+@pytest.mark.parametrize("alpha,rho2", [(0.5, 5.0), (0.5, 10.0), (0.1, 2.0)])
+def test_printed_times_follow_from_the_printed_ellipse(alpha, rho2):
+    # the printed coast tau_b - tau_a is Kepler's time between the printed rho_a and rho_b
+    # on the printed (E_ab, h_ab): the table is self-consistent there, and its times differ
+    # from ours only because b lies close to apoapsis, where the coast time is ill-conditioned
+    p = {q: table_2_1_printed()[q][(alpha, rho2)] for q in ("E_ab", "h_ab", "rho_a", "rho_b",
+                                                            "tau_a", "tau_b")}
+    coast = _kepler_coast(p["E_ab"], p["h_ab"], p["rho_a"], p["rho_b"])
+    assert coast == pytest.approx(p["tau_b"] - p["tau_a"], rel=0.01)
+    ours = coast_linked_transfer(rho2, alpha)
+    assert _kepler_coast(ours.E_ab, ours.h_ab, ours.rho_a, ours.rho_b) == pytest.approx(
+        ours.tau_b - ours.tau_a, rel=1e-8
+    )
