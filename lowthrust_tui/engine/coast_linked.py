@@ -108,8 +108,6 @@ def _crossings(s1, s2):
     """All crossings of the two E-h traces: list of (tau1, tau2), refined."""
     from scipy.optimize import fsolve
 
-    E1, h1 = _eh(s1.y)
-    E2, h2 = _eh(s2.y)
     # densify so that polyline crossings are found reliably
     t1 = np.linspace(s1.t[0], s1.t[-1], max(400, 8 * len(s1.t)))
     t2 = np.linspace(s2.t[0], s2.t[-1], max(400, 8 * len(s2.t)))
@@ -270,7 +268,7 @@ def coast_linked_transfer(
     >>> round(t.char_velocity, 3), round(t.hohmann, 4), t.miss_rho < 1e-6
     (0.182, 0.1816, True)
     """
-    from .escape import hohmann_char_velocity  # Eq. (2-9)
+    from . import hohmann_char_velocity  # Eq. (2-9), through the public names
 
     rho2, alpha = float(rho2), float(alpha)
     mode, (ang1, ang2) = _steering(steering, angles_deg)

@@ -137,17 +137,13 @@ def _edelbaum(Z: float, Y_start: float, W_end: float) -> EdelbaumConstants:
     # The run is referenced to the start mass; the constants are referenced to the escape
     # mass. Rescaling by s = m_start/m_E (f_E = s f_ref): X *= s^1/2, Y, W, Z *= s^-1/4,
     # W measured from escape. For finite Z iterate on Z_ref = Z s^1/4 (a few passes).
-    Z_ref, s = Z, 1.0
-    for _ in range(30 if math.isfinite(Z) else 1):
+    Z_ref = Z
+    for _ in range(30):
         sol, W_e = _edelbaum_run(Y_start, Z_ref, W_end, dense=False)
         s = math.exp(W_e / Z_ref) if math.isfinite(Z_ref) else 1.0
-        new = Z * s**0.25 if math.isfinite(Z) else Z
-        if not math.isfinite(Z) or abs(new - Z_ref) <= 1e-10 * abs(new):
-            Z_ref = new
+        if not math.isfinite(Z) or abs(Z * s**0.25 - Z_ref) <= 1e-10 * abs(Z_ref):
             break
-        Z_ref = new
-    sol, W_e = _edelbaum_run(Y_start, Z_ref, W_end, dense=False)
-    s = math.exp(W_e / Z_ref) if math.isfinite(Z_ref) else 1.0
+        Z_ref = Z * s**0.25
     k = s**-0.25
     W = k * (sol.t - W_e)
     Y = k * sol.y[2]
