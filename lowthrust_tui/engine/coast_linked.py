@@ -247,12 +247,14 @@ def coast_linked_transfer(
     Parameters
     ----------
     rho2 : float
-        Outer orbit radius over the inner one, r_2/r_1 > 1 [-].
+        Final orbit radius over the initial one, r_2/r_1 [-]; below 1 an inward transfer,
+        solved as the image of the outward one (all results in units of the initial orbit).
     alpha : float
-        Constant thrust acceleration over the inner orbit's gravity, f r_1^2/mu [-].
+        Constant thrust acceleration over the initial orbit's gravity, f r_1^2/mu [-].
     steering : str
-        "tangential" (beta = 0, Table 2-1), "beta" (fixed angle from the velocity) or "psi"
-        (fixed angle from the outward radial, Sec. 2.5).
+        "tangential" (beta = 0, Table 2-1; for rho2 < 1 against the velocity, beta = pi),
+        "beta" (fixed angle from the velocity) or "psi" (fixed angle from the outward radial,
+        Sec. 2.5).
     angles_deg : (float, float)
         The two burns' fixed angles [deg] for "beta" or "psi" (for the second burn: its
         angle on the real trajectory; the image uses pi - beta or -psi).
@@ -274,9 +276,12 @@ def coast_linked_transfer(
     mode, (ang1, ang2) = _steering(steering, angles_deg)
     shown = tuple(math.degrees(a) for a in (ang1, ang2)) if angles_deg is not None else (0.0, 0.0)
     key = str(steering).strip().casefold()
-    if not (math.isfinite(rho2) and rho2 > 1.0 and math.isfinite(alpha) and alpha > 0.0):
+    if not (math.isfinite(rho2) and rho2 > 0.0 and rho2 != 1.0 and math.isfinite(alpha)
+            and alpha > 0.0):
         return _infeasible(rho2, alpha, key, shown, math.nan,
-                           "rho2 must exceed 1 and alpha must be positive")
+                           "rho2 must be positive and not 1, and alpha must be positive")
+    if rho2 < 1.0:
+        return _inward(rho2, alpha, key, mode, ang1, ang2, shown, n_points)
     hoh = float(hohmann_char_velocity(rho2))
     E_lo, E_hi = -0.5, -0.5 / rho2
     # generous time limits: the characteristic velocity of a slow spiral ~ 1 - rho2^-1/2
@@ -328,6 +333,50 @@ def coast_linked_transfer(
         E_ab=-2.0 * energy, energy_ab=energy, h_ab=h, rho_a=rho_a, rho_b=rho_b,
         n_crossings=len(hits), miss_rho=miss_rho, miss_v=miss_v, feasible=ok, reason=reason,
         E1=_eh(s1.y)[0], h1=_eh(s1.y)[1], E2=_eh(s2.y)[0], h2=_eh(s2.y)[1], **path,
+    )
+
+
+def _inward(rho2, alpha, key, mode, ang1, ang2, shown, n_points):
+    """An inward transfer 1 -> rho2 < 1 as the image of the outward one rho2 -> 1.
+
+    By the image theorem the inward path, run backwards and mirrored, is an outward transfer
+    from the orbit rho2 to the orbit 1 with beta' = pi - beta (psi' = -psi) and the burns in the
+    opposite order. In units of the orbit rho2: radii / rho2, alpha' = alpha rho2^2, times
+    / rho2^3/2, speeds x rho2^1/2, energies x rho2, momenta / rho2^1/2.
+    """
+    from . import hohmann_char_velocity
+
+    if key == "tangential":
+        out = coast_linked_transfer(1.0 / rho2, alpha * rho2**2, n_points=n_points)
+    elif mode == "beta":
+        angles = (math.degrees(math.pi - ang2), math.degrees(math.pi - ang1))
+        out = coast_linked_transfer(1.0 / rho2, alpha * rho2**2, "beta", angles_deg=angles,
+                                    n_points=n_points)
+    else:
+        angles = (-math.degrees(ang2), -math.degrees(ang1))
+        out = coast_linked_transfer(1.0 / rho2, alpha * rho2**2, "psi", angles_deg=angles,
+                                    n_points=n_points)
+    hoh = float(hohmann_char_velocity(rho2))
+    if not out.feasible:
+        return _infeasible(rho2, alpha, key, shown, hoh, out.reason)
+    ts, ls = rho2**1.5, rho2  # time and length scales of the orbit rho2 in units of orbit 1
+    burn1, coast = out.tau_2 - out.tau_b, out.tau_b - out.tau_a
+    total = out.tau_2
+    tau = (total - out.tau[::-1]) * ts
+    seg = out.segment[::-1]
+    return CoastLinkedTransfer(
+        rho2=rho2, alpha=alpha, steering=key, angles_deg=shown,
+        char_velocity=out.char_velocity * rho2**-0.5, hohmann=hoh,
+        tau_a=burn1 * ts, tau_b=(burn1 + coast) * ts, tau_2=total * ts, tau_p=out.tau_p * ts,
+        theta_a_deg=out.theta_2_deg - out.theta_b_deg,
+        theta_b_deg=out.theta_2_deg - out.theta_a_deg,
+        theta_2_deg=out.theta_2_deg, theta_p_deg=out.theta_p_deg,
+        E_ab=out.E_ab / ls, energy_ab=out.energy_ab / ls, h_ab=out.h_ab * math.sqrt(ls),
+        rho_a=out.rho_b * ls, rho_b=out.rho_a * ls, n_crossings=out.n_crossings,
+        miss_rho=out.miss_rho, miss_v=out.miss_v, feasible=True, reason="",
+        tau=tau, rho=out.rho[::-1] * ls, theta_rad=math.radians(out.theta_2_deg)
+        - out.theta_rad[::-1], segment=np.where(seg == 0, 0, 3 - seg),
+        E1=out.E2 / ls, h1=out.h2 * math.sqrt(ls), E2=out.E1 / ls, h2=out.h1 * math.sqrt(ls),
     )
 
 

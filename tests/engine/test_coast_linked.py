@@ -106,7 +106,7 @@ def test_fixed_angle_steering(steering, angles):
 
 
 def test_bad_input_is_an_answer_with_a_reason():
-    t = coast_linked_transfer(0.8, 0.1)
+    t = coast_linked_transfer(1.0, 0.1)
     assert not t.feasible and "rho2" in t.reason and math.isnan(t.char_velocity)
     with pytest.raises(ValueError, match="steering"):
         coast_linked_transfer(1.5, 0.1, "radial")
@@ -208,3 +208,27 @@ def test_printed_times_follow_from_the_printed_ellipse(alpha, rho2):
     assert _kepler_coast(ours.E_ab, ours.h_ab, ours.rho_a, ours.rho_b) == pytest.approx(
         ours.tau_b - ours.tau_a, rel=1e-8
     )
+
+
+@pytest.mark.parametrize("rho2,alpha", [(1 / 1.5, 0.2), (0.72, 0.05)])
+def test_inward_transfer_is_the_image_of_the_outward_one(rho2, alpha):
+    t = coast_linked_transfer(rho2, alpha)
+    assert t.feasible and t.char_velocity > t.hohmann
+    # flown forward independently with thrust against the velocity (negative acceleration)
+    x, y, vx, vy = _fly_cartesian(-alpha, t.tau_a, t.tau_b - t.tau_a, t.tau_2 - t.tau_b)
+    r = math.hypot(x, y)
+    assert r == pytest.approx(rho2, rel=1e-7)
+    assert (x * vx + y * vy) / r == pytest.approx(0.0, abs=1e-7)
+    assert (x * vy - y * vx) / r == pytest.approx(rho2**-0.5, rel=1e-7)
+    assert math.degrees(math.atan2(y, x)) % 360 == pytest.approx(t.theta_2_deg % 360, abs=1e-5)
+    assert t.rho[0] == pytest.approx(1.0) and t.rho[-1] == pytest.approx(rho2, rel=1e-8)
+    assert (t.E1[0], t.h1[0]) == pytest.approx((-0.5, 1.0))
+    # the coast ellipse in units of the starting orbit
+    assert t.E_ab == pytest.approx(-2.0 * t.energy_ab)
+    assert t.rho_b < t.rho_a < 1.0
+
+
+def test_inward_converges_to_hohmann():
+    t = coast_linked_transfer(1 / 1.5, 100.0)
+    assert t.char_velocity - hohmann_char_velocity(1 / 1.5) == pytest.approx(0.0, abs=1e-8)
+    assert t.char_velocity > hohmann_char_velocity(1 / 1.5)
