@@ -108,28 +108,36 @@ def _crossings(s1, s2):
     """All crossings of the two E-h traces: list of (tau1, tau2), refined."""
     from scipy.optimize import fsolve
 
-    # densify so that polyline crossings are found reliably
-    t1 = np.linspace(s1.t[0], s1.t[-1], max(400, 8 * len(s1.t)))
-    t2 = np.linspace(s2.t[0], s2.t[-1], max(400, 8 * len(s2.t)))
+    # densify so that polyline crossings are found reliably (capped; chunked below)
+    t1 = np.linspace(s1.t[0], s1.t[-1], min(max(400, 8 * len(s1.t)), 20000))
+    t2 = np.linspace(s2.t[0], s2.t[-1], min(max(400, 8 * len(s2.t)), 20000))
     E1, h1 = _eh(s1.sol(t1))
     E2, h2 = _eh(s2.sol(t2))
-    p = np.stack([E1[:-1], h1[:-1]], -1)[:, None, :]
-    r = np.stack([np.diff(E1), np.diff(h1)], -1)[:, None, :]
     q = np.stack([E2[:-1], h2[:-1]], -1)[None, :, :]
     s = np.stack([np.diff(E2), np.diff(h2)], -1)[None, :, :]
 
     def cross(a, b):
         return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
-    rxs = cross(r, s)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        u = cross(q - p, s) / rxs
-        w = cross(q - p, r) / rxs
-    hits = np.argwhere((u >= 0) & (u <= 1) & (w >= 0) & (w <= 1) & (rxs != 0))
+    found = []
+    for start in range(0, len(t1) - 1, 256):  # rows of segment pairs, bounded memory
+        stop = min(start + 256, len(t1) - 1)
+        p = np.stack([E1[start:stop], h1[start:stop]], -1)[:, None, :]
+        r = np.stack([E1[start + 1:stop + 1] - E1[start:stop],
+                      h1[start + 1:stop + 1] - h1[start:stop]], -1)[:, None, :]
+        rxs = cross(r, s)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = cross(q - p, s) / rxs
+            w = cross(q - p, r) / rxs
+        for i, j in np.argwhere((u >= 0) & (u <= 1) & (w >= 0) & (w <= 1) & (rxs != 0)):
+            found.append((start + i, j, u[i, j], w[i, j]))
+    hits = [(i, j) for i, j, _, _ in found]
+    weights = {(i, j): (uu, ww) for i, j, uu, ww in found}
     out = []
     for i, j in hits:
-        g1 = t1[i] + u[i, j] * (t1[i + 1] - t1[i])
-        g2 = t2[j] + w[i, j] * (t2[j + 1] - t2[j])
+        uu, ww = weights[(i, j)]
+        g1 = t1[i] + uu * (t1[i + 1] - t1[i])
+        g2 = t2[j] + ww * (t2[j + 1] - t2[j])
 
         def resid(x):
             e1, k1 = _eh(s1.sol(x[0]))
