@@ -30,6 +30,7 @@ __all__ = ["main", "build_parser", "fields_table", "fields_markdown", "CALCULATO
 
 CALCULATOR_MODULES = (
     "lowthrust_tui.commands.approach",
+    "lowthrust_tui.commands.constants",
     "lowthrust_tui.commands.escape",
     "lowthrust_tui.commands.staging",
 )
