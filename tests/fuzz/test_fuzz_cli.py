@@ -116,7 +116,7 @@ def test_baselines_work(command):
 
 #: CI examples per subcommand (20 for one this file has no entry for yet)
 CI_EXAMPLES = {"solve": 15, "sweep": 25, "approach": 60, "escape": 30, "staging": 15,
-               "presets": 5, "fields": 5}
+               "presets": 5, "fields": 5, "constants": 4}
 
 
 @pytest.mark.parametrize("command", _commands())
