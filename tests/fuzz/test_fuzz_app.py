@@ -132,6 +132,15 @@ async def play(tmp_path: Path, start: list[str], steps) -> None:
             await pilot.pause()
 
 
+def _log(name: str, seed: int, steps, outcome: str) -> None:
+    """One line per sequence to ``$LOWTHRUST_FUZZ_LOG`` (long runs report as they go)."""
+    path = os.environ.get("LOWTHRUST_FUZZ_LOG")
+    if path:
+        keys = sum(len(k) for _, k in steps)
+        with open(path, "a", encoding="utf-8") as handle:
+            handle.write(f"{name}\t{seed}\t{keys}\t{outcome}\n")
+
+
 def seeds(name: str) -> list[int]:
     if os.environ.get("FUZZ_APP_SEED"):
         return [int(os.environ["FUZZ_APP_SEED"])]
@@ -147,14 +156,19 @@ def test_random_keys_do_not_crash_the_app(tmp_path, monkeypatch, name, start):
         steps = sequence(seed, LENGTH)
         tally("app-sequences")
         tally("app-keys", sum(len(keys) for _, keys in steps))
+        outcome = "ok"
         try:
             asyncio.run(play(tmp_path, start, steps))
         except Exception as exc:  # noqa: BLE001 - that is the finding
             reason = known_defect(exc, steps)
+            outcome = reason or f"CRASH {type(exc).__name__}: {exc}"
+            _log(name, seed, steps, outcome)
             if reason is None:
                 raise AssertionError(f"seed {seed} on {name}: {type(exc).__name__}: {exc}\n"
                                      f"steps: {steps}") from exc
             known.append(f"seed {seed}: {reason}")
+            continue
+        _log(name, seed, steps, outcome)
     if known:
         pytest.xfail("; ".join(known))
 
