@@ -1,29 +1,66 @@
 """Computed heliocentric transfers between coplanar circular orbits (replaces Table IV-1).
 
-Interface module shared by the solvers (work in progress, see issue 9):
-
-- variable thrust, power-limited, minimum J = ∫a² dt (acceleration unbounded): this module;
-- constant thrust with optimum coast (the handbook's deck F615 problem): ``transfers_coast``.
+- variable thrust, power-limited, minimum J = ∫a² dt (acceleration unbounded): this module,
+  :func:`min_J_transfer` and the trip-time sweep with its power-law fit :func:`heliocentric_table`;
+- constant thrust with optimum coast (the handbook's deck F615 problem): ``transfers_coast``
+  (``thrust="constant"`` dispatches there).
 
 Units at the interface: radii in AU, times in days, angles in degrees, J in m²/s³,
 speeds in km/s, miss distances in km and m/s. Internally the solvers use canonical units
 (1 AU, the Sun's μ, time unit = 1 yr / 2π).
+
+Method (see docs/transfers.md). State x = (r, θ, u, v) in polar coordinates (u radial, v
+transverse speed), control a = (a_r, a_t); minimise ½∫|a|² dt. Pontryagin gives
+a = −(λ_u, λ_v) (the primer vector) and the costate equations
+
+    λ_r' = λ_θ v/r² + λ_u (v²/r² − 2μ/r³) − λ_v u v/r²
+    λ_θ' = 0
+    λ_u' = −λ_r + λ_v v/r
+    λ_v' = −λ_θ/r − 2 λ_u v/r + λ_v u/r
+
+Boundary conditions: departure on the circular orbit r0; arrival at r1 with (u, v) = (0, √(μ/r1))
+(rendezvous) or λ_u = λ_v = 0 (flyby: arrival velocity free). A free phase (the optimum
+alignment, as Table IV-1 assumes) makes the final polar angle free: by rotational symmetry
+the transversality condition is λ_θ = 0. A given phase fixes θ(T) up to whole revolutions;
+J(θ_f) has several local minima, so the angle is scanned (continuation in θ_f) and the best
+stationary point is kept. The two-point boundary-value problem is solved by collocation
+(scipy's solve_bvp, analytic Jacobian) on τ = t/T ∈ [0, 1], and every answer is re-integrated
+forward with DOP853 under the found control to measure the arrival miss.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ._common import EngineResult
 
-__all__ = ["TransferResult", "AU_KM", "MU_SUN_KM3_S2"]
+__all__ = [
+    "TransferResult", "TransferTable", "PowerLawFit", "min_J_transfer", "heliocentric_table",
+    "resolve_radius_au", "AU_KM", "MU_SUN_KM3_S2", "KINDS", "THRUSTS",
+]
 
 #: Astronomical unit [km] (IAU 2012).
 AU_KM = 149_597_870.7
 #: Sun's gravitational parameter [km³/s²] (DE440).
 MU_SUN_KM3_S2 = 1.32712440041e11
+#: Canonical time unit sqrt(AU³/μ_sun) [s] (1 yr / 2π, 58.13 days).
+TU_S = math.sqrt(AU_KM**3 / MU_SUN_KM3_S2)
+TU_DAYS = TU_S / 86400.0
+#: Canonical speed (Earth's circular speed at 1 AU) [km/s].
+VU_KM_S = math.sqrt(MU_SUN_KM3_S2 / AU_KM)
+#: Canonical acceleration μ/AU² [m/s²].
+AU_M_S2 = MU_SUN_KM3_S2 / AU_KM**2 * 1e3
+#: Canonical J: (μ/AU²)² · TU [m²/s³] (176.6 m²/s³).
+JU_M2_S3 = AU_M_S2**2 * TU_S
+
+KINDS = ("rendezvous", "flyby")
+THRUSTS = ("variable", "constant")
+#: Arrival miss accepted as a hit: position [km] per AU of target radius, velocity [m/s].
+MISS_KM_PER_AU = 1000.0
+MISS_M_S = 1.0
 
 
 @dataclass(frozen=True)
@@ -90,3 +127,742 @@ class TransferResult(EngineResult):
     theta_rad: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
     a_m_s2: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
     steer_rad: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
+
+
+# --------------------------------------------------------------------------------------
+# Inputs
+# --------------------------------------------------------------------------------------
+
+def resolve_radius_au(body) -> float:
+    """Circular-orbit radius [AU] of a planet name (the planet table's mean distance) or a
+    radius in AU (a number, or a string that reads as one); ValueError otherwise."""
+    from .planets import PLANETS, get_planet
+
+    if isinstance(body, str):
+        text = body.strip()
+        try:
+            value = float(text)
+        except ValueError:
+            if text.casefold() == "sun":
+                raise ValueError("the Sun has no circular orbit to transfer from or to") from None
+            if text not in PLANETS:
+                raise ValueError(f"unknown body {body!r}; give a planet "
+                                 f"({', '.join(n for n in PLANETS if n != 'Sun')}) "
+                                 "or a radius in AU") from None
+            return float(get_planet(text).distance_au)
+    else:
+        try:
+            value = float(body)
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"body must be a planet name or a radius in AU, got {body!r}") from None
+    if not math.isfinite(value) or not 0.05 <= value <= 200.0:
+        raise ValueError(f"orbit radius must be between 0.05 and 200 AU, got {value!r}")
+    return value
+
+
+def _check_kind_thrust(kind: str, thrust: str) -> tuple[str, str]:
+    k = str(kind).strip().casefold()
+    t = str(thrust).strip().casefold()
+    if k not in KINDS:
+        raise ValueError(f"kind must be 'rendezvous' or 'flyby', got {kind!r}")
+    if t not in THRUSTS:
+        raise ValueError(f"thrust must be 'variable' or 'constant', got {thrust!r}")
+    return k, t
+
+
+def _check_days(T_days) -> float:
+    try:
+        T = float(T_days)
+    except (TypeError, ValueError):
+        raise ValueError(f"trip time must be a number of days, got {T_days!r}") from None
+    if not math.isfinite(T) or not 5.0 <= T <= 40000.0:
+        raise ValueError(f"trip time must be between 5 and 40000 days, got {T_days!r}")
+    return T
+
+
+# --------------------------------------------------------------------------------------
+# The Euler-Lagrange boundary-value problem (canonical units, τ = t/T)
+# --------------------------------------------------------------------------------------
+
+def _odes(T: float, mu: float, free: bool):
+    """Right-hand side and Jacobian of the state-costate system, times T (dτ = dt/T).
+
+    y = (r, θ, u, v, λ_r, λ_u, λ_v); parameter p = (λ_θ,) when the final angle is fixed.
+    """
+
+    def fun(tau, y, p=None):
+        r, _, u, v, lr, lu, lv = y
+        lt = 0.0 if free else p[0]
+        ir = 1.0 / r
+        ir2 = ir * ir
+        f = np.empty_like(y)
+        f[0] = u
+        f[1] = v * ir
+        f[2] = v * v * ir - mu * ir2 - lu
+        f[3] = -u * v * ir - lv
+        f[4] = lt * v * ir2 + lu * (v * v * ir2 - 2.0 * mu * ir2 * ir) - lv * u * v * ir2
+        f[5] = -lr + lv * v * ir
+        f[6] = -lt * ir - 2.0 * lu * v * ir + lv * u * ir
+        return T * f
+
+    def jac(tau, y, p=None):
+        r, _, u, v, lr, lu, lv = y
+        lt = 0.0 if free else p[0]
+        ir = 1.0 / r
+        ir2 = ir * ir
+        ir3 = ir2 * ir
+        jm = np.zeros((7, 7, y.shape[1]))
+        jm[0, 2] = 1.0
+        jm[1, 0] = -v * ir2
+        jm[1, 3] = ir
+        jm[2, 0] = -v * v * ir2 + 2.0 * mu * ir3
+        jm[2, 3] = 2.0 * v * ir
+        jm[2, 5] = -1.0
+        jm[3, 0] = u * v * ir2
+        jm[3, 2] = -v * ir
+        jm[3, 3] = -u * ir
+        jm[3, 6] = -1.0
+        jm[4, 0] = -2.0 * lt * v * ir3 + lu * (-2.0 * v * v * ir3 + 6.0 * mu * ir2 * ir2) \
+            + 2.0 * lv * u * v * ir3
+        jm[4, 2] = -lv * v * ir2
+        jm[4, 3] = lt * ir2 + 2.0 * lu * v * ir2 - lv * u * ir2
+        jm[4, 5] = v * v * ir2 - 2.0 * mu * ir3
+        jm[4, 6] = -u * v * ir2
+        jm[5, 0] = -lv * v * ir2
+        jm[5, 3] = lv * ir
+        jm[5, 4] = -1.0
+        jm[5, 6] = v * ir
+        jm[6, 0] = lt * ir2 + 2.0 * lu * v * ir2 - lv * u * ir2
+        jm[6, 2] = lv * ir
+        jm[6, 3] = -2.0 * lu * ir
+        jm[6, 5] = -2.0 * v * ir
+        jm[6, 6] = u * ir
+        jm *= T
+        if free:
+            return jm
+        jp = np.zeros((7, 1, y.shape[1]))
+        jp[4, 0] = T * v * ir2
+        jp[6, 0] = -T * ir
+        return jm, jp
+
+    return fun, jac
+
+
+@dataclass
+class _Case:
+    """One boundary-value problem in canonical units."""
+
+    r0: float
+    r1: float
+    T: float                 # trip time [TU]
+    kind: str
+    theta_f: float | None    # fixed final polar angle [rad] (θ0 = 0), None = free phase
+    mu: float = 1.0
+    u0: float = 0.0
+    v0: float | None = None  # departure transverse speed (default circular)
+    u1: float = 0.0
+    v1: float | None = None  # arrival transverse speed (default circular)
+
+    def __post_init__(self):
+        if self.v0 is None:
+            self.v0 = math.sqrt(self.mu / self.r0)
+        if self.v1 is None:
+            self.v1 = math.sqrt(self.mu / self.r1)
+
+    def bc(self, ya, yb, p=None):
+        res = [ya[0] - self.r0, ya[1], ya[2] - self.u0, ya[3] - self.v0, yb[0] - self.r1]
+        if self.theta_f is not None:
+            res.append(yb[1] - self.theta_f)
+        if self.kind == "rendezvous":
+            res += [yb[2] - self.u1, yb[3] - self.v1]
+        else:
+            res += [yb[5], yb[6]]
+        return np.array(res)
+
+
+def _costates_from_path(tau, y, case: _Case):
+    """Fill the costates of a guessed path with the acceleration it needs (a = −λ)."""
+    T, mu = case.T, case.mu
+    r, u, v = y[0], y[2], y[3]
+    a_r = np.gradient(u, tau) / T - v * v / r + mu / r**2
+    a_t = np.gradient(v, tau) / T + u * v / r
+    y[5] = -a_r
+    y[6] = -a_t
+    y[4] = -np.gradient(y[5], tau) / T + y[6] * v / r
+    return y
+
+
+def _guess(case: _Case, shape: str, n: int):
+    """A first path: 'spiral' (transverse speed linear in time, the quasi-circular
+    optimum) or 'cubic' (radius a cubic in time); the angle follows the local circular
+    rate, scaled to θ_f when the angle is fixed."""
+    from scipy.integrate import cumulative_trapezoid
+
+    tau = np.linspace(0.0, 1.0, n)
+    r0, r1, mu = case.r0, case.r1, case.mu
+    if shape == "spiral" and mu > 0:
+        vc = math.sqrt(mu / r0) + (math.sqrt(mu / r1) - math.sqrt(mu / r0)) * tau
+        r = mu / vc**2
+    else:
+        r = r0 + (r1 - r0) * (3 * tau**2 - 2 * tau**3)
+    rate = np.sqrt(mu / r**3) if mu > 0 else np.ones_like(r)
+    th = cumulative_trapezoid(rate, tau, initial=0.0) * case.T
+    if case.theta_f is not None:
+        th = th * (case.theta_f / th[-1]) if th[-1] else case.theta_f * tau
+    u = np.gradient(r, tau) / case.T
+    v = r * np.gradient(th, tau) / case.T
+    y = np.array([r, th, u, v, 0 * r, 0 * r, 0 * r])
+    return tau, _costates_from_path(tau, y, case)
+
+
+def _nodes_for(case: _Case) -> int:
+    revs = abs(case.theta_f) if case.theta_f is not None else case.T * max(
+        case.r0, case.r1, 1e-9) ** 0 * max(case.r0 ** -1.5, case.r1 ** -1.5)
+    return int(min(2000, max(41, 12 * revs)))
+
+
+def _bvp(case: _Case, tau, y, lam_theta=0.0, tol=1e-6):
+    """solve_bvp on ``case`` from the guess (tau, y); returns the scipy result or None."""
+    from scipy.integrate import solve_bvp
+
+    free = case.theta_f is None
+    fun, jac = _odes(case.T, case.mu, free)
+    max_nodes = int(min(30000, max(3000, 12 * len(tau))))
+    kw = dict(fun_jac=jac, tol=tol, max_nodes=max_nodes)
+    with np.errstate(all="ignore"):
+        try:
+            if free:
+                sol = solve_bvp(fun, case.bc, tau, y, **kw)
+            else:
+                sol = solve_bvp(fun, case.bc, tau, y, p=np.array([lam_theta]), **kw)
+        except (ValueError, np.linalg.LinAlgError, FloatingPointError):
+            return None
+    if sol.status != 0 or not np.all(np.isfinite(sol.y)) or np.any(sol.y[0] <= 0):
+        return None
+    return sol
+
+
+def _J_of(sol, T: float) -> float:
+    """∫|a|² dt [canonical] of a collocation solution (Simpson on the cubic interpolant)."""
+    from scipy.integrate import simpson
+
+    n = max(401, 4 * len(sol.x) + 1)
+    tau = np.linspace(0.0, 1.0, n)
+    y = sol.sol(tau)
+    return float(T * simpson(y[5] ** 2 + y[6] ** 2, x=tau))
+
+
+@dataclass
+class _Local:
+    """One converged stationary point (kept for warm starts)."""
+
+    case: _Case
+    sol: object
+    J: float          # canonical
+
+    @property
+    def theta_f(self) -> float:
+        return float(self.sol.y[1, -1])
+
+    def guess(self):
+        return self.sol.x, self.sol.y, (self.sol.p[0] if self.sol.p is not None else 0.0)
+
+
+def _solve_case(case: _Case, warm: _Local | None = None, tol=1e-6) -> _Local | None:
+    """Solve one BVP from a warm start if given, else from the built-in guesses."""
+    tries = []
+    if warm is not None:
+        tau, y, lt = warm.guess()
+        tries.append((tau, y.copy(), lt))
+    order = ("cubic", "spiral") if case.kind == "flyby" else ("spiral", "cubic")
+    for shape in order:
+        tau, y = _guess(case, shape, _nodes_for(case))
+        tries.append((tau, y, 0.0))
+    for tau, y, lt in tries:
+        sol = _bvp(case, tau, y, lt, tol)
+        if sol is not None:
+            return _Local(case, sol, _J_of(sol, case.T))
+    return None
+
+
+def _fixed(case: _Case, theta_f: float) -> _Case:
+    return _Case(case.r0, case.r1, case.T, case.kind, theta_f, case.mu, case.u0, case.v0,
+                 case.u1, case.v1)
+
+
+def _freed(case: _Case) -> _Case:
+    return _fixed(case, None)
+
+
+def _warm_fixed(case: _Case, prev: _Local, tol=1e-6) -> _Local | None:
+    """Fixed-angle solve warm-started from ``prev`` with its angle history rescaled."""
+    tau, y, lt = prev.guess()
+    y = y.copy()
+    if prev.theta_f:
+        y[1] *= case.theta_f / prev.theta_f
+    sol = _bvp(case, tau, y, lt, tol)
+    return None if sol is None else _Local(case, sol, _J_of(sol, case.T))
+
+
+def _continue_angle(case: _Case, start: _Local, targets, step: float) -> list:
+    """Continuation in the final angle from ``start`` through the sorted ``targets`` [rad]
+    (all on one side of it), in steps of at most ``step``; stops at the first failure.
+    Returns [(theta_f, _Local)] for the targets reached."""
+    out = []
+    prev, theta = start, start.theta_f
+    for target in targets:
+        n = max(1, math.ceil(abs(target - theta) / step))
+        for k in range(1, n + 1):
+            th = theta + (target - theta) * k / n
+            nxt = _warm_fixed(_fixed(case, th), prev)
+            if nxt is None:
+                return out
+            prev = nxt
+        theta = target
+        out.append((target, prev))
+    return out
+
+
+def _angle_window(case: _Case) -> tuple[float, float]:
+    """Final angles [rad] a spiral between the two circular orbits can plausibly reach:
+    between the slower and the faster orbit's motion over the trip, with a margin."""
+    n0 = math.sqrt(case.mu / case.r0**3)
+    n1 = math.sqrt(case.mu / case.r1**3)
+    lo, hi = sorted((n0 * case.T, n1 * case.T))
+    margin = max(math.pi / 2, 0.15 * (hi - lo))
+    return max(0.05, lo - margin), hi + margin
+
+
+def _global_free(case: _Case, warm: _Local | None, scan: bool = True) -> tuple[_Local | None, list]:
+    """Free-phase minimum: a free solve (λ_θ = 0), then a scan of the final angle by
+    continuation both ways; every other local minimum of J(θ_f) is freed and the lowest
+    stationary point kept. Returns (best, scan samples [(θ_f, J)])."""
+    best = _solve_case(case, warm)
+    if best is None:
+        # fall back: a fixed-angle solve at the middle of the window, then free it
+        lo, hi = _angle_window(case)
+        for th in (0.5 * (lo + hi), 0.3 * lo + 0.7 * hi, 0.7 * lo + 0.3 * hi):
+            fixed = _solve_case(_fixed(case, th))
+            if fixed is not None:
+                best = _solve_case(case, fixed)
+                if best is not None:
+                    break
+    if best is None or not scan:
+        return best, []
+    lo, hi = _angle_window(case)
+    step = max(math.pi / 6, (hi - lo) / 40)
+    theta0 = best.theta_f
+    ups = list(np.arange(theta0 + step, hi + 1e-9, step))
+    downs = list(np.arange(theta0 - step, lo - 1e-9, -step))
+    samples = [(theta0, best)]
+    samples += _continue_angle(case, best, ups, step)
+    samples += _continue_angle(case, best, downs, step)
+    samples.sort(key=lambda s: s[0])
+    Js = [s[1].J for s in samples]
+    for i in range(1, len(samples) - 1):
+        if Js[i] < Js[i - 1] and Js[i] < Js[i + 1] and abs(samples[i][0] - theta0) > step:
+            if Js[i] >= best.J:
+                continue
+            other = _solve_case(case, samples[i][1])
+            cand = other if other is not None else samples[i][1]
+            if cand.J < best.J:
+                best = cand
+    return best, [(s[0], s[1].J) for s in samples]
+
+
+def _given_phase(case: _Case, phase_rad: float, free_best: _Local) -> _Local | None:
+    """Minimum over whole revolutions k of the fixed-angle transfer θ_f = phase + n1 T + 2πk."""
+    n1 = math.sqrt(case.mu / case.r1**3)
+    base = (phase_rad + n1 * case.T) % (2 * math.pi)
+    lo, hi = _angle_window(case)
+    cands = [base + 2 * math.pi * k for k in range(-2, int(hi / (2 * math.pi)) + 3)]
+    cands = [c for c in cands if lo - math.pi <= c <= hi + math.pi and c > 0.02]
+    th0 = free_best.theta_f
+    ups = sorted(c for c in cands if c >= th0)
+    downs = sorted((c for c in cands if c < th0), reverse=True)
+    step = math.pi / 6
+    reached = []
+    for side in (ups, downs):
+        prev_J = math.inf
+        for _th, loc in _continue_angle(case, free_best, side, step):
+            reached.append(loc)
+            if loc.J > prev_J:     # J over k rises away from the free optimum: stop
+                break
+            prev_J = loc.J
+    if not reached:
+        # continuation failed: try a cold solve at each candidate nearest the optimum
+        for c in sorted(cands, key=lambda c: abs(c - th0))[:2]:
+            loc = _solve_case(_fixed(case, c))
+            if loc is not None:
+                reached.append(loc)
+    return min(reached, key=lambda loc: loc.J) if reached else None
+
+
+def _forward(loc: _Local):
+    """Re-integrate the state (and ∫|a|² dt) forward with DOP853 under the found control
+    a(t) = −(λ_u, λ_v)(t) of the collocation solution. Returns (x_f, J) canonical."""
+    from scipy.integrate import solve_ivp
+
+    case, sol = loc.case, loc.sol
+    T, mu = case.T, case.mu
+
+    def rhs(t, x):
+        r, _, u, v, _ = x
+        lam = sol.sol(t / T)
+        a_r, a_t = -lam[5], -lam[6]
+        return [u, v / r, v * v / r - mu / r**2 + a_r, -u * v / r + a_t, a_r * a_r + a_t * a_t]
+
+    x0 = [case.r0, 0.0, case.u0, case.v0, 0.0]
+    with np.errstate(all="ignore"):
+        out = solve_ivp(rhs, (0.0, T), x0, method="DOP853", rtol=1e-10, atol=1e-12)
+    if not out.success:
+        return None, math.nan
+    return out.y[:4, -1], float(out.y[4, -1])
+
+
+def _result(loc: _Local | None, case: _Case, T_days: float, reason: str = "") -> TransferResult:
+    """The public result of a solve: verified forward, NaN with a reason when it fails."""
+    nan = math.nan
+    common = dict(T_days=T_days, T_powered_days=T_days, kind=case.kind, thrust="variable",
+                  r0_au=case.r0, r1_au=case.r1)
+    if loc is None:
+        return TransferResult(J=nan, phase_deg=nan, transfer_angle_deg=nan, v_inf_km_s=nan,
+                              miss_km=nan, miss_m_s=nan, converged=False,
+                              reason=reason or "the boundary-value solver did not converge",
+                              **common)
+    sol, T = loc.sol, case.T
+    end = sol.y[:, -1]
+    theta_f = float(end[1])
+    n1 = math.sqrt(case.mu / case.r1**3)
+    phase = math.degrees(theta_f - n1 * T) % 360.0
+    v1 = case.v1
+    v_inf = 0.0 if case.kind == "rendezvous" else math.hypot(end[2], end[3] - v1) * VU_KM_S
+    xf, J_fwd = _forward(loc)
+    if xf is None:
+        miss_km = miss_m_s = nan
+    else:
+        dx = xf[0] * math.cos(xf[1]) - case.r1 * math.cos(theta_f)
+        dy = xf[0] * math.sin(xf[1]) - case.r1 * math.sin(theta_f)
+        miss_km = math.hypot(dx, dy) * AU_KM
+        miss_m_s = 0.0 if case.kind == "flyby" else \
+            math.hypot(xf[2] - case.u1, xf[3] - v1) * VU_KM_S * 1e3
+    problems = []
+    if not (miss_km <= MISS_KM_PER_AU * max(1.0, case.r1)):
+        problems.append(f"forward re-integration misses the target by {miss_km:.3g} km")
+    if not (miss_m_s <= MISS_M_S):
+        problems.append(f"forward re-integration misses the arrival velocity by {miss_m_s:.3g} m/s")
+    if not (abs(J_fwd - loc.J) <= 1e-3 * loc.J + 1e-12):
+        problems.append("the quadrature of the control disagrees with the collocation J "
+                        f"({J_fwd * JU_M2_S3:.6g} vs {loc.J * JU_M2_S3:.6g} m²/s³)")
+    converged = not problems
+    tau = np.linspace(0.0, 1.0, 401)
+    y = sol.sol(tau)
+    a_r, a_t = -y[5], -y[6]
+    return TransferResult(
+        J=J_fwd * JU_M2_S3 if converged else nan,
+        phase_deg=phase,
+        transfer_angle_deg=math.degrees(theta_f),
+        v_inf_km_s=v_inf if converged else nan,
+        miss_km=miss_km, miss_m_s=miss_m_s, converged=converged,
+        reason="; ".join(problems), n_burns=1, n_coasts=0,
+        t_days=tau * T * TU_DAYS, r_au=y[0], theta_rad=y[1],
+        a_m_s2=np.hypot(a_r, a_t) * AU_M_S2, steer_rad=np.arctan2(a_r, a_t),
+        **common)
+
+
+# --------------------------------------------------------------------------------------
+# Public API
+# --------------------------------------------------------------------------------------
+
+def _solve_variable(r0, r1, T_days, kind, phase_deg=None, warm=None, scan=True):
+    """(TransferResult, _Local for warm starts) of one variable-thrust solve."""
+    case = _Case(r0, r1, T_days / TU_DAYS, kind, None)
+    if phase_deg is not None and r0 == r1 and phase_deg % 360.0 == 0.0 or (
+            phase_deg is None and r0 == r1):
+        # same orbit, zero (or free) phase: stay on the orbit, J = 0 exactly
+        return _stay(case, T_days), None
+    best, _ = _global_free(case, warm, scan=scan)
+    if best is None:
+        return _result(None, case, T_days), None
+    if phase_deg is None:
+        return _result(best, case, T_days), best
+    loc = _given_phase(case, math.radians(float(phase_deg)), best)
+    if loc is None:
+        return _result(None, case, T_days,
+                       "no transfer converged at the given phase"), best
+    return _result(loc, case, T_days), best
+
+
+def _stay(case: _Case, T_days: float) -> TransferResult:
+    """Coasting on the circular orbit: the zero-cost 'transfer' to the same orbit."""
+    n = math.sqrt(case.mu / case.r0**3)
+    tau = np.linspace(0.0, 1.0, 401)
+    return TransferResult(
+        J=0.0, T_days=T_days, T_powered_days=T_days, phase_deg=0.0,
+        transfer_angle_deg=math.degrees(n * case.T), v_inf_km_s=0.0, miss_km=0.0,
+        miss_m_s=0.0, converged=True, reason="", kind=case.kind, thrust="variable",
+        r0_au=case.r0, r1_au=case.r1, n_burns=0, n_coasts=1,
+        t_days=tau * T_days, r_au=np.full_like(tau, case.r0), theta_rad=n * case.T * tau,
+        a_m_s2=np.zeros_like(tau), steer_rad=np.zeros_like(tau))
+
+
+def min_J_transfer(origin, target, T_days, *, kind="rendezvous", thrust="variable",
+                   phase_deg=None, alpha_w=5.0, d=20.0) -> TransferResult:
+    """Minimum-J heliocentric transfer between two coplanar circular orbits.
+
+    Parameters
+    ----------
+    origin, target : str or float
+        Planet names of the planet table (mean distance) or circular-orbit radii [AU].
+    T_days : float
+        Trip time T_H [days].
+    kind : {"rendezvous", "flyby"}
+        Match the target's position and velocity, or its position only (V∞ reported).
+    thrust : {"variable", "constant"}
+        "variable": power-limited, acceleration unbounded, J = ∫a² dt minimised (this
+        module). "constant": constant thrust with optimum coast (``transfers_coast``).
+    phase_deg : float or None
+        Departure phase (target's polar angle minus the spacecraft's) [deg]; None = the
+        optimum phase (free final angle, as Table IV-1 assumes).
+    alpha_w : float
+        Powerplant specific mass [kg/kW] (constant thrust only: sizing of C and μw).
+    d : float
+        Thruster efficiency parameter [km/s] (constant thrust only).
+
+    Returns
+    -------
+    TransferResult
+        J [m²/s³] (NaN with a ``reason`` if the solve or its forward check fails).
+    """
+    r0 = resolve_radius_au(origin)
+    r1 = resolve_radius_au(target)
+    T = _check_days(T_days)
+    kind, thrust = _check_kind_thrust(kind, thrust)
+    if phase_deg is not None:
+        try:
+            phase_deg = float(phase_deg)
+        except (TypeError, ValueError):
+            raise ValueError(f"phase must be a number of degrees, got {phase_deg!r}") from None
+        if not math.isfinite(phase_deg):
+            raise ValueError(f"phase must be finite, got {phase_deg!r}")
+    if thrust == "constant":
+        return _constant(r0, r1, T, kind, phase_deg, alpha_w, d, None)
+    return _solve_variable(r0, r1, T, kind, phase_deg)[0]
+
+
+def _constant(r0, r1, T, kind, phase_deg, alpha_w, d, guess):
+    """Constant thrust with optimum coast: ``transfers_coast.constant_thrust_transfer``."""
+    try:
+        from .transfers_coast import constant_thrust_transfer
+    except ImportError as exc:
+        if getattr(exc, "name", None) not in (None, __package__ + ".transfers_coast"):
+            raise
+        raise NotImplementedError(
+            "constant-thrust transfers (engine.transfers_coast) are not available in this "
+            "version; use thrust='variable'") from None
+    return constant_thrust_transfer(r0, r1, T, kind=kind, phase_deg=phase_deg,
+                                    alpha_w=alpha_w, d=d, guess=guess)
+
+
+# --------------------------------------------------------------------------------------
+# Trip-time sweeps and their Table IV-1 power-law fit
+# --------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PowerLawFit(EngineResult):
+    """Table IV-1's fit of a computed sweep (Section IV):
+
+        J_H  = J_ref (T_H / T_ref)^m          [m²/s³]
+        T_HP = Tp_ref (T_H / T_ref)^m_p       [days]
+
+    least squares in log-log over the converged points, T_ref = the shortest trip time.
+
+    Attributes
+    ----------
+    J_ref : float
+        Ĵ_H [m²/s³].
+    T_ref_days : float
+        T̂_H [days].
+    m : float
+        m_H [-].
+    Tp_ref_days : float
+        T̂_HP [days].
+    m_p : float
+        m_HP [-].
+    max_err_J, max_err_Tp : float
+        Largest |fit/computed − 1| over the points fitted [-].
+    T_min_days, T_max_days : float
+        Range of the points fitted [days].
+    n_points : int
+        Converged points used.
+    reason : str
+        Why there is no fit (fewer than two converged points), else empty.
+    """
+
+    J_ref: float
+    T_ref_days: float
+    m: float
+    Tp_ref_days: float
+    m_p: float
+    max_err_J: float
+    max_err_Tp: float
+    T_min_days: float
+    T_max_days: float
+    n_points: int
+    reason: str = ""
+
+    def J(self, T_days):
+        """Fitted J_H [m²/s³] at trip time(s) T_days."""
+        return self.J_ref * (np.asarray(T_days, dtype=float) / self.T_ref_days) ** self.m
+
+    def T_powered(self, T_days):
+        """Fitted T_HP [days] at trip time(s) T_days."""
+        return self.Tp_ref_days * (np.asarray(T_days, dtype=float) / self.T_ref_days) ** self.m_p
+
+    def toml(self, comment: str = "") -> str:
+        """The ``[heliocentric]`` block a mission file takes (schema section "heliocentric")."""
+        if self.reason:
+            raise ValueError(f"no fit to print: {self.reason}")
+        lines = []
+        if comment:
+            lines += [f"# {line}" for line in comment.splitlines()]
+        lines += [
+            f"# fitted over {self.T_min_days:g}-{self.T_max_days:g} days ({self.n_points} points); "
+            f"largest error {100 * self.max_err_J:.2f} % in J_H, "
+            f"{100 * self.max_err_Tp:.2f} % in T_HP",
+            "[heliocentric]",
+            f"J_ref = {self.J_ref:.6g}",
+            f"T_ref_days = {self.T_ref_days:.6g}",
+            f"m = {self.m:.6g}",
+            f"Tp_ref_days = {self.Tp_ref_days:.6g}",
+            f"m_p = {self.m_p:.6g}",
+        ]
+        return "\n".join(lines) + "\n"
+
+
+def fit_power_law(T_days, J, T_powered_days) -> PowerLawFit:
+    """Fit Table IV-1's power laws to a sweep (NaN points are left out)."""
+    T = np.asarray(T_days, dtype=float)
+    J = np.asarray(J, dtype=float)
+    Tp = np.asarray(T_powered_days, dtype=float)
+    ok = np.isfinite(T) & np.isfinite(J) & np.isfinite(Tp) & (J > 0) & (Tp > 0)
+    nan = math.nan
+    if ok.sum() < 2 or np.ptp(T[ok]) <= 0:
+        return PowerLawFit(nan, nan, nan, nan, nan, nan, nan, nan, nan, int(ok.sum()),
+                           reason="fewer than two converged trip times to fit")
+    T, J, Tp = T[ok], J[ok], Tp[ok]
+    T_ref = float(T.min())
+    x = np.log(T / T_ref)
+    m, c = np.polyfit(x, np.log(J), 1)
+    mp, cp = np.polyfit(x, np.log(Tp), 1)
+    J_ref, Tp_ref = math.exp(c), math.exp(cp)
+    errJ = float(np.max(np.abs(J_ref * np.exp(m * x) / J - 1.0)))
+    errT = float(np.max(np.abs(Tp_ref * np.exp(mp * x) / Tp - 1.0)))
+    return PowerLawFit(J_ref, T_ref, float(m), Tp_ref, float(mp), errJ, errT,
+                       T_ref, float(T.max()), int(ok.sum()))
+
+
+@dataclass(frozen=True)
+class TransferTable(EngineResult):
+    """A sweep over trip times: one computed Table IV-1 column.
+
+    Attributes
+    ----------
+    origin, target : str
+        As given (planet names or radii).
+    kind, thrust : str
+    r0_au, r1_au : float
+        Orbit radii [AU].
+    T_days, J, T_powered_days, v_inf_km_s, phase_deg, transfer_angle_deg, miss_km, miss_m_s :
+        numpy arrays, one entry per trip time [days, m²/s³, days, km/s, deg, deg, km, m/s].
+    converged : numpy bool array
+    reason : tuple of str
+        Per point ('' when converged).
+    results : tuple of TransferResult
+        The full results (histories included).
+    fit : PowerLawFit
+        Ĵ_H, T̂_H, m_H, T̂_HP, m_HP over the converged points, with the largest error.
+    """
+
+    origin: str
+    target: str
+    kind: str
+    thrust: str
+    r0_au: float
+    r1_au: float
+    T_days: np.ndarray
+    J: np.ndarray
+    T_powered_days: np.ndarray
+    v_inf_km_s: np.ndarray
+    phase_deg: np.ndarray
+    transfer_angle_deg: np.ndarray
+    miss_km: np.ndarray
+    miss_m_s: np.ndarray
+    converged: np.ndarray
+    reason: tuple
+    results: tuple = field(repr=False)
+    fit: PowerLawFit = None
+
+    def toml(self) -> str:
+        """The fit's ``[heliocentric]`` block, with the case named in a comment."""
+        return self.fit.toml(f"computed {self.kind}, {self.thrust} thrust, "
+                             f"{self.origin} ({self.r0_au:g} AU) -> {self.target} "
+                             f"({self.r1_au:g} AU)")
+
+    def rows(self) -> list[dict]:
+        """One dict per trip time (for CSV/JSON output)."""
+        keys = ("T_days", "J", "T_powered_days", "v_inf_km_s", "phase_deg",
+                "transfer_angle_deg", "miss_km", "miss_m_s", "converged")
+        out = []
+        for i in range(len(self.T_days)):
+            row = {k: (bool(getattr(self, k)[i]) if k == "converged"
+                       else float(getattr(self, k)[i])) for k in keys}
+            row["reason"] = self.reason[i]
+            out.append(row)
+        return out
+
+
+def heliocentric_table(origin, target, kind, T_days_array, thrust="variable", *,
+                       alpha_w=5.0, d=20.0, progress=None) -> TransferTable:
+    """Sweep trip times T_H [days] (free phase), warm-starting each point from its
+    neighbour (continuation in trip time), and fit Table IV-1's power laws.
+
+    ``progress(i, n)``, if given, is called after each point (it may raise to cancel).
+    """
+    r0 = resolve_radius_au(origin)
+    r1 = resolve_radius_au(target)
+    kind, thrust = _check_kind_thrust(kind, thrust)
+    T_in = np.atleast_1d(np.asarray(T_days_array, dtype=float))
+    if T_in.ndim != 1 or T_in.size == 0:
+        raise ValueError("give at least one trip time")
+    T_list = [_check_days(t) for t in T_in]
+    order = np.argsort(T_list, kind="stable")
+    results = [None] * len(T_list)
+    warm = None
+    prev = None
+    for count, i in enumerate(order):
+        T = T_list[i]
+        if thrust == "constant":
+            res = _constant(r0, r1, T, kind, None, alpha_w, d, prev)
+            prev = res if res.converged else prev
+        else:
+            res, loc = _solve_variable(r0, r1, T, kind, None, warm=warm)
+            if loc is not None:
+                warm = loc
+        results[i] = res
+        if progress is not None:
+            progress(count + 1, len(T_list))
+
+    def col(name):
+        return np.array([getattr(r, name) for r in results], dtype=float)
+
+    J, Tp = col("J"), col("T_powered_days")
+    return TransferTable(
+        origin=str(origin), target=str(target), kind=kind, thrust=thrust, r0_au=r0, r1_au=r1,
+        T_days=np.array(T_list), J=J, T_powered_days=Tp, v_inf_km_s=col("v_inf_km_s"),
+        phase_deg=col("phase_deg"), transfer_angle_deg=col("transfer_angle_deg"),
+        miss_km=col("miss_km"), miss_m_s=col("miss_m_s"),
+        converged=np.array([r.converged for r in results], dtype=bool),
+        reason=tuple(r.reason for r in results), results=tuple(results),
+        fit=fit_power_law(T_list, J, Tp))
