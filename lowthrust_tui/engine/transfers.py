@@ -61,6 +61,15 @@ THRUSTS = ("variable", "constant")
 #: Arrival miss accepted as a hit: position [km] per AU of target radius, velocity [m/s].
 MISS_KM_PER_AU = 1000.0
 MISS_M_S = 1.0
+#: The angle scan stops in a direction once J exceeds this multiple of the best J found:
+#: the other local minima of J(θ_f) (dives toward the Sun) cost 15-25 times more.
+SCAN_STOP_FACTOR = 3.0
+#: A sweep scans the final angle at its first and last point and at every this many.
+SCAN_EVERY = 8
+#: solve_bvp tolerances: the angle scan needs J only (J is stationary, its error is of the
+#: order of the residual squared), the final answer also a small forward miss.
+SCAN_TOL = 1e-4
+FINAL_TOL = 1e-6
 
 
 @dataclass(frozen=True)
@@ -317,9 +326,12 @@ def _guess(case: _Case, shape: str, n: int):
 
 
 def _nodes_for(case: _Case) -> int:
-    revs = abs(case.theta_f) if case.theta_f is not None else case.T * max(
-        case.r0, case.r1, 1e-9) ** 0 * max(case.r0 ** -1.5, case.r1 ** -1.5)
-    return int(min(2000, max(41, 12 * revs)))
+    """Initial mesh: about 16 nodes per radian of the fastest orbit's motion."""
+    rate = math.sqrt(case.mu / min(case.r0, case.r1) ** 3) if case.mu > 0 else 1.0
+    angle = case.T * rate
+    if case.theta_f is not None:
+        angle = max(angle, abs(case.theta_f))
+    return int(min(2000, max(41, 10 * angle)))
 
 
 def _bvp(case: _Case, tau, y, lam_theta=0.0, tol=1e-6):
@@ -328,7 +340,7 @@ def _bvp(case: _Case, tau, y, lam_theta=0.0, tol=1e-6):
 
     free = case.theta_f is None
     fun, jac = _odes(case.T, case.mu, free)
-    max_nodes = int(min(30000, max(3000, 12 * len(tau))))
+    max_nodes = int(min(20000, 500 + 6 * len(tau)))   # fail fast rather than refine for ever
     kw = dict(fun_jac=jac, tol=tol, max_nodes=max_nodes)
     with np.errstate(all="ignore"):
         try:
@@ -365,16 +377,21 @@ class _Local:
     def theta_f(self) -> float:
         return float(self.sol.y[1, -1])
 
-    def guess(self):
-        return self.sol.x, self.sol.y, (self.sol.p[0] if self.sol.p is not None else 0.0)
+    def guess(self, n: int | None = None):
+        """(τ, y, λ_θ) to warm-start another solve: the solution resampled on a fresh
+        uniform mesh of ``n`` nodes (so meshes refined for one case do not pile up)."""
+        lt = self.sol.p[0] if self.sol.p is not None else 0.0
+        n = n or _nodes_for(self.case)
+        tau = np.linspace(0.0, 1.0, n)
+        return tau, self.sol.sol(tau), lt
 
 
 def _solve_case(case: _Case, warm: _Local | None = None, tol=1e-6) -> _Local | None:
     """Solve one BVP from a warm start if given, else from the built-in guesses."""
     tries = []
     if warm is not None:
-        tau, y, lt = warm.guess()
-        tries.append((tau, y.copy(), lt))
+        tau, y, lt = warm.guess(_nodes_for(case))
+        tries.append((tau, y, lt))
     order = ("cubic", "spiral") if case.kind == "flyby" else ("spiral", "cubic")
     for shape in order:
         tau, y = _guess(case, shape, _nodes_for(case))
@@ -384,6 +401,99 @@ def _solve_case(case: _Case, warm: _Local | None = None, tol=1e-6) -> _Local | N
         if sol is not None:
             return _Local(case, sol, _J_of(sol, case.T))
     return None
+
+
+def _hohmann_tu(case: _Case) -> float:
+    """Half the period of the ellipse tangent to both orbits [TU]."""
+    a = 0.5 * (case.r0 + case.r1)
+    return math.pi * math.sqrt(a**3 / case.mu)
+
+
+def _at(case: _Case, T: float, theta_f: float | None) -> _Case:
+    return _Case(case.r0, case.r1, T, case.kind, theta_f, case.mu, case.u0, case.v0,
+                 case.u1, case.v1)
+
+
+def _time_continuation(case: _Case, start: _Local | None = None, theta_of_T=None,
+                       partial: bool = False, tol=SCAN_TOL) -> _Local | None:
+    """Continuation in trip time out to ``case.T`` in geometric steps (a failing step is
+    halved). Without ``start`` it begins cold at a short transfer (under half a
+    revolution, where the first guesses converge). ``theta_of_T(T)`` gives the final angle
+    along the way (None: free). With ``partial`` the last converged point is returned
+    when the goal is not reached."""
+    T_goal = case.T
+    loc = start
+    if loc is None:
+        T = min(T_goal, 0.6 * _hohmann_tu(case))
+        while loc is None and T >= 0.05 * T_goal:
+            th = theta_of_T(T) if theta_of_T else None
+            loc = _solve_case(_at(case, T, th), None, tol)
+            if loc is None:
+                T *= 0.7
+    if loc is None:
+        return None
+    ratio = 1.2
+    while loc.case.T < T_goal * (1 - 1e-12):
+        T = min(T_goal, loc.case.T * ratio)
+        th = theta_of_T(T) if theta_of_T else None
+        nxt = (_solve_case(_at(case, T, None), loc, tol) if th is None
+               else _warm_fixed(_at(case, T, th), loc, tol))
+        if nxt is None:
+            ratio = 1.0 + 0.5 * (ratio - 1.0)
+            if ratio < 1.01:
+                return loc if partial else None
+            continue
+        loc = nxt
+        ratio = min(1.2, 1.0 + 1.5 * (ratio - 1.0))
+    return loc
+
+
+def _fixed_seed(case: _Case, warm: _Local | None) -> _Local | None:
+    """A fixed-angle solution at ``case.T`` when the free problem will not converge (J(θ_f)
+    very flat: long trips to far targets): a free solution at a shorter trip time, then
+    continuation in trip time with its final angle held proportional to the trip time."""
+    anchor = warm if warm is not None and warm.case.T < case.T else None
+    if anchor is None:
+        anchor = _time_continuation(case, partial=True)
+    if anchor is None:
+        return None
+    th0, T0 = anchor.theta_f, anchor.case.T
+    fixed = _warm_fixed(_at(case, T0, th0), anchor, SCAN_TOL)
+    if fixed is None:
+        return None
+    return _time_continuation(_at(case, case.T, th0 * case.T / T0), fixed,
+                              theta_of_T=lambda T: th0 * T / T0)
+
+
+def _golden(case: _Case, samples: list, i: int) -> _Local | None:
+    """Minimise the fixed-angle J over θ_f by golden section in the bracket of samples
+    i−1, i+1 (warm starts from the nearest solution), to 0.1°."""
+    if i == 0 or i == len(samples) - 1:
+        return samples[i][1]
+    a, b = samples[i - 1][0], samples[i + 1][0]
+    known = {samples[k][0]: samples[k][1] for k in (i - 1, i, i + 1)}
+    g = (math.sqrt(5) - 1) / 2
+
+    def J(theta):
+        near = min(known, key=lambda t: abs(t - theta))
+        loc = _warm_fixed(_fixed(case, theta), known[near], SCAN_TOL)
+        if loc is None:
+            return math.inf
+        known[theta] = loc
+        return loc.J
+
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = J(c), J(d)
+    while b - a > math.radians(0.1):
+        if fc < fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = J(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = J(d)
+    return min(known.values(), key=lambda loc: loc.J)
 
 
 def _fixed(case: _Case, theta_f: float) -> _Case:
@@ -397,30 +507,33 @@ def _freed(case: _Case) -> _Case:
 
 def _warm_fixed(case: _Case, prev: _Local, tol=1e-6) -> _Local | None:
     """Fixed-angle solve warm-started from ``prev`` with its angle history rescaled."""
-    tau, y, lt = prev.guess()
-    y = y.copy()
+    tau, y, lt = prev.guess(_nodes_for(case))
     if prev.theta_f:
         y[1] *= case.theta_f / prev.theta_f
     sol = _bvp(case, tau, y, lt, tol)
     return None if sol is None else _Local(case, sol, _J_of(sol, case.T))
 
 
-def _continue_angle(case: _Case, start: _Local, targets, step: float) -> list:
+def _continue_angle(case: _Case, start: _Local, targets, step: float,
+                    stop_J: float = math.inf, tol: float = 1e-6) -> list:
     """Continuation in the final angle from ``start`` through the sorted ``targets`` [rad]
-    (all on one side of it), in steps of at most ``step``; stops at the first failure.
-    Returns [(theta_f, _Local)] for the targets reached."""
+    (all on one side of it), in steps of at most ``step``; stops at the first failure or
+    once J exceeds ``stop_J`` [canonical]. Returns [(theta_f, _Local)] for the targets
+    reached."""
     out = []
     prev, theta = start, start.theta_f
     for target in targets:
         n = max(1, math.ceil(abs(target - theta) / step))
         for k in range(1, n + 1):
             th = theta + (target - theta) * k / n
-            nxt = _warm_fixed(_fixed(case, th), prev)
+            nxt = _warm_fixed(_fixed(case, th), prev, tol)
             if nxt is None:
                 return out
             prev = nxt
         theta = target
         out.append((target, prev))
+        if prev.J > stop_J:
+            break
     return out
 
 
@@ -435,44 +548,54 @@ def _angle_window(case: _Case) -> tuple[float, float]:
 
 
 def _global_free(case: _Case, warm: _Local | None, scan: bool = True) -> tuple[_Local | None, list]:
-    """Free-phase minimum: a free solve (λ_θ = 0), then a scan of the final angle by
-    continuation both ways; every other local minimum of J(θ_f) is freed and the lowest
-    stationary point kept. Returns (best, scan samples [(θ_f, J)])."""
-    best = _solve_case(case, warm)
+    """Free-phase minimum: a free solve (λ_θ = 0; from the warm start, the first guesses,
+    or by continuation in trip time), then a scan of the final angle by continuation both
+    ways; a local minimum of J(θ_f) lower than the first is freed (or, if the free solve
+    will not converge there, minimised over θ_f by golden section), and the lowest kept,
+    polished at the final tolerance. Returns (best, scan samples [(θ_f, J canonical)])."""
+    if warm is not None and not scan:
+        # a sweep's neighbour: straight to the final tolerance
+        direct = _solve_case(case, warm, FINAL_TOL)
+        if direct is not None:
+            return direct, [(direct.theta_f, direct.J)]
+    best = _solve_case(case, warm, SCAN_TOL)
     if best is None:
-        # fall back: a fixed-angle solve at the middle of the window, then free it
+        best = _time_continuation(case)
+    seed = best if best is not None else _fixed_seed(case, warm)
+    if seed is None:
+        return None, []
+    samples = [(seed.theta_f, seed)]
+    if scan or best is None:
         lo, hi = _angle_window(case)
-        for th in (0.5 * (lo + hi), 0.3 * lo + 0.7 * hi, 0.7 * lo + 0.3 * hi):
-            fixed = _solve_case(_fixed(case, th))
-            if fixed is not None:
-                best = _solve_case(case, fixed)
-                if best is not None:
-                    break
-    if best is None or not scan:
-        return best, []
-    lo, hi = _angle_window(case)
-    step = max(math.pi / 6, (hi - lo) / 40)
-    theta0 = best.theta_f
-    ups = list(np.arange(theta0 + step, hi + 1e-9, step))
-    downs = list(np.arange(theta0 - step, lo - 1e-9, -step))
-    samples = [(theta0, best)]
-    samples += _continue_angle(case, best, ups, step)
-    samples += _continue_angle(case, best, downs, step)
-    samples.sort(key=lambda s: s[0])
-    Js = [s[1].J for s in samples]
-    for i in range(1, len(samples) - 1):
-        if Js[i] < Js[i - 1] and Js[i] < Js[i + 1] and abs(samples[i][0] - theta0) > step:
-            if Js[i] >= best.J:
+        step = max(math.pi / 3, (hi - lo) / 24)
+        theta0 = seed.theta_f
+        ups = list(np.arange(theta0 + step, max(hi, theta0 + 8 * step) + 1e-9, step))
+        downs = list(np.arange(theta0 - step, lo - 1e-9, -step))
+        stop = SCAN_STOP_FACTOR * seed.J
+        samples += _continue_angle(case, seed, ups, step, stop, SCAN_TOL)
+        samples += _continue_angle(case, seed, downs, step, stop, SCAN_TOL)
+        samples.sort(key=lambda sample: sample[0])
+        Js = [sample[1].J for sample in samples]
+        for i in range(len(samples)):
+            interior = 0 < i < len(samples) - 1
+            is_min = interior and Js[i] <= Js[i - 1] and Js[i] <= Js[i + 1]
+            if not is_min or (best is not None and (Js[i] >= best.J
+                                                   or abs(samples[i][0] - theta0) <= step)):
                 continue
-            other = _solve_case(case, samples[i][1])
-            cand = other if other is not None else samples[i][1]
-            if cand.J < best.J:
-                best = cand
-    return best, [(s[0], s[1].J) for s in samples]
+            other = _solve_case(case, samples[i][1], SCAN_TOL)
+            if other is None:
+                other = _golden(case, samples, i)
+            if other is not None and (best is None or other.J < best.J):
+                best = other
+    if best is None:
+        return None, [(sample[0], sample[1].J) for sample in samples]
+    final = _solve_case(best.case, best, FINAL_TOL)
+    return final or best, [(sample[0], sample[1].J) for sample in samples]
 
 
 def _given_phase(case: _Case, phase_rad: float, free_best: _Local) -> _Local | None:
-    """Minimum over whole revolutions k of the fixed-angle transfer θ_f = phase + n1 T + 2πk."""
+    """Minimum over whole revolutions k of the fixed-angle transfer θ_f = phase + n1 T + 2πk
+    (continuation in θ_f from the free optimum to each candidate, nearest first)."""
     n1 = math.sqrt(case.mu / case.r1**3)
     base = (phase_rad + n1 * case.T) % (2 * math.pi)
     lo, hi = _angle_window(case)
@@ -481,22 +604,25 @@ def _given_phase(case: _Case, phase_rad: float, free_best: _Local) -> _Local | N
     th0 = free_best.theta_f
     ups = sorted(c for c in cands if c >= th0)
     downs = sorted((c for c in cands if c < th0), reverse=True)
-    step = math.pi / 6
+    step = math.pi / 4
     reached = []
     for side in (ups, downs):
         prev_J = math.inf
-        for _th, loc in _continue_angle(case, free_best, side, step):
+        for _th, loc in _continue_angle(case, free_best, side, step, tol=SCAN_TOL):
             reached.append(loc)
             if loc.J > prev_J:     # J over k rises away from the free optimum: stop
                 break
             prev_J = loc.J
     if not reached:
-        # continuation failed: try a cold solve at each candidate nearest the optimum
+        # continuation failed: try a cold solve at the candidates nearest the optimum
         for c in sorted(cands, key=lambda c: abs(c - th0))[:2]:
-            loc = _solve_case(_fixed(case, c))
+            loc = _solve_case(_fixed(case, c), None, SCAN_TOL)
             if loc is not None:
                 reached.append(loc)
-    return min(reached, key=lambda loc: loc.J) if reached else None
+    if not reached:
+        return None
+    best = min(reached, key=lambda loc: loc.J)
+    return _solve_case(best.case, best, FINAL_TOL) or best
 
 
 def _forward(loc: _Local):
@@ -847,7 +973,8 @@ def heliocentric_table(origin, target, kind, T_days_array, thrust="variable", *,
             res = _constant(r0, r1, T, kind, None, alpha_w, d, prev)
             prev = res if res.converged else prev
         else:
-            res, loc = _solve_variable(r0, r1, T, kind, None, warm=warm)
+            scan = count % SCAN_EVERY == 0 or count == len(T_list) - 1
+            res, loc = _solve_variable(r0, r1, T, kind, None, warm=warm, scan=scan)
             if loc is not None:
                 warm = loc
         results[i] = res
