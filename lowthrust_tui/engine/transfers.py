@@ -559,6 +559,8 @@ def _global_free(case: _Case, warm: _Local | None, scan: bool = True) -> tuple[_
         if direct is not None:
             return direct, [(direct.theta_f, direct.J)]
     best = _solve_case(case, warm, SCAN_TOL)
+    if best is None and warm is not None and warm.case.T < case.T:
+        best = _time_continuation(case, start=warm)
     if best is None:
         best = _time_continuation(case)
     seed = best if best is not None else _fixed_seed(case, warm)
