@@ -32,6 +32,7 @@ CALCULATOR_MODULES = (
     "lowthrust_tui.commands.approach",
     "lowthrust_tui.commands.escape",
     "lowthrust_tui.commands.staging",
+    "lowthrust_tui.commands.transfer",
 )
 _COMMANDS = {"solve", "sweep", "presets", "fields", "open"}
 

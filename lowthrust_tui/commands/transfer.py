@@ -1,0 +1,207 @@
+"""``lowthrust transfer``: computed minimum-J heliocentric transfers (issue 9).
+
+::
+
+    lowthrust transfer --from earth --to mars --kind rendezvous --days 150:400:10
+                       [--thrust variable|constant] [--phase-deg 40] [--json | --csv | --toml]
+
+``--days`` takes START:STOP:STEP (STOP included), a comma list or one value [days]. Prints
+per trip time J [m²/s³], the powered time T_HP [days], the departure phase and the transfer
+angle [deg], the arrival V∞ [km/s], the forward-integration miss [km, m/s], and the
+Table IV-1 power-law fit of the sweep (with the table's own J beside it where it has the
+case); ``--toml`` prints the ``[heliocentric]`` block to paste into a mission file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import sys
+
+MAX_POINTS = 400
+
+
+class InputError(ValueError):
+    """A bad command-line value (reported on one line, exit code 2)."""
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register the ``transfer`` subcommand on an argparse ``subparsers`` object."""
+    p = subparsers.add_parser(
+        "transfer",
+        help="computed minimum-J heliocentric transfers and their Table IV-1 fit",
+        description="Minimum-J transfers between coplanar circular orbits (variable thrust: "
+        "Euler-Lagrange solve; constant thrust: optimum coast), swept over trip times.",
+    )
+    p.add_argument("--from", dest="origin", default="earth",
+                   help="departure planet or orbit radius [AU] (default earth)")
+    p.add_argument("--to", dest="target", required=True, help="target planet or radius [AU]")
+    p.add_argument("--kind", default="rendezvous", help="rendezvous or flyby")
+    p.add_argument("--days", required=True,
+                   help="trip times [days]: START:STOP:STEP, a comma list, or one value")
+    p.add_argument("--thrust", default="variable", help="variable or constant")
+    p.add_argument("--phase-deg", default=None,
+                   help="departure phase, target minus spacecraft [deg] (default: optimum)")
+    p.add_argument("--alpha-w", default="5", help="constant thrust: alpha_w [kg/kW]")
+    p.add_argument("--d", default="20", help="constant thrust: efficiency parameter d [km/s]")
+    out = p.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="one JSON object")
+    out.add_argument("--csv", action="store_true", help="one CSV row per trip time")
+    out.add_argument("--toml", action="store_true",
+                     help="only the [heliocentric] block of the fit, for a mission file")
+    p.set_defaults(handler=run)
+    return p
+
+
+def _number(name: str, text: str) -> float:
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise InputError(f"{name} must be finite, got {text!r}")
+    return value
+
+
+def parse_days(text: str) -> list[float]:
+    """START:STOP:STEP (STOP included when on the grid), a comma list, or one value."""
+    text = str(text).strip()
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise InputError(f"--days range must be START:STOP:STEP, got {text!r}")
+        start, stop, step = (_number("--days", part) for part in parts)
+        if step <= 0 or stop < start:
+            raise InputError(f"--days needs STOP >= START and STEP > 0, got {text!r}")
+        n = int(math.floor((stop - start) / step + 1e-9)) + 1
+        if n > MAX_POINTS:
+            raise InputError(f"--days gives {n} trip times; at most {MAX_POINTS}")
+        return [start + i * step for i in range(n)]
+    values = [_number("--days", part) for part in text.split(",") if part.strip()]
+    if not values:
+        raise InputError("--days is empty")
+    if len(values) > MAX_POINTS:
+        raise InputError(f"--days gives {len(values)} trip times; at most {MAX_POINTS}")
+    return values
+
+
+def _clean(value):
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_clean(v) for v in value]
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    return value
+
+
+def _compute(args):
+    from lowthrust_tui.engine import transfers as tr
+    from lowthrust_tui.engine.heliocentric import heliocentric_fits, heliocentric_requirement
+
+    days = parse_days(args.days)
+    alpha_w = _number("--alpha-w", args.alpha_w)
+    d = _number("--d", args.d)
+    if args.phase_deg is None:
+        table = tr.heliocentric_table(args.origin, args.target, args.kind, days,
+                                      thrust=args.thrust, alpha_w=alpha_w, d=d)
+        rows, fit = table.rows(), table.fit
+        r0, r1, kind, thrust = table.r0_au, table.r1_au, table.kind, table.thrust
+    else:
+        phase = _number("--phase-deg", args.phase_deg)
+        results = [tr.min_J_transfer(args.origin, args.target, T, kind=args.kind,
+                                     thrust=args.thrust, phase_deg=phase, alpha_w=alpha_w, d=d)
+                   for T in days]
+        keys = ("T_days", "J", "T_powered_days", "v_inf_km_s", "phase_deg",
+                "transfer_angle_deg", "miss_km", "miss_m_s", "converged", "reason")
+        rows = [{k: getattr(r, k) for k in keys} for r in results]
+        fit = tr.fit_power_law([r.T_days for r in results], [r.J for r in results],
+                               [r.T_powered_days for r in results])
+        r0, r1, kind, thrust = results[0].r0_au, results[0].r1_au, results[0].kind, \
+            results[0].thrust
+    # Table IV-1 beside it, where the handbook has the case (Earth departure only)
+    target = str(args.target).strip().casefold()
+    handbook = heliocentric_fits().get(kind, {}).get(target)
+    if handbook is not None and str(args.origin).strip().casefold() == "earth":
+        J_table = heliocentric_requirement(target, kind, [row["T_days"] for row in rows]).J_H
+        for row, value in zip(rows, J_table, strict=True):
+            row["J_table_iv1"] = float(value)
+    payload = {"origin": str(args.origin), "target": str(args.target), "kind": kind,
+               "thrust": thrust, "r0_au": r0, "r1_au": r1, "points": rows,
+               "fit": fit.as_dict(), "table_iv1": handbook}
+    return payload, fit
+
+
+def _fmt(value, spec=".5g") -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    return format(value, spec)
+
+
+def _print_text(payload: dict, fit) -> None:
+    print(f"{payload['kind']} {payload['origin']} ({payload['r0_au']:g} AU) -> "
+          f"{payload['target']} ({payload['r1_au']:g} AU), {payload['thrust']} thrust, "
+          "circular coplanar orbits")
+    has_table = any("J_table_iv1" in row for row in payload["points"])
+    head = (f"{'T_H d':>8} {'J m2/s3':>10} {'T_HP d':>8} {'phase deg':>9} {'angle deg':>9} "
+            f"{'Vinf km/s':>9} {'miss km':>8} {'miss m/s':>8}")
+    if has_table:
+        head += f" {'J IV-1':>9}"
+    print(head)
+    for row in payload["points"]:
+        line = (f"{row['T_days']:8.1f} {_fmt(row['J']):>10} {_fmt(row['T_powered_days'], '.1f'):>8}"
+                f" {_fmt(row['phase_deg'], '.1f'):>9} {_fmt(row['transfer_angle_deg'], '.1f'):>9}"
+                f" {_fmt(row['v_inf_km_s'], '.3f'):>9} {_fmt(row['miss_km'], '.3g'):>8}"
+                f" {_fmt(row['miss_m_s'], '.3g'):>8}")
+        if has_table:
+            line += f" {_fmt(row.get('J_table_iv1')):>9}"
+        if not row["converged"]:
+            line += f"  not converged: {row['reason']}"
+        print(line)
+    if fit.reason:
+        print(f"fit: none ({fit.reason})")
+    else:
+        print(f"fit: J_H = {fit.J_ref:.6g} (T_H/{fit.T_ref_days:g})^{fit.m:.5g} m2/s3, "
+              f"T_HP = {fit.Tp_ref_days:.6g} (T_H/{fit.T_ref_days:g})^{fit.m_p:.5g} d; "
+              f"largest error {100 * fit.max_err_J:.2f} % (J), {100 * fit.max_err_Tp:.2f} % "
+              f"(T_HP) over {fit.T_min_days:g}-{fit.T_max_days:g} d")
+    table = payload.get("table_iv1")
+    if table:
+        print(f"Table IV-1 (constant thrust, elliptic orbits, one alignment): J_H = "
+              f"{table['J_hat_H']:g} (T_H/{table['T_hat_H']:g})^{table['m_H']:g}, T_HP = "
+              f"{table['T_hat_HP']:g} (T_H/{table['T_hat_H']:g})^{table['m_HP']:g}, "
+              f"{table['T_min']:g}-{table['T_max']:g} d")
+
+
+def run(args) -> int:
+    """Run ``lowthrust transfer``; returns the exit code (2 for bad input)."""
+    try:
+        payload, fit = _compute(args)
+    except (InputError, ValueError, NotImplementedError) as exc:
+        print(f"lowthrust transfer: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    if args.toml:
+        if fit.reason:
+            print(f"lowthrust transfer: no fit to print: {fit.reason}", file=sys.stderr)
+            return 1
+        from lowthrust_tui.engine.transfers import PowerLawFit  # noqa: F401 (type of fit)
+
+        print(fit.toml(f"computed {payload['kind']}, {payload['thrust']} thrust, "
+                       f"{payload['origin']} -> {payload['target']}"), end="")
+    elif args.json:
+        print(json.dumps(_clean(payload), allow_nan=False))
+    elif args.csv:
+        buf = io.StringIO()
+        rows = payload["points"]
+        writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: ("" if isinstance(v, float) and math.isnan(v) else v)
+                             for k, v in row.items()})
+        print(buf.getvalue(), end="")
+    else:
+        _print_text(payload, fit)
+    return 0
