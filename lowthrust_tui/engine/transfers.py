@@ -63,7 +63,7 @@ MISS_KM_PER_AU = 1000.0
 MISS_M_S = 1.0
 #: The angle scan stops in a direction once J exceeds this multiple of the best J found:
 #: the other local minima of J(θ_f) (dives toward the Sun) cost 15-25 times more.
-SCAN_STOP_FACTOR = 3.0
+SCAN_STOP_FACTOR = 2.0
 #: A sweep scans the final angle at its first and last point and at every this many.
 SCAN_EVERY = 8
 #: solve_bvp tolerances: the angle scan needs J only (J is stationary, its error is of the
