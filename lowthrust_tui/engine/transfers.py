@@ -340,7 +340,7 @@ def _bvp(case: _Case, tau, y, lam_theta=0.0, tol=1e-6):
 
     free = case.theta_f is None
     fun, jac = _odes(case.T, case.mu, free)
-    max_nodes = int(min(20000, 500 + 6 * len(tau)))   # fail fast rather than refine for ever
+    max_nodes = int(min(20000, 300 + 3 * len(tau)))   # fail fast rather than refine for ever
     kw = dict(fun_jac=jac, tol=tol, max_nodes=max_nodes)
     with np.errstate(all="ignore"):
         try:
@@ -386,14 +386,16 @@ class _Local:
         return tau, self.sol.sol(tau), lt
 
 
-def _solve_case(case: _Case, warm: _Local | None = None, tol=1e-6) -> _Local | None:
-    """Solve one BVP from a warm start if given, else from the built-in guesses."""
+def _solve_case(case: _Case, warm: _Local | None = None, tol=1e-6,
+                cold: bool = True) -> _Local | None:
+    """Solve one BVP from a warm start if given, then (if ``cold``) from the built-in
+    guesses."""
     tries = []
     if warm is not None:
         tau, y, lt = warm.guess(_nodes_for(case))
         tries.append((tau, y, lt))
     order = ("cubic", "spiral") if case.kind == "flyby" else ("spiral", "cubic")
-    for shape in order:
+    for shape in (order if cold or warm is None else ()):
         tau, y = _guess(case, shape, _nodes_for(case))
         tries.append((tau, y, 0.0))
     for tau, y, lt in tries:
@@ -425,7 +427,8 @@ def _time_continuation(case: _Case, start: _Local | None = None, theta_of_T=None
     loc = start
     if loc is None:
         T = min(T_goal, 0.6 * _hohmann_tu(case))
-        while loc is None and T >= 0.05 * T_goal:
+        T_floor = 0.2 * T
+        while loc is None and T >= T_floor:
             th = theta_of_T(T) if theta_of_T else None
             loc = _solve_case(_at(case, T, th), None, tol)
             if loc is None:
@@ -436,11 +439,11 @@ def _time_continuation(case: _Case, start: _Local | None = None, theta_of_T=None
     while loc.case.T < T_goal * (1 - 1e-12):
         T = min(T_goal, loc.case.T * ratio)
         th = theta_of_T(T) if theta_of_T else None
-        nxt = (_solve_case(_at(case, T, None), loc, tol) if th is None
+        nxt = (_solve_case(_at(case, T, None), loc, tol, cold=False) if th is None
                else _warm_fixed(_at(case, T, th), loc, tol))
         if nxt is None:
             ratio = 1.0 + 0.5 * (ratio - 1.0)
-            if ratio < 1.01:
+            if ratio < 1.02:
                 return loc if partial else None
             continue
         loc = nxt
@@ -517,20 +520,30 @@ def _warm_fixed(case: _Case, prev: _Local, tol=1e-6) -> _Local | None:
 def _continue_angle(case: _Case, start: _Local, targets, step: float,
                     stop_J: float = math.inf, tol: float = 1e-6) -> list:
     """Continuation in the final angle from ``start`` through the sorted ``targets`` [rad]
-    (all on one side of it), in steps of at most ``step``; stops at the first failure or
-    once J exceeds ``stop_J`` [canonical]. Returns [(theta_f, _Local)] for the targets
-    reached."""
+    (all on one side of it), in sub-steps of at most ``step`` (and 45°). Where it fails, a
+    cold fixed-angle solve at the target restarts it; it stops after two targets missed in a
+    row or once J exceeds ``stop_J`` [canonical]. Returns [(theta_f, _Local)] reached."""
     out = []
+    sub = min(step, math.pi / 4)
     prev, theta = start, start.theta_f
+    missed = 0
     for target in targets:
-        n = max(1, math.ceil(abs(target - theta) / step))
+        n = max(1, math.ceil(abs(target - theta) / sub))
+        reached = prev
         for k in range(1, n + 1):
             th = theta + (target - theta) * k / n
-            nxt = _warm_fixed(_fixed(case, th), prev, tol)
-            if nxt is None:
-                return out
-            prev = nxt
-        theta = target
+            reached = _warm_fixed(_fixed(case, th), reached, tol)
+            if reached is None:
+                break
+        if reached is None:
+            reached = _solve_case(_fixed(case, target), None, tol)
+        if reached is None:
+            missed += 1
+            if missed >= 2:
+                break
+            continue
+        missed = 0
+        prev, theta = reached, target
         out.append((target, prev))
         if prev.J > stop_J:
             break
@@ -555,7 +568,7 @@ def _global_free(case: _Case, warm: _Local | None, scan: bool = True) -> tuple[_
     polished at the final tolerance. Returns (best, scan samples [(θ_f, J canonical)])."""
     if warm is not None and not scan:
         # a sweep's neighbour: straight to the final tolerance
-        direct = _solve_case(case, warm, FINAL_TOL)
+        direct = _solve_case(case, warm, FINAL_TOL, cold=False)
         if direct is not None:
             return direct, [(direct.theta_f, direct.J)]
     best = _solve_case(case, warm, SCAN_TOL)
@@ -584,14 +597,14 @@ def _global_free(case: _Case, warm: _Local | None, scan: bool = True) -> tuple[_
             if not is_min or (best is not None and (Js[i] >= best.J
                                                    or abs(samples[i][0] - theta0) <= step)):
                 continue
-            other = _solve_case(case, samples[i][1], SCAN_TOL)
+            other = _solve_case(case, samples[i][1], SCAN_TOL, cold=False)
             if other is None:
                 other = _golden(case, samples, i)
             if other is not None and (best is None or other.J < best.J):
                 best = other
     if best is None:
         return None, [(sample[0], sample[1].J) for sample in samples]
-    final = _solve_case(best.case, best, FINAL_TOL)
+    final = _solve_case(best.case, best, FINAL_TOL, cold=False)
     return final or best, [(sample[0], sample[1].J) for sample in samples]
 
 
@@ -624,7 +637,7 @@ def _given_phase(case: _Case, phase_rad: float, free_best: _Local) -> _Local | N
     if not reached:
         return None
     best = min(reached, key=lambda loc: loc.J)
-    return _solve_case(best.case, best, FINAL_TOL) or best
+    return _solve_case(best.case, best, FINAL_TOL, cold=False) or best
 
 
 def _forward(loc: _Local):
