@@ -242,3 +242,15 @@ def test_constant_thrust_without_its_solver_is_an_error_not_a_number():
             min_J_transfer("earth", "mars", 300.0, thrust="constant")
     else:
         pytest.skip("the constant-thrust solver is present")
+
+
+def test_transfers_module_is_pure_and_lazy():
+    """engine.transfers imports neither Textual/Rich nor scipy at import time."""
+    import subprocess
+    import sys
+
+    code = ("import sys, lowthrust_tui.engine.transfers; "
+            "print(','.join(m for m in ('textual', 'rich', 'scipy.integrate') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == ""
