@@ -254,3 +254,23 @@ def test_transfers_module_is_pure_and_lazy():
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
+
+
+@pytest.mark.parametrize("r1,T_days", [(0.72333566, 1460.0), (0.9, 1000.0),
+                                       (0.38709927, 1400.0)])
+def test_many_revolutions_approach_the_quasi_circular_limit(r1, T_days):
+    """Independent limit (Edelbaum's quasi-circular spiral, coplanar): with many
+    revolutions the optimum acceleration is tangential and constant, a = Δv/T with
+    Δv = |√(μ/r0) − √(μ/r1)|, so J → Δv²/T from above."""
+    r = min_J_transfer(1.0, r1, T_days)
+    dv_m_s = tr.VU_KM_S * abs(1.0 - 1.0 / math.sqrt(r1)) * 1e3
+    ratio = r.J / (dv_m_s**2 / (T_days * 86400.0))
+    assert r.transfer_angle_deg > 2.5 * 360.0
+    assert 1.0 < ratio < 1.006
+
+
+def test_quasi_circular_limit_error_shrinks_with_revolutions():
+    dv_m_s = tr.VU_KM_S * abs(1.0 - 1.0 / math.sqrt(1.2)) * 1e3
+    ratios = [min_J_transfer(1.0, 1.2, T).J / (dv_m_s**2 / (T * 86400.0))
+              for T in (365.0, 730.0, 1460.0)]
+    assert ratios[0] > ratios[1] > ratios[2] > 1.0
