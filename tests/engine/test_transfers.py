@@ -274,3 +274,14 @@ def test_quasi_circular_limit_error_shrinks_with_revolutions():
     ratios = [min_J_transfer(1.0, 1.2, T).J / (dv_m_s**2 / (T * 86400.0))
               for T in (365.0, 730.0, 1460.0)]
     assert ratios[0] > ratios[1] > ratios[2] > 1.0
+
+
+@pytest.mark.parametrize("a,b,T_days", [("mars", "jupiter", 600.0), ("venus", 1.3, 400.0)])
+def test_rendezvous_is_time_reversible(a, b, T_days):
+    """Run backwards, a rendezvous B → A is the mirror of A → B (same J, same angle): a
+    check of the costate equations and the free-phase condition between any two bodies."""
+    ab = min_J_transfer(a, b, T_days)
+    ba = min_J_transfer(b, a, T_days)
+    assert ab.converged and ba.converged
+    assert ba.J == pytest.approx(ab.J, rel=1e-5)
+    assert ba.transfer_angle_deg == pytest.approx(ab.transfer_angle_deg, abs=0.01)
