@@ -327,9 +327,19 @@ def melbourne_gamma_fit(
     ``method="log"`` (default) is a least-squares straight line through log(1 - Gamma)
     against log A_0 (the text: "essentially a straight line on log paper");
     ``method="relative"`` minimises the relative error of Gamma (of the escape time).
-    Points are log-spaced over ``A0_range``. The integrated exponent is 1/4 (the
-    quasi-circular theory: Delta V to escape = V_c - 0.808 (a mu)^1/4), not the printed
-    0.24323; the printed pair (p, q) still follows the integrated Gamma within 0.3 %.
+    Points are log-spaced over ``A0_range``.
+
+    The definition is the handbook's own (Sec. IV, Eqs. 1-2; App. A, Eqs. A-5, A-8): Gamma
+    is on the escape *time*, the integrated time from the circular orbit to zero energy
+    (reaching escape velocity) over (C/a_0)(1 - exp(-V_c/C)); A_0 is the initial thrust
+    acceleration in g at the parking orbit; the fit is "least squares" of Gamma = 1 - p A_0^q
+    with "1 - Gamma ... essentially a straight line on log paper". The text gives neither
+    V_c/C nor the range of Fig. IV-4 (only that Gamma ~ 0.9 for A_0 = 1e-5 ... 1e-3), so
+    the defaults are V_c/C = 0.1 and 1e-5 ... 1e-2. Under this definition the fitted
+    exponent is 1/4 for every V_c/C in 0 ... 0.5, range and residual tried (the
+    quasi-circular theory: Delta V to escape = V_c - 0.808 (a mu)^1/4), never the printed
+    0.24323, so p and q are not regenerated within 1 % (docs/trajectories.md has the
+    study); the printed pair (p, q) still follows the integrated Gamma within 0.3 %.
 
     >>> f = melbourne_gamma_fit(n_points=7)
     >>> round(f.q, 3), f.max_printed_error < 0.005

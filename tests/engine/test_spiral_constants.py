@@ -108,9 +108,9 @@ def test_history_crosses_escape_at_W_zero(constants):
     assert np.polyfit(W[right], Y[right], 1)[0] == pytest.approx(1.0, abs=1e-4)
 
 
-@pytest.mark.parametrize("A0,x", [(1e-3, 0.1), (1e-4, 0.2), (3e-2, 0.0)])
+@pytest.mark.parametrize("A0,x", [(1e-3, 0.1), (2e-4, 0.2), (3e-2, 0.0)])
 def test_gamma_against_cartesian_escape(A0, x):
-    # A0 = 1e-4 starts the engine's run on the circular branch (analytic advance); the
+    # A0 = 2e-4 (below 8^-4) starts the engine's run on the circular branch (analytic advance); the
     # Cartesian run spirals all the way from the circular orbit
     t_e, _, _ = _cartesian_escape(A0, x)
     t_m = 1.0 / A0 if x == 0 else -math.expm1(-x) / (x * A0)
@@ -128,8 +128,8 @@ def test_printed_gamma_within_one_percent_of_integrated(fit):
     # the printed Eq. (2) follows the integrated Gamma within 0.3 % over 1e-5 ... 1e-2 at
     # Vc/C = 0.1, and within 1 % for Vc/C from 0 to 0.2
     assert fit.max_printed_error < 0.003
-    for x in (0.0, 0.2):
-        assert melbourne_gamma_fit(x, n_points=7).max_printed_error < 0.01
+    for x in (0.0, 0.2):  # one point a decade: the largest difference is at A0 = 1e-2
+        assert melbourne_gamma_fit(x, n_points=4).max_printed_error < 0.01
     assert fit.max_fit_error < fit.max_printed_error
 
 
@@ -168,3 +168,25 @@ def test_report_rows_printed_beside_regenerated(constants, fit):
         )
     for name in ("circular_to_escape", "switch_to_escape", "switch_Y"):
         assert abs(rows[name].difference_pct) < 1.0
+
+
+def test_no_fit_choice_recovers_printed_q(fit):
+    # the text's Gamma is on time (Eq. 1); its Delta-v counterpart is
+    # -ln(1 - (1 - e^-x) Gamma)/x. Neither, fitted on log(1 - Gamma) or on Gamma itself, over
+    # any sub-range of the figure's 1e-5 ... 1e-2, comes within 1 % of the printed q
+    from scipy.optimize import least_squares
+
+    x = fit.v_c_over_C
+    by_time = fit.Gamma
+    by_dv = -np.log1p(math.expm1(-x) * by_time) / x
+    q_pr = PRINTED_SPIRAL_CONSTANTS["q"]
+    for G in (by_time, by_dv):
+        for lo, hi in ((1e-5, 1e-3), (1e-5, 1e-2), (1e-4, 1e-2)):
+            m = (fit.A0 > 0.99 * lo) & (fit.A0 < 1.01 * hi)
+            a, g = fit.A0[m], G[m]
+            q_log, lp = np.polyfit(np.log(a), np.log(1.0 - g), 1)
+            q_abs = least_squares(lambda c: 1.0 - c[0] * a ** c[1] - g, [math.exp(lp), q_log]).x[1]
+            assert q_log / q_pr - 1 > 0.01 and q_abs / q_pr - 1 > 0.01
+    # the Delta-v form at least lowers q (mass flow makes 1 - Gamma_dv grow slower than A0^1/4)
+    q_dv = np.polyfit(np.log(fit.A0), np.log(1.0 - by_dv), 1)[0]
+    assert q_dv < fit.q
