@@ -185,7 +185,9 @@ def test_no_fit_choice_recovers_printed_q(fit):
             m = (fit.A0 > 0.99 * lo) & (fit.A0 < 1.01 * hi)
             a, g = fit.A0[m], G[m]
             q_log, lp = np.polyfit(np.log(a), np.log(1.0 - g), 1)
-            q_abs = least_squares(lambda c: 1.0 - c[0] * a ** c[1] - g, [math.exp(lp), q_log]).x[1]
+            q_abs = least_squares(
+                lambda c, a=a, g=g: 1.0 - c[0] * a ** c[1] - g, [math.exp(lp), q_log]
+            ).x[1]
             assert q_log / q_pr - 1 > 0.01 and q_abs / q_pr - 1 > 0.01
     # the Delta-v form at least lowers q (mass flow makes 1 - Gamma_dv grow slower than A0^1/4)
     q_dv = np.polyfit(np.log(fit.A0), np.log(1.0 - by_dv), 1)[0]
