@@ -145,8 +145,8 @@ class _Layout:
             self.xs.append(k)
             k += 4 * n
             if kind == "B":
-                self.us.append(k)
-                k += n
+                self.us.append(k)  # thrust direction (ur, ut), unit length, at the nodes
+                k += 2 * n
             else:
                 self.us.append(None)
         self.t = k  # durations
@@ -161,231 +161,289 @@ class _Layout:
 
     def U(self, z, p):
         n = self.n[p]
-        return z[self.us[p]:self.us[p] + n]
+        return z[self.us[p]:self.us[p] + 2 * n].reshape(2, n)
 
     def burn_before(self, p):
         return [q for q in range(p) if self.pattern[q] == "B"]
 
 
-class _ConstantThrustNLP:
-    """Objective, constraints and analytic Jacobians of the multi-phase F615 problem."""
+_IPOPT_OPTS = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+               "ipopt.tol": 1e-9, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 400}
+_SOLVERS: dict = {}
+_EXTRA: dict = {}
 
-    def __init__(self, case: _Case, layout: _Layout, kappa: float, dn: float, mu_min=0.05):
-        self.case, self.L, self.kappa, self.dn, self.mu_min = case, layout, kappa, dn, mu_min
-        self.burns = [p for p, k in enumerate(layout.pattern) if k == "B"]
 
-    # objective: −μL = −1 + a0 T_HP / C + κ a0 (C² + d²)/C
-    def objective(self, z):
-        L = self.L
-        a0, c = z[L.a0], z[L.c]
-        tp = sum(z[L.t + p] for p in self.burns)
-        f = -1.0 + a0 * tp / c + self.kappa * a0 * (c * c + self.dn**2) / c
-        g = np.zeros_like(z)
-        g[L.a0] = tp / c + self.kappa * (c * c + self.dn**2) / c
-        g[L.c] = -a0 * tp / c**2 + self.kappa * a0 * (1.0 - self.dn**2 / c**2)
-        for p in self.burns:
-            g[L.t + p] = a0 / c
-        return f, g
+def _cs_rhs(cs, X, ar, at, g):
+    r, vr, vt = X[0, :], X[2, :], X[3, :]
+    return cs.vertcat(vr, vt / r, vt * vt / r - g / (r * r) + ar, -vr * vt / r + at)
 
-    def _accel(self, z, p, s):
-        """Thrust acceleration a = a0/μ on burn p at normalised times s, with derivatives."""
-        L = self.L
-        a0, c = z[L.a0], z[L.c]
-        before = L.burn_before(p)
-        P = sum(z[L.t + q] for q in before)
-        ell = P + z[L.t + p] * s
-        mu = 1.0 - a0 / c * ell
-        a = a0 / mu
-        da = {
-            "a0": 1.0 / mu + a0 * ell / (c * mu * mu),
-            "c": -a0 * a0 * ell / (c * c * mu * mu),
-            "t": a0 * a0 / (c * mu * mu),  # times ∂ℓ/∂t
-        }
-        return a, da, before
 
-    def eq(self, z):
-        return self._eq(z, jac=False)[0]
+def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, warm=False):
+    """CasADi/IPOPT solver of the multi-phase F615 NLP (cached by structure).
 
-    def eq_jac(self, z):
-        return self._eq(z, jac=True)[1]
+    Parameters p = [T, x0 (4), x1 (4), κ, d, g, μ_min]; the variables follow :class:`_Layout`.
+    Objective −μL = −1 + a0 T_HP/C + κ a0 (C² + d²)/C (μw = κ a0 C/η, η = C²/(C² + d²)).
+    """
+    key = ("ct", pattern, nodes, final_rows, mu_init, warm)
+    if key in _SOLVERS:
+        return _SOLVERS[key]
+    import casadi as cs
 
-    def _eq(self, z, jac):
-        L, case = self.L, self.case
-        rows, jrows = [], []
-        row0 = 0
-        J = np.zeros((self._n_eq(), L.size)) if jac else None
-        for p, kind in enumerate(L.pattern):
-            n = L.n[p]
-            tau, _, D = _lgl(n)
-            s = 0.5 * (tau + 1.0)
-            X = L.X(z, p)
-            tk = z[L.t + p]
-            if kind == "B":
-                psi = L.U(z, p)
-                a, da, before = self._accel(z, p, s)
-                sp, cp = np.sin(psi), np.cos(psi)
-                F = _rhs(X, a * sp, a * cp, case.g)
-            else:
-                F = _rhs(X, 0.0, 0.0, case.g)
-            defect = X @ D.T - 0.5 * tk * F  # (4, n)
-            rows.append(defect.ravel())
-            if jac:
-                ridx = row0 + np.arange(4 * n).reshape(4, n)
-                x0 = L.xs[p]
-                cidx = x0 + np.arange(4 * n).reshape(4, n)
-                for si in range(4):
-                    J[np.ix_(ridx[si], cidx[si])] += D
-                dF = _rhs_dx(X, case.g)
-                ii = np.arange(n)
-                for si in range(4):
-                    for sj in range(4):
-                        if np.any(dF[si, sj]):
-                            J[ridx[si], cidx[sj]] -= 0.5 * tk * dF[si, sj]
-                J[ridx, L.t + p] -= 0.5 * F
-                if kind == "B":
-                    u0 = L.us[p]
-                    J[ridx[2], u0 + ii] -= 0.5 * tk * a * cp
-                    J[ridx[3], u0 + ii] += 0.5 * tk * a * sp
-                    dFa = np.array([sp, cp])  # ∂(v̇r, v̇t)/∂a
-                    for k, si in enumerate((2, 3)):
-                        J[ridx[si], L.a0] -= 0.5 * tk * dFa[k] * da["a0"]
-                        J[ridx[si], L.c] -= 0.5 * tk * dFa[k] * da["c"]
-                        J[ridx[si], L.t + p] -= 0.5 * tk * dFa[k] * da["t"] * s
-                        for q in before:
-                            J[ridx[si], L.t + q] -= 0.5 * tk * dFa[k] * da["t"]
-            row0 += 4 * n
-        # continuity between arcs
-        for p in range(len(L.pattern) - 1):
-            Xa, Xb = L.X(z, p), L.X(z, p + 1)
-            rows.append(Xa[:, -1] - Xb[:, 0])
-            if jac:
-                na, nb = L.n[p], L.n[p + 1]
-                for si in range(4):
-                    J[row0 + si, L.xs[p] + si * na + na - 1] = 1.0
-                    J[row0 + si, L.xs[p + 1] + si * nb] = -1.0
-            row0 += 4
-        # departure state
-        X0 = L.X(z, 0)
-        rows.append(X0[:, 0] - case.x0)
-        if jac:
-            for si in range(4):
-                J[row0 + si, L.xs[0] + si * L.n[0]] = 1.0
-        row0 += 4
-        # arrival
-        last = len(L.pattern) - 1
-        Xf = L.X(z, last)
-        fr = case.final_rows()
-        rows.append(Xf[fr, -1] - case.final_values()[fr])
-        if jac:
-            nl = L.n[last]
-            for k, si in enumerate(fr):
-                J[row0 + k, L.xs[last] + si * nl + nl - 1] = 1.0
-        row0 += len(fr)
-        # trip time
-        rows.append(np.array([sum(z[L.t + p] for p in range(len(L.pattern))) - case.T]))
-        if jac:
-            J[row0, L.t:L.t + len(L.pattern)] = 1.0
-        del jrows
-        return np.concatenate(rows), J
+    L = _Layout(pattern, nodes)
+    z = cs.SX.sym("z", L.size)
+    p = cs.SX.sym("p", 15 + L.size)
+    T, x0, x1, kappa, dn, g, mu_min = p[0], p[1:5], p[5:9], p[9], p[10], p[11], p[12]
+    rho, z_ref = p[14], p[15:]
+    a0, c = z[L.a0], z[L.c]
+    t = [z[L.t + q] for q in range(len(pattern))]
+    cons = []
+    ell0 = 0  # powered time before the current arc
+    Xs = []
+    units = []
+    for q, kind in enumerate(pattern):
+        n = nodes[q]
+        tau, _, D = _lgl(n)
+        X = cs.reshape(z[L.xs[q]:L.xs[q] + 4 * n], n, 4).T
+        Xs.append(X)
+        if kind == "B":
+            ur = z[L.us[q]:L.us[q] + n].T
+            ut = z[L.us[q] + n:L.us[q] + 2 * n].T
+            units.append((ur * ur + ut * ut - 1.0).T)
+            s = cs.DM(0.5 * (tau + 1.0)).T
+            mu = 1.0 - a0 / c * (ell0 + t[q] * s)
+            a = a0 / mu
+            F = _cs_rhs(cs, X, a * ur, a * ut, g)
+            ell0 = ell0 + t[q]
+        else:
+            F = _cs_rhs(cs, X, 0.0, 0.0, g)
+        defect = cs.mtimes(X, cs.DM(D.T)) - 0.5 * t[q] * F
+        cons.append(cs.reshape(defect.T, -1, 1))
+    for q in range(len(pattern) - 1):
+        cons.append(Xs[q][:, -1] - Xs[q + 1][:, 0])
+    cons.append(Xs[0][:, 0] - x0)
+    for i in final_rows:
+        cons.append(Xs[-1][i, -1] - x1[i])
+    cons.append(sum(t) - T)
+    n_eq = sum(int(cc.numel()) for cc in cons)
+    n_u = sum(int(cc.numel()) for cc in units)
+    cons.extend(units)  # |u|² − 1 ≤ 0: convex; active at the optimum (no thrust is wasted)
+    tp = ell0
+    cons.append(1.0 - a0 / c * tp - mu_min)
+    w = p[13]  # 0: −μL (the F615 objective); 1: a0 (least thrust for fixed arcs, first stage)
+    f = (1.0 - w) * (-1.0 + a0 * tp / c + kappa * a0 * (c * c + dn * dn) / c) + w * 10.0 * a0
+    f = f + rho * cs.sumsqr(z - z_ref)  # proximal term: a first solve with ρ > 0 is well posed
+    opts = dict(_IPOPT_OPTS)
+    opts["ipopt.mu_init"] = mu_init
+    if warm:
+        opts["ipopt.warm_start_init_point"] = "yes"
+        opts["ipopt.warm_start_bound_push"] = 1e-9
+        opts["ipopt.warm_start_mult_bound_push"] = 1e-9
+    opts.update(_EXTRA)
+    solver = cs.nlpsol("ct", "ipopt", {"x": z, "p": p, "f": f, "g": cs.vertcat(*cons)}, opts)
+    lbg = np.concatenate((np.zeros(n_eq), np.full(n_u, -np.inf), [0.0]))
+    ubg = np.concatenate((np.zeros(n_eq), np.zeros(n_u), [np.inf]))
+    lbx = np.full(L.size, -np.inf)
+    for q in range(len(pattern)):
+        lbx[L.xs[q]:L.xs[q] + nodes[q]] = 0.05  # r > 0
+        lbx[L.t + q] = 0.0
+    lbx[L.a0] = 1e-6
+    lbx[L.c] = 0.05
+    out = (solver, L, lbg, ubg, lbx, np.full(L.size, np.inf))
+    _SOLVERS[key] = out
+    return out
 
-    def _n_eq(self):
-        L = self.L
-        return (4 * sum(L.n) + 4 * (len(L.pattern) - 1) + 4 + len(self.case.final_rows()) + 1)
 
-    # inequality: final mass fraction ≥ μ_min
-    def ineq(self, z):
-        L = self.L
-        tp = sum(z[L.t + p] for p in self.burns)
-        return np.array([1.0 - z[L.a0] / z[L.c] * tp - self.mu_min])
+def _params(case, kappa=0.0, dn=0.0, mu_min=0.05, stage1=False):
+    xf = case.final_values()
+    return np.concatenate(([case.T], case.x0, xf, [kappa, dn, case.g, mu_min, float(stage1)]))
 
-    def ineq_jac(self, z):
-        L = self.L
-        a0, c = z[L.a0], z[L.c]
-        tp = sum(z[L.t + p] for p in self.burns)
-        J = np.zeros((1, L.size))
-        J[0, L.a0] = -tp / c
-        J[0, L.c] = a0 * tp / c**2
-        for p in self.burns:
-            J[0, L.t + p] = -a0 / c
-        return J
 
-    def bounds(self):
-        L = self.L
-        lo = np.full(L.size, -np.inf)
-        hi = np.full(L.size, np.inf)
-        for p in range(len(L.pattern)):
-            X = np.arange(L.xs[p], L.xs[p] + 4 * L.n[p])
-            lo[X[: L.n[p]]] = 0.05  # r > 0
-            lo[L.t + p] = 0.0
-        lo[L.a0] = 1e-5
-        lo[L.c] = 0.05
-        return list(zip(lo, hi, strict=True))
+def _solve_nlp(case, pattern, nodes, z0, kappa, dn, mu_init=1e-4, stage1=False, rho=1e-3):
+    """IPOPT solves; returns (z, objective, success, max constraint violation).
+
+    First with a proximal term ρ |z − z0|² (the Hessian is singular in the steering at a start
+    without multipliers, and the first Newton step would leave for an all-burn answer),
+    then without it, warm-started with the multipliers: the exact F615 optimum.
+    ``stage1``: arc durations and C held at their values in ``z0``, least a0 sought.
+    """
+    fr = tuple(case.final_rows())
+    solver, L, lbg, ubg, lbx, ubx = _ct_solver(pattern, tuple(nodes), fr, mu_init)
+    if stage1:
+        lbx, ubx = lbx.copy(), ubx.copy()
+        fixed = [L.c] + [L.t + q for q in range(len(pattern))]
+        lbx[fixed] = ubx[fixed] = z0[fixed]
+    prm = np.concatenate((_params(case, kappa, dn, stage1=stage1), [rho], z0))
+    sol = solver(x0=z0, p=prm, lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
+    if rho > 0:
+        warm, *_ = _ct_solver(pattern, tuple(nodes), fr, 1e-9, warm=True)
+        prm[14] = 0.0
+        sol = warm(x0=sol["x"], lam_x0=sol["lam_x"], lam_g0=sol["lam_g"], p=prm, lbg=lbg,
+                   ubg=ubg, lbx=lbx, ubx=ubx)
+        solver = warm
+    stats = solver.stats()
+    g = np.asarray(sol["g"]).ravel()
+    viol = float(np.max(np.maximum(lbg - g, g - ubg)))
+    return np.asarray(sol["x"]).ravel(), float(sol["f"]), bool(stats["success"]), viol
+
+
+def _relaxed_solver(n_seg: int, final_rows: tuple):
+    """Single-arc relaxed-throttle F615 NLP on a uniform trapezoidal mesh (smoothed bang-bang).
+
+    States (r, θ, vr, vt, μ) at n_seg + 1 nodes; controls u = (ur, ut) with |u| ≤ σ ≤ 1
+    (thrust a0 u/μ, mass flow −(a0/C) σ). Objective −μL + ε ∫σ² dt with ε = p[13]; ε → 0 is
+    the bang-bang problem. Gives the switching structure and the start of the exact solve.
+    """
+    key = ("relaxed", n_seg, final_rows)
+    if key in _SOLVERS:
+        return _SOLVERS[key]
+    import casadi as cs
+
+    n = n_seg + 1
+    nz = 8 * n + 2
+    z = cs.SX.sym("z", nz)
+    p = cs.SX.sym("p", 14)
+    T, x0, x1, kappa, dn, g, mu_min, eps = (p[0], p[1:5], p[5:9], p[9], p[10], p[11], p[12],
+                                            p[13])
+    X = cs.reshape(z[:5 * n], n, 5).T
+    ur, ut, sg = z[5 * n:6 * n].T, z[6 * n:7 * n].T, z[7 * n:8 * n].T
+    a0, c = z[8 * n], z[8 * n + 1]
+    mu = X[4, :]
+    F = cs.vertcat(_cs_rhs(cs, X[:4, :], a0 * ur / mu, a0 * ut / mu, g), -a0 / c * sg)
+    h = T / n_seg
+    defect = X[:, 1:] - X[:, :-1] - 0.5 * h * (F[:, 1:] + F[:, :-1])
+    cons = [cs.reshape(defect.T, -1, 1), X[:4, 0] - x0, X[4, 0] - 1.0]
+    for i in final_rows:
+        cons.append(X[i, -1] - x1[i])
+    n_eq = sum(int(cc.numel()) for cc in cons)
+    cons.append((sg * sg - ur * ur - ut * ut).T)  # ≥ 0
+    cons.append(X[4, -1] - mu_min)
+    wq = np.ones(n)
+    wq[[0, -1]] = 0.5
+    f = (-X[4, -1] + kappa * a0 * (c * c + dn * dn) / c
+         + eps * h * cs.mtimes(sg * sg, cs.DM(wq)))
+    solver = cs.nlpsol("relaxed", "ipopt", {"x": z, "p": p, "f": f, "g": cs.vertcat(*cons)},
+                       dict(_IPOPT_OPTS, **{"ipopt.mu_init": 1e-3}))
+    lbg = np.zeros(n_eq + n + 1)
+    ubg = np.concatenate((np.zeros(n_eq), np.full(n + 1, np.inf)))
+    lbx = np.full(nz, -np.inf)
+    ubx = np.full(nz, np.inf)
+    lbx[:n] = 0.05
+    lbx[4 * n:5 * n] = 0.01
+    lbx[7 * n:8 * n] = 0.0
+    ubx[7 * n:8 * n] = 1.0
+    lbx[8 * n] = 1e-6
+    lbx[8 * n + 1] = 0.05
+    out = (solver, lbg, ubg, lbx, ubx)
+    _SOLVERS[key] = out
+    return out
+
+
+def _relaxed_solve(case, t_h, X_h, u_h, a0, c, kappa, dn, n_seg=120, eps_seq=(3e-2, 3e-3, 0.0)):
+    """Smoothed bang-bang continuation (ε → 0) from a variable-thrust history.
+
+    Returns the last converged (t, X (5, n), u (2, n), σ, a0, C) or None.
+    """
+    solver, lbg, ubg, lbx, ubx = _relaxed_solver(n_seg, tuple(case.final_rows()))
+    n = n_seg + 1
+    t = np.linspace(0.0, case.T, n)
+    Xg = np.array([np.interp(t, t_h, X_h[i]) for i in range(4)])
+    ur = np.interp(t, t_h, u_h[0])
+    ut = np.interp(t, t_h, u_h[1])
+    amag = np.hypot(ur, ut)
+    amax = max(float(amag.max()), 1e-12)
+    sg = amag / amax
+    mu = 1.0 - a0 / c * np.concatenate(([0.0], np.cumsum(0.5 * (sg[1:] + sg[:-1]) * np.diff(t))))
+    mu = np.maximum(mu, 0.2)
+    z = np.concatenate((Xg.ravel(), mu, ur / amax, ut / amax, sg, [a0, c]))
+    best = None
+    for eps in eps_seq:
+        prm = _params(case, kappa, dn)
+        prm[13] = eps
+        sol = solver(x0=z, p=prm, lbg=lbg, ubg=ubg, lbx=lbx, ubx=ubx)
+        g = np.asarray(sol["g"]).ravel()
+        viol = float(np.max(np.abs(g[: lbg.size - n - 1])))
+        if viol > 1e-7:
+            break
+        z = np.asarray(sol["x"]).ravel()
+        best = z
+    if best is None:
+        return None
+    z = best
+    X = z[:5 * n].reshape(5, n)
+    return t, X, np.array([z[5 * n:6 * n], z[6 * n:7 * n]]), z[7 * n:8 * n], z[8 * n], z[8 * n + 1]
+
+
+def _arcs_from_throttle(t, sg, T, min_frac=0.01):
+    """Burn/coast pattern and arc durations from a relaxed throttle history (σ ≥ 0.5 = on)."""
+    on = sg >= 0.5
+    edges = np.flatnonzero(np.diff(on.astype(int))) if on.size > 1 else np.array([], int)
+    sw = [t[i] + (0.5 - sg[i]) * (t[i + 1] - t[i]) / (sg[i + 1] - sg[i]) for i in edges]
+    bounds = [0.0] + sw + [T]
+    kinds = []
+    state = bool(on[0])
+    for _ in range(len(bounds) - 1):
+        kinds.append("B" if state else "C")
+        state = not state
+    durs = np.diff(bounds)
+    keep_k, keep_d = [], []
+    for k, dd in zip(kinds, durs, strict=True):
+        if dd < min_frac * T and keep_d:  # a sliver: merge into its neighbour
+            keep_d[-1] += dd
+            continue
+        if keep_k and keep_k[-1] == k:
+            keep_d[-1] += dd
+        else:
+            keep_k.append(k)
+            keep_d.append(dd)
+    return "".join(keep_k), list(keep_d)
 
 
 # --------------------------------------------------------------------------------------------
 # Variable-thrust estimate (single arc, min ∫a² dt), the guess builder and an independent check
 # --------------------------------------------------------------------------------------------
 
-def _vt_solve(case: _Case, n: int, guess_hist=None, theta_f_guess=None):
-    """Collocated min ∫a² dt; returns (J_canonical, t, X, ar, at, ok)."""
-    from scipy.optimize import minimize
+def _vt_solver(n: int, final_rows: tuple):
+    key = ("vt", n, final_rows)
+    if key in _SOLVERS:
+        return _SOLVERS[key]
+    import casadi as cs
 
     tau, w, D = _lgl(n)
+    z = cs.SX.sym("z", 6 * n)
+    p = cs.SX.sym("p", 14)
+    T, x0, x1, g = p[0], p[1:5], p[5:9], p[11]
+    X = cs.reshape(z[:4 * n], n, 4).T
+    ar, at = z[4 * n:5 * n].T, z[5 * n:].T
+    F = _cs_rhs(cs, X, ar, at, g)
+    cons = [cs.reshape((cs.mtimes(X, cs.DM(D.T)) - 0.5 * T * F).T, -1, 1), X[:, 0] - x0]
+    for i in final_rows:
+        cons.append(X[i, -1] - x1[i])
+    f = 0.5 * T * cs.mtimes(ar * ar + at * at, cs.DM(w))
+    solver = cs.nlpsol("vt", "ipopt", {"x": z, "p": p, "f": f, "g": cs.vertcat(*cons)},
+                       _IPOPT_OPTS)
+    lbx = np.full(6 * n, -np.inf)
+    lbx[:n] = 0.05
+    out = (solver, int(sum(int(cc.numel()) for cc in cons)), lbx)
+    _SOLVERS[key] = out
+    return out
+
+
+def _vt_solve(case: _Case, n: int, guess_hist=None, theta_f_guess=None):
+    """Collocated min ∫a² dt; returns (J_canonical, t, X, ar, at, ok)."""
+    tau, _, _ = _lgl(n)
     T = case.T
     t = 0.5 * (tau + 1.0) * T
     if guess_hist is None:
         X, ar, at = _shape_guess(case, t, theta_f_guess)
     else:
         X, ar, at = guess_hist
-    fr = case.final_rows()
-    xf = case.final_values()
-    nx = 4 * n
-
-    def unpack(z):
-        return z[:nx].reshape(4, n), z[nx:nx + n], z[nx + n:]
-
-    def obj(z):
-        _, u1, u2 = unpack(z)
-        f = 0.5 * T * np.sum(w * (u1 * u1 + u2 * u2))
-        g = np.zeros_like(z)
-        g[nx:nx + n] = T * w * u1
-        g[nx + n:] = T * w * u2
-        return f, g
-
-    def cons(z):
-        Xz, u1, u2 = unpack(z)
-        F = _rhs(Xz, u1, u2, case.g)
-        return np.concatenate(((Xz @ D.T - 0.5 * T * F).ravel(), Xz[:, 0] - case.x0,
-                               Xz[fr, -1] - xf[fr]))
-
-    def cons_jac(z):
-        Xz, _, _ = unpack(z)
-        m = 4 * n + 4 + len(fr)
-        J = np.zeros((m, z.size))
-        dF = _rhs_dx(Xz, case.g)
-        ii = np.arange(n)
-        for si in range(4):
-            J[si * n:(si + 1) * n, si * n:(si + 1) * n] += D
-            for sj in range(4):
-                J[si * n + ii, sj * n + ii] -= 0.5 * T * dF[si, sj]
-        J[2 * n + ii, nx + ii] = -0.5 * T
-        J[3 * n + ii, nx + n + ii] = -0.5 * T
-        for si in range(4):
-            J[4 * n + si, si * n] = 1.0
-        for k, si in enumerate(fr):
-            J[4 * n + 4 + k, si * n + n - 1] = 1.0
-        return J
-
+    solver, m, lbx = _vt_solver(n, tuple(case.final_rows()))
     z0 = np.concatenate((X.ravel(), ar, at))
-    lo = np.full(z0.size, -np.inf)
-    lo[:n] = 0.05
-    res = minimize(obj, z0, jac=True, method="SLSQP",
-                   bounds=list(zip(lo, np.full(z0.size, np.inf), strict=True)),
-                   constraints=[{"type": "eq", "fun": cons, "jac": cons_jac}],
-                   options={"maxiter": 400, "ftol": 1e-12})
-    Xz, u1, u2 = unpack(res.x)
-    ok = bool(res.success) and np.max(np.abs(cons(res.x))) < 1e-8
-    return res.fun, t, Xz, u1, u2, ok
+    sol = solver(x0=z0, p=_params(case), lbg=0.0, ubg=0.0, lbx=lbx, ubx=np.inf)
+    zz = np.asarray(sol["x"]).ravel()
+    viol = float(np.max(np.abs(np.asarray(sol["g"]))))
+    ok = bool(solver.stats()["success"]) and viol < 1e-8
+    return (float(sol["f"]), t, zz[:4 * n].reshape(4, n), zz[4 * n:5 * n], zz[5 * n:], ok)
 
 
 def _shape_guess(case: _Case, t, theta_f=None):
@@ -461,15 +519,14 @@ def variable_thrust_estimate(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
 # Constant-thrust solve
 # --------------------------------------------------------------------------------------------
 
-def _nodes_for(pattern, durations, base=20):
-    """Nodes per arc: more for long arcs (canonical time ≈ radians of a 1-AU orbit)."""
-    return [int(min(48, max(base if k == "B" else 14, base * d / 2.0)))
-            for k, d in zip(pattern, durations, strict=True)]
+def _nodes_for(pattern, durations, base=24):
+    """Nodes per arc (fixed per arc kind, so that the compiled solver is reused)."""
+    return [base if k == "B" else 20 for k in pattern]
 
 
 def _build_guess(case, layout, hist, durations, a0, c):
     """NLP start from a time history (t, r, θ, vr, vt, ψ) and arc durations."""
-    t_h, X_h, psi_h = hist
+    t_h, X_h, u_h = hist
     z = np.zeros(layout.size)
     start = 0.0
     for p, kind in enumerate(layout.pattern):
@@ -478,24 +535,14 @@ def _build_guess(case, layout, hist, durations, a0, c):
         X = np.array([np.interp(tt, t_h, X_h[i]) for i in range(4)])
         z[layout.xs[p]:layout.xs[p] + 4 * layout.n[p]] = X.ravel()
         if kind == "B":
-            z[layout.us[p]:layout.us[p] + layout.n[p]] = np.interp(tt, t_h, psi_h)
+            u = np.array([np.interp(tt, t_h, u_h[0]), np.interp(tt, t_h, u_h[1])])
+            u /= np.maximum(np.hypot(u[0], u[1]), 1e-300)
+            z[layout.us[p]:layout.us[p] + 2 * layout.n[p]] = u.ravel()
         z[layout.t + p] = durations[p]
         start += durations[p]
     z[layout.a0] = a0
     z[layout.c] = c
     return z
-
-
-def _solve_nlp(case, layout, z0, kappa, dn, maxiter=300):
-    from scipy.optimize import minimize
-
-    nlp = _ConstantThrustNLP(case, layout, kappa, dn)
-    res = minimize(nlp.objective, z0, jac=True, method="SLSQP", bounds=nlp.bounds(),
-                   constraints=[{"type": "eq", "fun": nlp.eq, "jac": nlp.eq_jac},
-                                {"type": "ineq", "fun": nlp.ineq, "jac": nlp.ineq_jac}],
-                   options={"maxiter": maxiter, "ftol": 1e-12})
-    feas = float(np.max(np.abs(nlp.eq(res.x))))
-    return res, feas
 
 
 def _hist_from_result(guess: TransferResult, T):
@@ -544,8 +591,12 @@ def _gm_sizing(J_m2_s3, Tp_days, alpha_w, d):
     return float(opt.C), float(opt.a_0_m_s2)
 
 
-def _forward(case, layout, z, n_out=40):
-    """Re-integrate the found steering (DOP853), mass as a state, ∫(F/m)² alongside."""
+def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
+    """Re-integrate the found steering (DOP853), mass as a state, ∫(F/m)² alongside.
+
+    ``nodes=True``: sample at the arcs' LGL nodes and write the states into ``z`` (used to make
+    a dynamically consistent first guess).
+    """
     from scipy.integrate import solve_ivp
     from scipy.interpolate import BarycentricInterpolator
 
@@ -558,32 +609,37 @@ def _forward(case, layout, z, n_out=40):
         if tk <= 0.0:
             continue
         tau, _, _ = _lgl(layout.n[p])
+        g = case.g
         if kind == "B":
-            interp = BarycentricInterpolator(tau, layout.U(z, p))
+            interp = BarycentricInterpolator(tau, layout.U(z, p).T)
 
             def f(t, yy, t0=t0, tk=tk, interp=interp):
-                ps = float(interp(2.0 * (t - t0) / tk - 1.0))
-                a = a0 / yy[4]
-                d = _rhs(yy[:4].reshape(4, 1), np.array([a * math.sin(ps)]),
-                         np.array([a * math.cos(ps)]), case.g)[:, 0]
-                return np.concatenate((d, [-a0 / c, a * a]))
+                ur, ut = interp(2.0 * (t - t0) / tk - 1.0)
+                norm = math.hypot(ur, ut)
+                r, _, vr, vt, mu, _ = yy
+                a = a0 / mu
+                return [vr, vt / r, vt * vt / r - g / (r * r) + a * ur / norm,
+                        -vr * vt / r + a * ut / norm, -a0 / c, a * a]
         else:
             interp = None
 
             def f(t, yy):
-                d = _rhs(yy[:4].reshape(4, 1), 0.0, 0.0, case.g)[:, 0]
-                return np.concatenate((d, [0.0, 0.0]))
-        te = np.linspace(t0, t0 + tk, n_out)
-        sol = solve_ivp(f, (t0, t0 + tk), y, method="DOP853", rtol=1e-12, atol=1e-13,
+                r, _, vr, vt, _, _ = yy
+                return [vr, vt / r, vt * vt / r - g / (r * r), -vr * vt / r, 0.0, 0.0]
+        te = t0 + 0.5 * (tau + 1.0) * tk if nodes else np.linspace(t0, t0 + tk, n_out)
+        sol = solve_ivp(f, (t0, t0 + tk), y, method="DOP853", rtol=rtol, atol=rtol * 0.1,
                         t_eval=te)
-        if not sol.success:
+        if not sol.success or sol.y.shape[1] != te.size:
             return None
+        if nodes:
+            z[layout.xs[p]:layout.xs[p] + 4 * layout.n[p]] = sol.y[:4].ravel()
         y = sol.y[:, -1]
         ts.append(te)
         ys.append(sol.y)
         if kind == "B":
             acc.append(a0 / sol.y[4])
-            steer.append(interp(2.0 * (te - t0) / tk - 1.0))
+            uu = interp(2.0 * (te - t0) / tk - 1.0)
+            steer.append(np.arctan2(uu[:, 0], uu[:, 1]))
         else:
             acc.append(np.zeros(te.size))
             steer.append(np.full(te.size, np.nan))
@@ -711,39 +767,42 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
                               thrust="constant", r0_au=r0, r1_au=r1, n_burns=0, n_coasts=1,
                               C_km_s=float("nan"), mu_w=0.0)
 
-    # --- starts: burn-coast-burn (and burn-coast for a flyby) at a few powered fractions --
+    # --- smoothed bang-bang continuation: structure, switch times, a0 and C ---------------
+    C_km, a0_m = _gm_sizing(max(J_var * 1.1, 1e-6), 0.6 * T_days, alpha_w, d)
+    if not (math.isfinite(C_km) and math.isfinite(a0_m)):
+        C_km, a0_m = max(2 * d, 30.0), math.sqrt(J_var / (0.6 * T_days * 86400.0))
+    u_h = np.array([a_h * np.sin(psi_h), a_h * np.cos(psi_h)])
+    relaxed = _relaxed_solve(case, t_h, X_h[:4], u_h, a0_m / _AU_M_S2, C_km * 1e3 / _VU_M_S,
+                             kappa, dn)
+    if relaxed is None:
+        return _fail(r0, r1, T_days, kind, "the smoothed bang-bang continuation did not "
+                     "converge for this case")
+    t_r, X_r, u_r, sg_r, a0_r, c_r = relaxed
+    pattern, dur = _arcs_from_throttle(t_r, sg_r, T)
     if _patterns is not None:
-        patterns = list(_patterns)
-    else:
-        patterns = ["BCB"] if kind == "rendezvous" else ["BCB", "BC"]
+        pattern = _patterns[0]
+        dur = _durations_from_accel(t_h, a_h, T, pattern, 0.6)
+    nodes = _nodes_for(pattern, dur)
+    layout = _Layout(pattern, nodes)
+    z0 = _build_guess(case, layout, (t_r, X_r[:4], u_r), dur, a0_r, c_r)
+    z_try = z0.copy()
+    if _forward(case, layout, z_try, nodes=True, rtol=1e-10) is not None:
+        z0 = z_try  # dynamically consistent start: only the arrival is off
     best = None
-    fracs = (0.6, 0.45, 0.75)
-    tried = []
-    for pattern in patterns:
-        for frac in fracs:
-            dur = _durations_from_accel(t_h, a_h, T, pattern, frac)
-            C_km, a0_m = _gm_sizing(max(J_var * 1.1, 1e-6), frac * T_days, alpha_w, d)
-            if not (math.isfinite(C_km) and math.isfinite(a0_m)):
-                C_km, a0_m = max(2 * d, 30.0), math.sqrt(J_var / (frac * T_days * 86400.0))
-            layout = _Layout(pattern, _nodes_for(pattern, dur))
-            z0 = _build_guess(case, layout, (t_h, X_h, psi_h), dur, a0_m / _AU_M_S2,
-                              C_km * 1e3 / _VU_M_S)
-            res, feas = _solve_nlp(case, layout, z0, kappa, dn)
-            tried.append((pattern, frac, res.success, feas, res.fun))
-            if feas < 1e-8 and (best is None or res.fun < best[0].fun - 1e-10):
-                best = (res, layout, feas)
-        if best is not None and best[0].success:
-            # a good answer for this structure: try the next only if it might beat it
-            continue
+    for mu_init in (1e-6, 1e-3):
+        z, f, ok, viol = _solve_nlp(case, pattern, nodes, z0, kappa, dn, mu_init)
+        if viol < 1e-8 and (best is None or f < best[1] - 1e-10):
+            best = (z, f, ok, layout)
+        if ok and viol < 1e-8:
+            break
     if best is None:
         return _fail(r0, r1, T_days, kind, "the constant-thrust optimisation did not converge "
                      "(no start satisfied the equations of motion and arrival conditions)")
-    res, layout, feas = best
-    z = res.x
-    return _finish(case, layout, z, res, kappa, dn, r0, r1, T_days, kind, alpha_w)
+    z, f, ok, layout = best
+    return _finish(case, layout, z, ok, kappa, dn, r0, r1, T_days, kind)
 
 
-def _finish(case, layout, z, res, kappa, dn, r0, r1, T_days, kind, alpha_w):
+def _finish(case, layout, z, ok, kappa, dn, r0, r1, T_days, kind):
     a0, c = z[layout.a0], z[layout.c]
     durations = [z[layout.t + p] for p in range(len(layout.pattern))]
     tp = sum(dd for dd, k in zip(durations, layout.pattern, strict=True) if k == "B")
@@ -770,8 +829,8 @@ def _finish(case, layout, z, res, kappa, dn, r0, r1, T_days, kind, alpha_w):
     J_quad = yf[5] * _JU
     n_burns, n_coasts = _structure(layout.pattern, durations, case.T)
     reasons = []
-    if not res.success:
-        reasons.append(f"optimiser stopped: {res.message}")
+    if not ok:
+        reasons.append("the optimiser (IPOPT) did not report convergence")
     if miss_km > MISS_TOL_KM or miss_m_s > MISS_TOL_M_S:
         reasons.append(f"re-integration misses the target by {miss_km:.3g} km, "
                        f"{miss_m_s:.3g} m/s")
