@@ -277,6 +277,7 @@ def _solve_nlp(case, pattern, nodes, z0, kappa, dn, mu_init=1e-4, stage1=False, 
     if rho > 0:
         warm, *_ = _ct_solver(pattern, tuple(nodes), fr, 1e-9, warm=True)
         prm[14] = 0.0
+        lbg = np.where(np.isneginf(lbg), 0.0, lbg)  # now |u| = 1 exactly (constant thrust)
         sol = warm(x0=sol["x"], lam_x0=sol["lam_x"], lam_g0=sol["lam_g"], p=prm, lbg=lbg,
                    ubg=ubg, lbx=lbx, ubx=ubx)
         solver = warm
@@ -480,7 +481,7 @@ def _vt_multistart(case: _Case, n=40):
         mean_rate = 0.5 * (math.sqrt(case.g / case.r0**3) + case.n1)
         k0 = round((mean_rate * case.T - base) / (2 * math.pi))
         starts = [base + 2 * math.pi * k for k in (k0 - 1, k0, k0 + 1)
-                  if base + 2 * math.pi * k > 0]
+                  if base + 2 * math.pi * k >= 0]
     for thf in starts:
         case.theta_f = thf
         out = _vt_solve(case, n, theta_f_guess=thf)
@@ -491,28 +492,36 @@ def _vt_multistart(case: _Case, n=40):
 
 
 def variable_thrust_estimate(r0_au, r1_au, T_days, *, kind="rendezvous", phase_deg=None,
-                             nodes=40):
+                             nodes=40, _gravity=1.0) -> TransferResult:
     """Own variable-thrust (power-limited, min J = ∫a² dt) estimate between circular orbits.
 
-    A single-arc LGL collocation solved with SLSQP, free final polar angle unless
-    ``phase_deg`` is given. Used as the cold-start guess of
-    :func:`constant_thrust_transfer` and as an independent lower bound on its J.
+    A single-arc LGL collocation (CasADi/IPOPT), free final polar angle unless ``phase_deg``
+    is given (then the best of three revolution counts). It is the cold-start seed of
+    :func:`constant_thrust_transfer` and an independent lower bound on its J. The histories
+    are the collocation nodes (no forward re-integration: miss fields are NaN); the full
+    variable-thrust solver is ``transfers.min_J_transfer``.
 
-    Returns
-    -------
-    (J [m²/s³], transfer angle [deg]) or (nan, nan) if it did not converge.
-
-    >>> J, ang = variable_thrust_estimate(1.0, 1.0, 100.0, phase_deg=0.0)
-    >>> abs(J) < 1e-9
-    True
+    >>> r = variable_thrust_estimate(1.0, 1.0, 100.0, phase_deg=0.0)
+    >>> abs(r.J) < 1e-9, r.converged
+    (True, True)
     """
     case = _Case(float(r0_au), float(r1_au), float(T_days) / _TU_DAYS, kind,
-                 None if phase_deg is None else math.radians(phase_deg))
+                 None if phase_deg is None else math.radians(phase_deg), g=_gravity)
     best = _vt_multistart(case, nodes)
+    nan = float("nan")
     if best is None:
-        return float("nan"), float("nan")
-    (Jc, _, X, *_), _ = best
-    return float(Jc * _JU), float(math.degrees(X[1, -1]))
+        return _fail(float(r0_au), float(r1_au), float(T_days), kind,
+                     "the variable-thrust estimate did not converge", thrust="variable")
+    (Jc, t, X, ar, at, _), _ = best
+    v_inf = 0.0 if kind == "rendezvous" else float(
+        np.hypot(X[2, -1], X[3, -1] - case.x1[3]) * _VU_M_S / 1e3)
+    return TransferResult(
+        J=float(Jc * _JU), T_days=float(T_days), T_powered_days=float(T_days),
+        phase_deg=math.degrees(X[1, -1] - case.n1 * case.T) % 360.0,
+        transfer_angle_deg=math.degrees(X[1, -1]), v_inf_km_s=v_inf, miss_km=nan, miss_m_s=nan,
+        converged=True, reason="", kind=kind, thrust="variable", r0_au=float(r0_au),
+        r1_au=float(r1_au), t_days=t * _TU_DAYS, r_au=X[0], theta_rad=X[1],
+        a_m_s2=np.hypot(ar, at) * _AU_M_S2, steer_rad=np.arctan2(ar, at))
 
 
 # --------------------------------------------------------------------------------------------
@@ -601,6 +610,7 @@ def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
     from scipy.interpolate import BarycentricInterpolator
 
     a0, c = z[layout.a0], z[layout.c]
+    g = case.g
     y = np.concatenate((case.x0, [1.0, 0.0]))  # r, θ, vr, vt, μ, ∫a²
     ts, ys, acc, steer = [], [], [], []
     t0 = 0.0
@@ -609,7 +619,6 @@ def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
         if tk <= 0.0:
             continue
         tau, _, _ = _lgl(layout.n[p])
-        g = case.g
         if kind == "B":
             interp = BarycentricInterpolator(tau, layout.U(z, p).T)
 
@@ -678,12 +687,12 @@ def _structure(pattern, durations, T):
     return merged.count("B"), merged.count("C")
 
 
-def _fail(r0, r1, T_days, kind, reason, **extra):
+def _fail(r0, r1, T_days, kind, reason, thrust="constant", **extra):
     nan = float("nan")
     return TransferResult(J=nan, T_days=T_days, T_powered_days=nan, phase_deg=nan,
                           transfer_angle_deg=nan, v_inf_km_s=nan, miss_km=extra.get("miss_km", nan),
                           miss_m_s=extra.get("miss_m_s", nan), converged=False, reason=reason,
-                          kind=kind, thrust="constant", r0_au=r0, r1_au=r1, n_burns=0, n_coasts=0)
+                          kind=kind, thrust=thrust, r0_au=r0, r1_au=r1, n_burns=0, n_coasts=0)
 
 
 def _check_inputs(r0_au, r1_au, T_days, kind, phase_deg, alpha_w, d):
