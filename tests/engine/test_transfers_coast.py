@@ -1,0 +1,215 @@
+"""Constant-thrust transfers with optimum coast (deck F615 problem, issue 9 item 2)."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize
+
+from lowthrust_tui.engine.heliocentric import heliocentric_requirement
+from lowthrust_tui.engine.planets import get_planet
+from lowthrust_tui.engine.thrusters import thruster_efficiency
+from lowthrust_tui.engine.transfers import AU_KM, TransferResult
+from lowthrust_tui.engine.transfers_coast import (
+    MISS_TOL_KM,
+    MISS_TOL_M_S,
+    constant_thrust_transfer,
+    j_quadrature,
+    variable_thrust_estimate,
+)
+
+R_EARTH = get_planet("earth").distance_au
+R_JUPITER = get_planet("jupiter").distance_au
+R_MERCURY = get_planet("mercury").distance_au
+R_SATURN = get_planet("saturn").distance_au
+
+
+@pytest.fixture(scope="module")
+def jupiter():
+    return {T: constant_thrust_transfer(R_EARTH, R_JUPITER, T) for T in (450.0, 600.0, 900.0)}
+
+
+@pytest.fixture(scope="module")
+def saturn_flyby():
+    return constant_thrust_transfer(R_EARTH, R_SATURN, 900.0, kind="flyby")
+
+
+@pytest.fixture(scope="module")
+def mercury():
+    return constant_thrust_transfer(R_EARTH, R_MERCURY, 120.0)
+
+
+def _identity_J(r: TransferResult, alpha_w=5.0, d=20.0):
+    """J = a0 C (1/μ1 − 1) from the reported C, μw and T_HP alone (Eqs. 1, 12)."""
+    C = r.C_km_s * 1e3
+    eta = thruster_efficiency(r.C_km_s, d)
+    a0 = 2.0 * eta * r.mu_w / (alpha_w * 1e-3 * C)  # Eq. (12) at μ = 1 [m/s²]
+    mu1 = 1.0 - a0 * r.T_powered_days * 86400.0 / C
+    return a0 * C * (1.0 / mu1 - 1.0)
+
+
+def test_result_fields(jupiter, saturn_flyby):
+    r = jupiter[600.0]
+    assert isinstance(r, TransferResult)
+    assert r.converged and r.reason == ""
+    assert r.thrust == "constant" and r.kind == "rendezvous"
+    assert (r.n_burns, r.n_coasts) == (2, 1)  # burn, coast, burn
+    assert 0 < r.T_powered_days < r.T_days
+    assert r.v_inf_km_s == 0.0
+    assert saturn_flyby.converged
+    assert saturn_flyby.v_inf_km_s > 0
+    assert saturn_flyby.n_coasts >= 1
+
+
+def test_forward_reintegration_hits(jupiter, saturn_flyby, mercury):
+    for r in (*jupiter.values(), saturn_flyby, mercury):
+        assert r.converged, r.reason
+        # well inside the acceptance limits: 1e-7 AU is 15 km
+        assert r.miss_km < 0.01 * MISS_TOL_KM
+        assert r.miss_m_s < 0.01 * MISS_TOL_M_S
+        # the history ends at the target radius
+        assert abs(r.r_au[-1] - r.r1_au) * AU_KM < 0.01 * MISS_TOL_KM
+
+
+def test_constant_thrust_identity(jupiter, saturn_flyby, mercury):
+    """J = F C (1/m_f − 1/m_0): the quadrature of (F/m)² along the re-integrated history,
+    against the identity evaluated from the reported C, μw and T_HP only."""
+    for r in (*jupiter.values(), saturn_flyby, mercury):
+        jq = j_quadrature(r)
+        assert jq == pytest.approx(r.J, rel=1e-6)
+        assert _identity_J(r) == pytest.approx(jq, rel=1e-6)
+
+
+def test_constant_thrust_never_cheaper_than_variable(jupiter, saturn_flyby, mercury):
+    cases = [(R_JUPITER, T, "rendezvous", r) for T, r in jupiter.items()]
+    cases += [(R_SATURN, 900.0, "flyby", saturn_flyby), (R_MERCURY, 120.0, "rendezvous", mercury)]
+    for r1, T, kind, r in cases:
+        v = variable_thrust_estimate(R_EARTH, r1, T, kind=kind)
+        assert v.converged
+        assert r.J > v.J
+    try:
+        from lowthrust_tui.engine.transfers import min_J_transfer
+    except ImportError:
+        return
+    v = min_J_transfer("earth", "jupiter", 600.0)
+    if v.converged:
+        assert jupiter[600.0].J > v.J
+
+
+def test_J_falls_with_trip_time(jupiter):
+    Ts = sorted(jupiter)
+    J = [jupiter[T].J for T in Ts]
+    assert all(a > b for a, b in zip(J, J[1:], strict=False))
+
+
+def _rocket_1d_optimum(D_m, T_s, alpha_w, d_km_s):
+    """Independent field-free optimum: rest to rest over D with constant thrust, burn, coast,
+    burn, from the closed-form rocket kinematics (v = C ln(μa/μ), its time integral), payload
+    μL = μf − αw a0 C/(2η) maximised over (a0, C, τ1) by scipy SLSQP. Rest-to-rest needs equal
+    Δv in both burns: μ at the end of the first burn is √μf."""
+    kappa = alpha_w * 1e-3 / 2.0
+
+    def parts(x):
+        a0, c, tau1 = x
+        b = a0 / c
+        mm = 1.0 - b * tau1
+        mf = mm * mm
+        tau2 = (mm - mf) / b
+        v1 = c * math.log(1.0 / mm)
+        x1 = (c / b) * ((1.0 - mm) - mm * math.log(1.0 / mm))
+        x2 = v1 * tau2 - (c / b) * ((mm - mf) - mf * math.log(mm / mf))
+        coast = T_s - tau1 - tau2
+        return mf, tau1 + tau2, x1 + v1 * coast + x2, coast
+
+    def payload(x):
+        a0, c, _ = x
+        eta = c * c / (c * c + (d_km_s * 1e3) ** 2)
+        return parts(x)[0] - kappa * a0 * c / eta
+
+    sc = np.array([1e-3, 1e4, 1e6])
+    res = minimize(lambda y: -payload(y * sc), np.array([1e-3, 6e4, 0.3 * T_s]) / sc,
+                   method="SLSQP",
+                   constraints=[{"type": "eq", "fun": lambda y: parts(y * sc)[2] / D_m - 1.0},
+                                {"type": "ineq", "fun": lambda y: parts(y * sc)[3] / T_s}],
+                   bounds=[(1e-3, 100), (0.1, 100), (1e-3, 10)],
+                   options={"ftol": 1e-15, "maxiter": 500})
+    assert res.success
+    a0, c, _ = res.x * sc
+    mf, tp, _, _ = parts(res.x * sc)
+    return a0 * c * (1.0 / mf - 1.0), tp / 86400.0, c / 1e3
+
+
+def test_field_free_rest_to_rest():
+    """Gravity off, rest to rest over D = 0.5 AU in 200 days: the collocation reproduces the
+    independent closed-form-kinematics optimum; variable thrust gives 12 D²/T³."""
+    D_au, T_days = 0.5, 200.0
+    r = constant_thrust_transfer(1.0, 1.0 + D_au, T_days, phase_deg=0.0, _gravity=0.0)
+    assert r.converged, r.reason
+    J, tp, C = _rocket_1d_optimum(D_au * AU_KM * 1e3, T_days * 86400.0, 5.0, 20.0)
+    assert r.J == pytest.approx(J, rel=1e-6)
+    assert r.T_powered_days == pytest.approx(tp, rel=1e-6)
+    assert r.C_km_s == pytest.approx(C, rel=1e-5)
+    assert (r.n_burns, r.n_coasts) == (2, 1)
+    v = variable_thrust_estimate(1.0, 1.0 + D_au, T_days, phase_deg=0.0, _gravity=0.0)
+    D, T = D_au * AU_KM * 1e3, T_days * 86400.0
+    assert v.J == pytest.approx(12.0 * D**2 / T**3, rel=1e-9)
+    # constant thrust costs more; with little mass change the bound is 13.5 D²/T³
+    # (accelerate T/3, coast T/3, decelerate T/3); mass loss raises it further
+    assert r.J > 13.5 * D**2 / T**3 > v.J
+
+
+def test_given_phase_costs_no_less_than_free(jupiter):
+    free = jupiter[600.0]
+    given = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0, phase_deg=free.phase_deg + 20.0)
+    assert given.converged, given.reason
+    assert given.phase_deg == pytest.approx((free.phase_deg + 20.0) % 360.0, abs=1e-6)
+    assert given.J > free.J
+    # and at the free optimum's own phase it finds the same answer
+    same = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0, phase_deg=free.phase_deg)
+    assert same.J == pytest.approx(free.J, rel=1e-6)
+
+
+def test_variable_thrust_guess_gives_same_answer(jupiter):
+    v = variable_thrust_estimate(R_EARTH, R_JUPITER, 600.0)
+    r = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0, guess=v)
+    assert r.converged
+    assert r.J == pytest.approx(jupiter[600.0].J, rel=1e-6)
+
+
+def test_table_iv1_agreement(jupiter, saturn_flyby, mercury):
+    """Circular coplanar orbits against the handbook's elliptic-orbit fit (docs/transfers.md
+    gives the per-target figures): the powered time agrees closely, J is lower by the
+    amount the orbits' eccentricity and inclination explain (see the docs)."""
+    cases = [("jupiter", "rendezvous", 600.0, jupiter[600.0]),
+             ("saturn", "flyby", 900.0, saturn_flyby), ("mercury", "rendezvous", 120.0, mercury)]
+    for name, kind, T, r in cases:
+        h = heliocentric_requirement(name, kind, T)
+        assert r.T_powered_days == pytest.approx(h.T_HP, rel=0.05)
+        assert 0.75 < r.J / h.J_H < 1.0
+
+
+def test_same_orbit_costs_nothing():
+    r = constant_thrust_transfer(1.0, 1.0, 100.0, phase_deg=0.0)
+    assert r.converged and r.J == 0.0 and r.T_powered_days == 0.0
+
+
+def test_infeasible_is_nan_with_reason():
+    # Jupiter in 40 days: no thrust level leaves 5 % of the mass
+    r = constant_thrust_transfer(R_EARTH, R_JUPITER, 40.0)
+    assert not r.converged
+    assert math.isnan(r.J) and math.isnan(r.T_powered_days) and math.isnan(r.C_km_s)
+    assert r.reason
+
+
+@pytest.mark.parametrize("kwargs, word", [
+    ({"r0_au": -1.0}, "r0_au"), ({"T_days": float("nan")}, "T_days"),
+    ({"kind": "orbit"}, "kind"), ({"alpha_w": 0.0}, "alpha_w"), ({"d": -1.0}, "d "),
+    ({"phase_deg": float("inf")}, "phase_deg"),
+])
+def test_bad_input_is_one_line_error(kwargs, word):
+    args = {"r0_au": 1.0, "r1_au": 1.5, "T_days": 200.0}
+    args.update(kwargs)
+    with pytest.raises(ValueError) as e:
+        constant_thrust_transfer(args.pop("r0_au"), args.pop("r1_au"), args.pop("T_days"),
+                                 **args)
+    assert word in str(e.value) and "\n" not in str(e.value)
