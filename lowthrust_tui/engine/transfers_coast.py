@@ -168,7 +168,7 @@ class _Layout:
 
 
 _IPOPT_OPTS = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
-               "ipopt.tol": 1e-9, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 400}
+               "ipopt.tol": 1e-9, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 200}
 _SOLVERS: dict = {}
 _EXTRA: dict = {}
 
@@ -793,14 +793,16 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
         dur = _durations_from_accel(t_h, a_h, T, pattern, 0.6)
     nodes = _nodes_for(pattern, dur)
     layout = _Layout(pattern, nodes)
-    z0 = _build_guess(case, layout, (t_r, X_r[:4], u_r), dur, a0_r, c_r)
-    z_try = z0.copy()
-    if _forward(case, layout, z_try, nodes=True, rtol=1e-10) is not None:
-        z0 = z_try  # dynamically consistent start: only the arrival is off
+    z_raw = _build_guess(case, layout, (t_r, X_r[:4], u_r), dur, a0_r, c_r)
+    z_fwd = z_raw.copy()
+    if _forward(case, layout, z_fwd, nodes=True, rtol=1e-10) is None:
+        z_fwd = z_raw
     best = None
-    for mu_init in (1e-6, 1e-3):
-        z, f, ok, viol = _solve_nlp(case, pattern, nodes, z0, kappa, dn, mu_init)
-        if viol < 1e-8 and (best is None or f < best[1] - 1e-10):
+    # starts: the dynamically consistent one (only the arrival is off), then the relaxed
+    # solution's own states, with a stronger proximal term; keep the best that converged
+    for z0, rho in ((z_fwd, 1e-3), (z_raw, 1e-2), (z_fwd, 1e-1)):
+        z, f, ok, viol = _solve_nlp(case, pattern, nodes, z0, kappa, dn, 1e-6, rho=rho)
+        if viol < 1e-8 and (best is None or (ok and not best[2]) or f < best[1] - 1e-10):
             best = (z, f, ok, layout)
         if ok and viol < 1e-8:
             break
