@@ -80,31 +80,6 @@ def _lgl(n: int):
 
 
 # --------------------------------------------------------------------------------------------
-# Polar equations of motion and their partial derivatives (canonical units)
-# --------------------------------------------------------------------------------------------
-
-def _rhs(X, ar, at, g):
-    """ṙ, θ̇, v̇r, v̇t for states X = (r, θ, vr, vt) (4, N) and thrust acceleration (ar, at)."""
-    r, _, vr, vt = X
-    return np.array([vr, vt / r, vt * vt / r - g / (r * r) + ar, -vr * vt / r + at])
-
-
-def _rhs_dx(X, g):
-    """∂(ṙ, θ̇, v̇r, v̇t)/∂(r, θ, vr, vt): shape (4, 4, N)."""
-    r, _, vr, vt = X
-    J = np.zeros((4, 4, r.size))
-    J[0, 2] = 1.0
-    J[1, 0] = -vt / r**2
-    J[1, 3] = 1.0 / r
-    J[2, 0] = -vt * vt / r**2 + 2.0 * g / r**3
-    J[2, 3] = 2.0 * vt / r
-    J[3, 0] = vr * vt / r**2
-    J[3, 2] = -vt / r
-    J[3, 3] = -vr / r
-    return J
-
-
-# --------------------------------------------------------------------------------------------
 # Problem description
 # --------------------------------------------------------------------------------------------
 
@@ -170,7 +145,6 @@ class _Layout:
 _IPOPT_OPTS = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
                "ipopt.tol": 1e-9, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 200}
 _SOLVERS: dict = {}
-_EXTRA: dict = {}
 
 
 def _cs_rhs(cs, X, ar, at, g):
@@ -238,7 +212,6 @@ def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, wa
         opts["ipopt.warm_start_init_point"] = "yes"
         opts["ipopt.warm_start_bound_push"] = 1e-9
         opts["ipopt.warm_start_mult_bound_push"] = 1e-9
-    opts.update(_EXTRA)
     solver = cs.nlpsol("ct", "ipopt", {"x": z, "p": p, "f": f, "g": cs.vertcat(*cons)}, opts)
     lbg = np.concatenate((np.zeros(n_eq), np.full(n_u, -np.inf), [0.0]))
     ubg = np.concatenate((np.zeros(n_eq), np.zeros(n_u), [np.inf]))
@@ -709,8 +682,7 @@ def _check_inputs(r0_au, r1_au, T_days, kind, phase_deg, alpha_w, d):
 
 
 def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_deg=None,
-                             alpha_w=5.0, d=20.0, guess=None, _gravity=1.0, _x1=None,
-                             _patterns=None) -> TransferResult:
+                             alpha_w=5.0, d=20.0, guess=None, _gravity=1.0) -> TransferResult:
     """Constant-thrust transfer with optimum coast between coplanar circular orbits (deck F615).
 
     Thrust on or off, C constant, mass decreasing; C and μw chosen with the trajectory for
@@ -745,7 +717,7 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
     r0, r1, T_days = float(r0_au), float(r1_au), float(T_days)
     T = T_days / _TU_DAYS
     case = _Case(r0, r1, T, kind, None if phase_deg is None else math.radians(phase_deg),
-                 g=_gravity, x1=_x1)
+                 g=_gravity)
     kappa = alpha_w * 1e-3 * _AU_M_S2 * _VU_M_S / 2.0  # μw = κ a0 C/η (canonical a0, C)
     dn = d * 1e3 / _VU_M_S
 
@@ -788,9 +760,6 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
                      "converge for this case")
     t_r, X_r, u_r, sg_r, a0_r, c_r = relaxed
     pattern, dur = _arcs_from_throttle(t_r, sg_r, T)
-    if _patterns is not None:
-        pattern = _patterns[0]
-        dur = _durations_from_accel(t_h, a_h, T, pattern, 0.6)
     nodes = _nodes_for(pattern, dur)
     layout = _Layout(pattern, nodes)
     z_raw = _build_guess(case, layout, (t_r, X_r[:4], u_r), dur, a0_r, c_r)

@@ -1,0 +1,116 @@
+"""Constant-thrust transfer benchmark (issue 9 item 2): figures, not pass/fail tests.
+
+Run from the repository root:  python benchmarks/bench_transfers_coast.py  [--repeats N]
+
+Per case (Earth to Jupiter rendezvous 600 d, Mercury rendezvous 120 d, Saturn flyby 900 d),
+measured side by side in one process:
+
+- first call: includes building the CasADi/IPOPT solvers (once per structure and process);
+- cold: ``constant_thrust_transfer`` with no guess (own variable-thrust seed, then the smoothed
+  bang-bang continuation, then the exact multi-phase solve), solvers already built;
+- with guess: the same given a variable-thrust TransferResult (``min_J_transfer`` when the
+  ``vt`` solver is on the branch, else the module's own estimate), seed time not counted;
+- plain: the multi-phase burn-coast-burn NLP started directly from the variable-thrust
+  history (fractions 0.6/0.45/0.75 of powered time, closed-form GM sizing for a0 and C),
+  without the continuation: time, and the payload it reaches against the method's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import math
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import lowthrust_tui.engine.transfers_coast as tc  # noqa: E402
+from lowthrust_tui.engine.planets import get_planet  # noqa: E402
+
+CASES = [("jupiter", "rendezvous", 600.0), ("mercury", "rendezvous", 120.0),
+         ("saturn", "flyby", 900.0)]
+
+
+def best_time(func, repeats):
+    best, out = math.inf, None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = func()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def variable_guess(name, kind, T):
+    try:
+        from lowthrust_tui.engine.transfers import min_J_transfer
+    except ImportError:
+        min_J_transfer = None
+    if min_J_transfer is not None:
+        v = min_J_transfer("earth", name, T, kind=kind)
+        if v.converged:
+            return v, "min_J_transfer"
+    r0, r1 = get_planet("earth").distance_au, get_planet(name).distance_au
+    return tc.variable_thrust_estimate(r0, r1, T, kind=kind), "own estimate"
+
+
+def plain(r0, r1, T_days, kind, alpha_w=5.0, d=20.0):
+    """Multi-phase NLP from the variable-thrust history, no continuation: best of 3 starts."""
+    case = tc._Case(r0, r1, T_days / tc._TU_DAYS, kind, None)
+    (Jc, t_h, X_h, u1, u2, _), _ = tc._vt_multistart(case)
+    a_h = np.hypot(u1, u2)
+    kappa = alpha_w * 1e-3 * tc._AU_M_S2 * tc._VU_M_S / 2.0
+    dn = d * 1e3 / tc._VU_M_S
+    best = -math.inf
+    pattern = "BCB"
+    nodes = tc._nodes_for(pattern, [1, 1, 1])
+    layout = tc._Layout(pattern, nodes)
+    for frac in (0.6, 0.45, 0.75):
+        dur = tc._durations_from_accel(t_h, a_h, case.T, pattern, frac)
+        C, a0 = tc._gm_sizing(Jc * tc._JU * 1.1, frac * T_days, alpha_w, d)
+        z0 = tc._build_guess(case, layout, (t_h, X_h, np.array([u1, u2])), dur,
+                             a0 / tc._AU_M_S2, C * 1e3 / tc._VU_M_S)
+        z, f, ok, viol = tc._solve_nlp(case, pattern, nodes, z0, kappa, dn, 1e-6, rho=0.0)
+        if ok and viol < 1e-8:
+            best = max(best, -f)
+    return best
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+    print(f"# python {platform.python_version()}, {os.cpu_count()} cpus, "
+          f"load {os.getloadavg()[0]:.1f}")
+    print("| case | first call [s] | cold [s] | with guess [s] | plain [s] | cold / with guess "
+          "| plain / cold | μL method | μL plain | structure | J [m²/s³] | T_HP [d] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    r0 = get_planet("earth").distance_au
+    for name, kind, T in CASES:
+        r1 = get_planet(name).distance_au
+        tc._SOLVERS.clear()
+        t0 = time.perf_counter()
+        tc.constant_thrust_transfer(r0, r1, T, kind=kind)
+        first = time.perf_counter() - t0
+        guess, src = variable_guess(name, kind, T)
+        cold, r = best_time(functools.partial(tc.constant_thrust_transfer, r0, r1, T, kind=kind),
+                            args.repeats)
+        warm, _ = best_time(functools.partial(tc.constant_thrust_transfer, r0, r1, T, kind=kind,
+                                              guess=guess), args.repeats)
+        plain_t, mu_plain = best_time(functools.partial(plain, r0, r1, T, kind), 1)
+        eta = r.C_km_s**2 / (r.C_km_s**2 + 400.0)
+        a0 = 2 * eta * r.mu_w / (5e-3 * r.C_km_s * 1e3)
+        mu_L = 1 - a0 * r.T_powered_days * 86400 / (r.C_km_s * 1e3) - r.mu_w
+        print(f"| {name} {kind} {T:.0f} d | {first:.2f} | {cold:.2f} | {warm:.2f} ({src}) | "
+              f"{plain_t:.2f} | {cold / warm:.2f} | {plain_t / cold:.2f} | {mu_L:.5f} | "
+              f"{mu_plain:.5f} | {r.n_burns} burns, {r.n_coasts} coasts | {r.J:.3f} | "
+              f"{r.T_powered_days:.1f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
