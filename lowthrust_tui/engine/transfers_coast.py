@@ -722,20 +722,31 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
     dn = d * 1e3 / _VU_M_S
 
     # --- the variable-thrust seed ---------------------------------------------------------
+    best = None
     if guess is not None and getattr(guess, "converged", False) and len(guess.t_days) > 3:
-        t_h, X_h, psi_h, a_h = _hist_from_result(guess, T)
-        J_var = float(guess.J)
-        theta_f = X_h[1, -1]
-    else:
+        # re-solve the guess on the own mesh (a few iterations): exact velocities and controls
+        t_g, X_g, psi_g, a_g = _hist_from_result(guess, T)
+        if case.phase is not None:
+            base = case.phase + case.n1 * T
+            case.theta_f = base + 2 * math.pi * round((X_g[1, -1] - base) / (2 * math.pi))
+        tau, _, _ = _lgl(40)
+        tn = 0.5 * (tau + 1.0) * T
+        Xn = np.array([np.interp(tn, t_g, X_g[i]) for i in range(4)])
+        out = _vt_solve(case, 40, guess_hist=(Xn, np.interp(tn, t_g, a_g * np.sin(psi_g)),
+                                              np.interp(tn, t_g, a_g * np.cos(psi_g))))
+        if out[-1]:
+            best = (out, case.theta_f)
+        case.theta_f = None
+    if best is None:
         best = _vt_multistart(case)
-        if best is None:
-            return _fail(r0, r1, T_days, kind,
-                         "no variable-thrust first guess converged for this case")
-        (Jc, t_h, X_h, u1, u2, _), theta_f = best
-        psi_h = np.unwrap(np.arctan2(u1, u2))
-        a_h = np.hypot(u1, u2)
-        J_var = float(Jc * _JU)
-        theta_f = X_h[1, -1]
+    if best is None:
+        return _fail(r0, r1, T_days, kind,
+                     "no variable-thrust first guess converged for this case")
+    (Jc, t_h, X_h, u1, u2, _), theta_f = best
+    psi_h = np.unwrap(np.arctan2(u1, u2))
+    a_h = np.hypot(u1, u2)
+    J_var = float(Jc * _JU)
+    theta_f = X_h[1, -1]
     if case.phase is not None:
         base = case.phase + case.n1 * T
         case.theta_f = base + 2 * math.pi * round((theta_f - base) / (2 * math.pi))
