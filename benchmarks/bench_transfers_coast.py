@@ -68,7 +68,7 @@ def plain(r0, r1, T_days, kind, alpha_w=5.0, d=20.0):
     dn = d * 1e3 / tc._VU_M_S
     best = -math.inf
     pattern = "BCB"
-    nodes = tc._nodes_for(pattern, [1, 1, 1])
+    nodes = tc._nodes_for(pattern, [1.0, 1.0, 1.0])
     layout = tc._Layout(pattern, nodes)
     for frac in (0.6, 0.45, 0.75):
         dur = tc._durations_from_accel(t_h, a_h, case.T, pattern, frac)

@@ -501,9 +501,14 @@ def variable_thrust_estimate(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
 # Constant-thrust solve
 # --------------------------------------------------------------------------------------------
 
-def _nodes_for(pattern, durations, base=24):
-    """Nodes per arc (fixed per arc kind, so that the compiled solver is reused)."""
-    return [base if k == "B" else 20 for k in pattern]
+#: LGL nodes per arc of the exact solve (fixed per arc kind, so that the compiled solver is
+#: reused); 24/20 left 6-11 km misses on long Uranus coasts and failed on Mercury flybys.
+NODES = {"B": 36, "C": 24}
+
+
+def _nodes_for(pattern, durations):
+    """Nodes per arc."""
+    return [NODES[k] for k in pattern]
 
 
 def _build_guess(case, layout, hist, durations, a0, c):

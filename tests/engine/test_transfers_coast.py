@@ -213,3 +213,16 @@ def test_bad_input_is_one_line_error(kwargs, word):
         constant_thrust_transfer(args.pop("r0_au"), args.pop("r1_au"), args.pop("T_days"),
                                  **args)
     assert word in str(e.value) and "\n" not in str(e.value)
+
+
+def test_two_meshes_agree(jupiter, monkeypatch):
+    """Mesh convergence of the exact solve: a coarser LGL mesh gives the same J and T_HP."""
+    import lowthrust_tui.engine.transfers_coast as tc
+
+    monkeypatch.setattr(tc, "NODES", {"B": 28, "C": 20})
+    coarse = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0)
+    fine = jupiter[600.0]
+    assert coarse.converged
+    assert coarse.J == pytest.approx(fine.J, rel=1e-5)
+    assert coarse.T_powered_days == pytest.approx(fine.T_powered_days, rel=1e-5)
+    assert coarse.C_km_s == pytest.approx(fine.C_km_s, rel=1e-5)
