@@ -834,6 +834,9 @@ def _finish(case, layout, z, ok, kappa, dn, r0, r1, T_days, kind):
         reasons.append(f"J identity fails: quadrature {J_quad:.6g} vs F C(1/m_f-1/m_0) {J:.6g}")
     if not (0.0 < mu1 < 1.0):
         reasons.append("no propellant solution (terminal mass fraction outside 0..1)")
+    elif mu1 - mu_w <= 0.0:
+        reasons.append(f"no payload at this trip time (best μL = {mu1 - mu_w:.3g}: the "
+                       "powerplant outweighs what is left; αw too large for this trip)")
     converged = not reasons
     theta_f = float(yf[1])
     phase = math.degrees(theta_f - case.n1 * case.T) % 360.0

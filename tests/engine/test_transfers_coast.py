@@ -194,11 +194,11 @@ def test_same_orbit_costs_nothing():
 
 
 def test_infeasible_is_nan_with_reason():
-    # Jupiter in 40 days: no thrust level leaves 5 % of the mass
+    # Jupiter in 40 days: the best "solution" needs a powerplant heavier than the spacecraft
     r = constant_thrust_transfer(R_EARTH, R_JUPITER, 40.0)
     assert not r.converged
     assert math.isnan(r.J) and math.isnan(r.T_powered_days) and math.isnan(r.C_km_s)
-    assert r.reason
+    assert "no payload" in r.reason
 
 
 @pytest.mark.parametrize("kwargs, word", [
