@@ -3,7 +3,7 @@
 - variable thrust, power-limited, minimum J = ∫a² dt (acceleration unbounded): this module,
   :func:`min_J_transfer` and the trip-time sweep with its power-law fit :func:`heliocentric_table`;
 - constant thrust with optimum coast (the handbook's deck F615 problem): ``transfers_coast``
-  (``thrust="constant"`` dispatches there).
+  (``thrust="constant"`` dispatches there; it needs CasADi).
 
 Units at the interface: radii in AU, times in days, angles in degrees, J in m²/s³,
 speeds in km/s, miss distances in km and m/s. Internally the solvers use canonical units
@@ -802,8 +802,15 @@ def _constant(r0, r1, T, kind, phase_deg, alpha_w, d, guess):
         raise NotImplementedError(
             "constant-thrust transfers (engine.transfers_coast) are not available in this "
             "version; use thrust='variable'") from None
-    return constant_thrust_transfer(r0, r1, T, kind=kind, phase_deg=phase_deg,
-                                    alpha_w=alpha_w, d=d, guess=guess)
+    try:
+        return constant_thrust_transfer(r0, r1, T, kind=kind, phase_deg=phase_deg,
+                                        alpha_w=alpha_w, d=d, guess=guess)
+    except ModuleNotFoundError as exc:
+        if exc.name != "casadi":
+            raise
+        raise NotImplementedError(
+            "constant-thrust transfers need CasADi (pip install casadi); "
+            "use thrust='variable'") from None
 
 
 # --------------------------------------------------------------------------------------
