@@ -788,7 +788,9 @@ def min_J_transfer(origin, target, T_days, *, kind="rendezvous", thrust="variabl
         if not math.isfinite(phase_deg):
             raise ValueError(f"phase must be finite, got {phase_deg!r}")
     if thrust == "constant":
-        return _constant(r0, r1, T, kind, phase_deg, alpha_w, d, None)
+        seed = _solve_variable(r0, r1, T, kind, phase_deg)[0]
+        return _constant(r0, r1, T, kind, phase_deg, alpha_w, d,
+                         seed if seed.converged else None)
     return _solve_variable(r0, r1, T, kind, phase_deg)[0]
 
 
@@ -988,12 +990,16 @@ def heliocentric_table(origin, target, kind, T_days_array, thrust="variable", *,
     order = np.argsort(T_list, kind="stable")
     results = [None] * len(T_list)
     warm = None
-    prev = None
     for count, i in enumerate(order):
         T = T_list[i]
         if thrust == "constant":
-            res = _constant(r0, r1, T, kind, None, alpha_w, d, prev)
-            prev = res if res.converged else prev
+            # the variable-thrust solution of the same case (continued from its
+            # neighbour) seeds the constant-thrust solve
+            seed, loc = _solve_variable(r0, r1, T, kind, None, warm=warm,
+                                        scan=count % SCAN_EVERY == 0)
+            if loc is not None:
+                warm = loc
+            res = _constant(r0, r1, T, kind, None, alpha_w, d, seed if seed.converged else None)
         else:
             scan = count % SCAN_EVERY == 0 or count == len(T_list) - 1
             res, loc = _solve_variable(r0, r1, T, kind, None, warm=warm, scan=scan)
