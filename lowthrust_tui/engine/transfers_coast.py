@@ -31,6 +31,7 @@ import math
 
 import numpy as np
 
+from .sizing import variable_thrust_optimum
 from .transfers import AU_KM, MU_SUN_KM3_S2, TransferResult
 
 __all__ = ["constant_thrust_transfer", "variable_thrust_estimate", "j_quadrature",
@@ -763,6 +764,15 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
                               miss_m_s=0.0, converged=True, reason="", kind=kind,
                               thrust="constant", r0_au=r0, r1_au=r1, n_burns=0, n_coasts=1,
                               C_km_s=float("nan"), mu_w=0.0)
+
+    # --- a bound that needs no constant-thrust solve: ideal variable thrust (η = 1, Eq. 10)
+    # is an upper bound on the constant-thrust payload; beyond its αw,max there is none
+    vt_bound = variable_thrust_optimum(alpha_w, J_var, 1.0)
+    if not vt_bound.feasible:
+        return _fail(r0, r1, T_days, kind,
+                     f"no payload at this trip time: even ideal variable thrust (J = "
+                     f"{J_var:.4g} m²/s³) has αw,max = {vt_bound.alpha_w_max:.3g} kg/kW, "
+                     f"below αw = {alpha_w:g} kg/kW")
 
     # --- smoothed bang-bang continuation: structure, switch times, a0 and C ---------------
     C_km, a0_m = _gm_sizing(max(J_var * 1.1, 1e-6), 0.6 * T_days, alpha_w, d)
