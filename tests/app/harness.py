@@ -12,20 +12,17 @@ import sys
 
 from textual.app import App
 
+from lowthrust_tui.app.screens.calculators import CALCULATORS
+
 SCREENS = {
-    "tables": ("lowthrust_tui.app.screens.tables", "TablesScreen"),
-    "calculators": ("lowthrust_tui.app.screens.calculators", "CalculatorsScreen"),
-    "spirals": ("lowthrust_tui.app.screens.spirals", "SpiralScreen"),
-    "orbit-transfer": ("lowthrust_tui.app.screens.orbit_transfer", "OrbitTransferScreen"),
-    "offsets": ("lowthrust_tui.app.screens.offsets", "OffsetsScreen"),
-    "approach": ("lowthrust_tui.app.screens.approach", "ApproachScreen"),
-    "escape": ("lowthrust_tui.app.screens.escape", "EscapeScreen"),
-    "capture": ("lowthrust_tui.app.screens.capture", "CaptureScreen"),
+    "tables": "lowthrust_tui.app.screens.tables:TablesScreen",
+    "calculators": "lowthrust_tui.app.screens.calculators:CalculatorsScreen",
+    **{entry.name: entry.target for entry in CALCULATORS},
 }
 
 
 def screen_class(name: str):
-    module, cls = SCREENS[name]
+    module, _, cls = SCREENS[name].partition(":")
     return getattr(importlib.import_module(module), cls)
 
 

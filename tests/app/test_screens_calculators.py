@@ -8,24 +8,21 @@ import pytest
 from textual.app import App
 from textual.widgets import Input, Select
 
-from lowthrust_tui.app.screens import approach as approach_screen
-from lowthrust_tui.app.screens import capture as capture_screen
-from lowthrust_tui.app.screens import escape as escape_screen
-from lowthrust_tui.app.screens import offsets as offsets_screen
-from lowthrust_tui.app.screens import orbit_transfer as transfer_screen
-from lowthrust_tui.app.screens import spirals as spirals_screen
-from lowthrust_tui.app.screens.approach import ApproachScreen
-from lowthrust_tui.app.screens.calculators import (
-    CALCULATOR_MODULES,
-    CalculatorsScreen,
-    Param,
-    format_value,
-)
-from lowthrust_tui.app.screens.capture import CaptureScreen
-from lowthrust_tui.app.screens.escape import EscapeScreen
-from lowthrust_tui.app.screens.offsets import OffsetsScreen
-from lowthrust_tui.app.screens.orbit_transfer import OrbitTransferScreen
-from lowthrust_tui.app.screens.spirals import SpiralScreen
+from lowthrust_tui.app.screens.calculators import CALCULATORS, CalculatorsScreen
+from lowthrust_tui.app.screens.calculators import approach as approach_screen
+from lowthrust_tui.app.screens.calculators import capture as capture_screen
+from lowthrust_tui.app.screens.calculators import escape as escape_screen
+from lowthrust_tui.app.screens.calculators import offsets as offsets_screen
+from lowthrust_tui.app.screens.calculators import orbit_transfer as transfer_screen
+from lowthrust_tui.app.screens.calculators import spirals as spirals_screen
+from lowthrust_tui.app.screens.calculators.approach import ApproachScreen
+from lowthrust_tui.app.screens.calculators.base import CalculatorScreen
+from lowthrust_tui.app.screens.calculators.capture import CaptureScreen
+from lowthrust_tui.app.screens.calculators.escape import EscapeScreen
+from lowthrust_tui.app.screens.calculators.offsets import OffsetsScreen
+from lowthrust_tui.app.screens.calculators.orbit_transfer import OrbitTransferScreen
+from lowthrust_tui.app.screens.calculators.spirals import SpiralScreen
+from lowthrust_tui.calculators import Param
 from lowthrust_tui.engine import (
     PLANETS,
     approach_impulse,
@@ -42,6 +39,7 @@ from lowthrust_tui.engine import (
     spiral_requirement,
     zero_payload_limit,
 )
+from lowthrust_tui.quantities import format_value
 from tests.app.harness import ScreenTestApp, pilot_test, settle, settle_for_snapshot
 
 SIZE = (120, 40)
@@ -76,25 +74,21 @@ def assert_cell(app, cell_id: str, expected: float, rel: float = 1e-4) -> None:
         assert got == pytest.approx(expected, rel=rel, abs=1e-12), cell_id
 
 
-def test_screen_infos():
-    from lowthrust_tui.app.screens import calculators
-
-    assert calculators.SCREEN_INFO["name"] == "calculators"
+def test_the_registry_names_each_calculator_once():
     modules = (spirals_screen, transfer_screen, offsets_screen, approach_screen,
                escape_screen, capture_screen)
-    assert [m.__name__ for m in modules] == list(CALCULATOR_MODULES)
-    names = set()
-    for module in modules:
-        info = module.SCREEN_INFO
-        assert set(info) == {"name", "title", "key", "help"} and all(info.values())
-        names.add(info["name"])
-    assert len(names) == len(modules)
+    assert [e.target.partition(":")[0] for e in CALCULATORS] == [m.__name__ for m in modules]
+    assert len({e.name for e in CALCULATORS}) == len(CALCULATORS)
+    for entry in CALCULATORS:
+        assert entry.title and entry.description and entry.key
+        screen = entry.load()
+        assert issubclass(screen, CalculatorScreen) and screen.NAME == entry.name
 
 
 def test_format_and_parse():
     assert format_value(float("nan")) == "—"
     assert format_value(True) == "yes"
-    assert format_value(1234.5678) == "1234.6"
+    assert format_value(1234.5678, ".5g") == "1234.6"
     p = Param("x", "x", "x", minimum=0.0, min_exclusive=True, maximum=5.0)
     assert p.parse(" 2_0e-1 ") == pytest.approx(2.0)
     for bad in ("0", "6", "abc", "", "nan", "inf"):

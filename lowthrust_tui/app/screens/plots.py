@@ -23,6 +23,7 @@ from textual_plotext import PlotextPlot
 from lowthrust_tui import analysis, schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.plot import Line, Mark, draw
 
 HELP = """\
 ## Plots
@@ -156,20 +157,8 @@ class PlotsScreen(Screen):
                        + (" (Fig. VI-4)" if path == ALPHA else ""))
 
     def _plot(self, selector, x, ys, keys, xlabel, x0, point, title) -> None:
-        widget = self.query_one(selector, PlotextPlot)
-        plt = widget.plt
-        plt.clear_data()
-        plt.clear_figure()
-        plt.title(title)
-        plt.xlabel(xlabel)
+        items = []
         for key in keys:
-            y = np.asarray(ys.get(key, []), dtype=float)
-            good = np.isfinite(y)
-            if good.any():
-                symbol = bridge.quantity("A", key)[0]
-                plt.plot(np.asarray(x)[good].tolist(), y[good].tolist(), label=symbol,
-                         marker="braille")
-            value = point.get(key)
-            if x0 is not None and value is not None and math.isfinite(value):
-                plt.scatter([float(x0)], [float(value)], marker="◆")
-        widget.refresh()
+            items += [Line(bridge.quantity("A", key)[0], x, ys.get(key, [])),
+                      Mark(x0, point.get(key), marker="◆")]
+        draw(self.query_one(selector, PlotextPlot), items, title=title, xlabel=xlabel)

@@ -9,26 +9,15 @@ from __future__ import annotations
 
 from typing import Any
 
-from lowthrust_tui.engine import CAPTURE_GAINS, capture_guidance, capture_trajectory
+from lowthrust_tui.calculators import CAPTURE_PARAMS, CAPTURE_PLOTS, CalcResult, Heading, Quantity
+from lowthrust_tui.engine import capture_guidance, capture_trajectory
 
-from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+from .base import CalculatorScreen
 
-__all__ = ["SCREEN_INFO", "CaptureScreen", "PLOT_CHOICES"]
+__all__ = ["CaptureScreen", "PLOT_CHOICES"]
 
-SCREEN_INFO = {
-    "name": "capture",
-    "title": "Capture guidance",
-    "key": "shift+f12",
-    "help": "Guided low-thrust capture from zero energy at (ρc, φc) into the circular orbit "
-            "with the steering law 4-14 (gain K1, constraint 4-10), beside pure "
-            "negative-tangential thrust; ατ, time, final eccentricity; the path plotted.",
-}
 
-PLOT_CHOICES = {
-    "path": ("path x–y", "x", "y", "x [r]", "y [r]"),
-    "rho": ("radius ρ(τ)", "tau", "rho", "τ [1/n]", "ρ [r]"),
-    "eh": ("E–h trace", "momentum", "energy", "h = ρ v sin φ", "E"),
-}
+PLOT_CHOICES = CAPTURE_PLOTS
 
 _COLUMNS = (("guided", "Guided"), ("tangential", "Tangential"))
 
@@ -56,22 +45,7 @@ class CaptureScreen(CalculatorScreen):
         Quantity("rho_min", "ρ_min", "Lowest radius on the way", "r"),
         Quantity("feasible", "", "Converged"),
     )
-    PARAMS = (
-        Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
-              help="Thrust acceleration over the gravity of the final circular orbit."),
-        Param("rho_c", "ρc", "Capture radius", "r", 8.78, minimum=0.0, min_exclusive=True,
-              maximum=1e4, help="Radius where the vehicle is captured (zero energy)."),
-        Param("phi_c_deg", "φc", "Capture heading", "deg", 128.9, minimum=0.0, maximum=360.0,
-              help="Velocity heading from the outward radial at capture (above 180: "
-                   "retrograde, the mirror image)."),
-        Param("K1", "K1", "Gain", "", 30.0, minimum=0.0, maximum=1e4,
-              help="Gain coefficient of the steering law; 0 is negative-tangential thrust."),
-        Param("gain", "", "Gain law", choices=tuple((g, g) for g in CAPTURE_GAINS),
-              default="linear", help="K(E): constant (4-9), sqrt (4-11), linear (4-12, "
-                                     "4-14) or quadratic (4-13)."),
-        Param("plot_y", "", "Plot", choices=tuple((k, v[0]) for k, v in PLOT_CHOICES.items()),
-              default="path", help="The capture path, radius against time or the E–h trace."),
-    )
+    PARAMS = CAPTURE_PARAMS
 
     def compute(self, values: dict[str, Any]) -> CalcResult:
         point = (values["alpha"], values["rho_c"], values["phi_c_deg"])

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from lowthrust_tui.calculators import ESCAPE_PARAMS, ESCAPE_PLOTS, CalcResult, Heading, Quantity
 from lowthrust_tui.engine import (
     escape_comparison,
     escape_sensitivities,
@@ -16,26 +17,12 @@ from lowthrust_tui.engine import (
     escape_trajectory,
 )
 
-from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+from .base import CalculatorScreen
 
-__all__ = ["SCREEN_INFO", "EscapeScreen", "PLOT_CHOICES"]
+__all__ = ["EscapeScreen", "PLOT_CHOICES"]
 
-SCREEN_INFO = {
-    "name": "escape",
-    "title": "Escape spiral",
-    "key": "shift+f11",
-    "help": "Low-thrust escape from a circular orbit, integrated (Eqs. 3-4 ... 3-7), beside "
-            "the Anthony/Benney/Lawden series, Johnson-Stumpf and Zee approximations, with "
-            "the error sensitivities (4-1 ... 4-5) and the spiral plotted.",
-}
 
-#: what the plot shows: key -> (label, x field, y field, x label, y label)
-PLOT_CHOICES = {
-    "rho": ("radius ρ(τ)", "tau", "rho", "τ [1/n₀]", "ρ [r₀]"),
-    "energy": ("energy E(τ)", "tau", "energy", "τ [1/n₀]", "E"),
-    "eh": ("E–h trace", "momentum", "energy", "h = ρ v sin φ", "E"),
-    "path": ("path x–y", "x", "y", "x [r₀]", "y [r₀]"),
-}
+PLOT_CHOICES = ESCAPE_PLOTS
 
 
 class EscapeScreen(CalculatorScreen):
@@ -75,20 +62,7 @@ class EscapeScreen(CalculatorScreen):
         Quantity("d_theta", "", "Polar angle θ_E"),
         Quantity("shift", "Δθ_∞", "Asymptote per +1 % α", "deg"),
     )
-    PARAMS = (
-        Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
-              help="Thrust acceleration over the gravity of the circular orbit."),
-        Param("steering", "", "Steering",
-              choices=(("tangential", "tangential"), ("circumferential", "circumf."),
-                       ("fixed-angle", "fixed angle")), default="tangential",
-              help="Thrust along the velocity, perpendicular to the radius, or at a fixed "
-                   "angle ψ from the outward radial."),
-        Param("psi_deg", "ψ", "Fixed thrust angle", "deg", 90.0, minimum=0.0, maximum=180.0,
-              help="Thrust angle from the outward radial (fixed-angle steering only)."),
-        Param("plot_y", "", "Plot", choices=tuple((k, v[0]) for k, v in PLOT_CHOICES.items()),
-              default="rho", help="Radius or energy against time, the E–h trace, or the "
-                                  "spiral's path."),
-    )
+    PARAMS = ESCAPE_PARAMS
 
     def compute(self, values: dict[str, Any]) -> CalcResult:
         alpha, steering = values["alpha"], values["steering"]

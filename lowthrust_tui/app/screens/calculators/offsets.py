@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from lowthrust_tui.calculators import OFFSETS_PARAMS, CalcResult, Heading, Quantity
 from lowthrust_tui.engine import (
     PLANETS,
     hyperbolic_capture_mass_fraction,
@@ -17,20 +18,11 @@ from lowthrust_tui.engine import (
     offset_correction_factors,
 )
 
-from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+from .base import CalculatorScreen
 
-__all__ = ["SCREEN_INFO", "OffsetsScreen"]
+__all__ = ["OffsetsScreen"]
 
-SCREEN_INFO = {
-    "name": "offsets",
-    "title": "Hyperbolic offsets",
-    "key": "f11",
-    "help": "Low-thrust hyperbolic departure: velocity and position offsets δV, δR from the "
-            "exact correction factors D, C beside the fits of Eqs. 24-25 and their error; "
-            "the intercept time G (Appendix B).",
-}
 
-_PLANET_CHOICES = tuple((key.casefold(), key) for key in PLANETS if key != "Sun")
 
 
 def _error_percent(fit: float, exact: float) -> float:
@@ -66,17 +58,7 @@ class OffsetsScreen(CalculatorScreen):
         Quantity("mu_1D", "μ₁D", "Departure"),
         Quantity("mu_1C", "μ₁C", "Capture"),
     )
-    PARAMS = (
-        Param("planet", "", "Planet", choices=_PLANET_CHOICES, default="earth",
-              help="Gravitational parameter μ from the planet table."),
-        Param("v_inf", "V∞", "Hyperbolic excess", "km/s", 1.0, minimum=0.0, maximum=100.0,
-              help="Initial hyperbolic excess speed V∞0 (after a high-thrust burn)."),
-        Param("accel", "f", "Thrust acceleration", "m/s²", 1e-3, minimum=0.0,
-              min_exclusive=True, maximum=100.0,
-              help="Thrust acceleration F/m (departure: F/m₀; capture: F/m at arrival)."),
-        Param("C", "C", "Exhaust velocity", "km/s", 50.0, minimum=0.0, min_exclusive=True,
-              maximum=1000.0, help="For the mass fractions μ₁D, μ₁C."),
-    )
+    PARAMS = OFFSETS_PARAMS
 
     def compute(self, values: dict[str, Any]) -> CalcResult:
         mu = PLANETS[values["planet"]].mu

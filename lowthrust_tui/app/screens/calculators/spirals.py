@@ -10,30 +10,19 @@ from typing import Any
 
 import numpy as np
 
+from lowthrust_tui.calculators import SPIRAL_PARAMS, CalcResult, Heading, Quantity
 from lowthrust_tui.engine import (
-    MELBOURNE_P,
-    MELBOURNE_P_MATCHED,
-    PLANETS,
-    STEERING_ZETA,
     spiral_breakwell_rauch,
     spiral_fits,
     spiral_melbourne,
     spiral_requirement,
 )
 
-from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+from .base import CalculatorScreen
 
-__all__ = ["SCREEN_INFO", "SpiralScreen"]
+__all__ = ["SpiralScreen"]
 
-SCREEN_INFO = {
-    "name": "spirals",
-    "title": "Spirals",
-    "key": "f9",
-    "help": "Planetocentric escape/capture spiral: Melbourne (Eqs. 1-4) beside "
-            "Breakwell-Rauch (Eqs. 5-8) and the Table IV-3 fit (Eq. 9).",
-}
 
-_PLANET_CHOICES = tuple((key.casefold(), key) for key in PLANETS if key != "Sun")
 _FIT_PLANETS = set(spiral_fits())
 
 _SPIRAL_ROWS = (
@@ -72,31 +61,7 @@ class SpiralScreen(CalculatorScreen):
         Quantity("m", "m", "Fit exponent", ""),
         Quantity("in_range", "", "Within fitted range", ""),
     )
-    PARAMS = (
-        Param("planet", "", "Planet", choices=_PLANET_CHOICES, default="earth",
-              help="Planet the spiral leaves (or is captured at); constants from the planet "
-                   "table."),
-        Param("r_p", "r_p", "Parking radius", "radii", 1.05, minimum=1.0, maximum=1000.0,
-              help="Circular parking-orbit radius."),
-        Param("T", "T", "Thrusting time", "days", 30.0, minimum=0.0, min_exclusive=True,
-              maximum=20000.0, help="Powered time of the spiral phase."),
-        Param("C", "C", "Exhaust velocity", "km/s", 50.0, minimum=0.0, min_exclusive=True,
-              maximum=1000.0, help="Thruster exhaust velocity."),
-        Param("d", "d", "Efficiency param.", "km/s", 20.0, minimum=0.0, maximum=500.0,
-              help="η = 1/(1 + (d/C)²); 0 is a perfect thruster."),
-        Param("steering", "ζ", "B-R steering",
-              choices=tuple((k, k) for k in STEERING_ZETA), default="optimal",
-              help="Breakwell-Rauch steering constant ζ of Eq. 5: "
-                   + ", ".join(f"{k} {v:g}" for k, v in STEERING_ZETA.items()) + "."),
-        Param("direction", "", "Direction",
-              choices=(("departure", "departure"), ("capture", "capture")),
-              default="departure", help="Escape from the parking orbit or capture into it."),
-        Param("p", "p", "Melbourne Γ", choices=((MELBOURNE_P, f"{MELBOURNE_P}"),
-                                                (MELBOURNE_P_MATCHED, f"{MELBOURNE_P_MATCHED}")),
-              default=MELBOURNE_P,
-              help="p of Γ = 1 - p A₀^q: 0.76382 (Eq. 2) or 1.76382 (App. A asymptotic "
-                   "matching)."),
-    )
+    PARAMS = SPIRAL_PARAMS
 
     def compute(self, values: dict[str, Any]) -> CalcResult:
         args = (values["planet"], values["r_p"], values["T"], values["C"], values["d"])

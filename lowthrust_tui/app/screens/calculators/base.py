@@ -1,26 +1,23 @@
-"""Calculator screens: the shared form-and-results machinery.
+"""The calculator base screen: the form, the results, the plot and the worker.
 
 Every calculator is a :class:`CalculatorScreen` subclass that declares its inputs
-(:class:`Param`), its result rows (:class:`Quantity`, :class:`Heading`) and result columns,
-and a ``compute(values)`` that calls the engine and returns a :class:`CalcResult`. The base
-class builds the form (symbol, name, value, unit, one-line help, as in the handbook), checks
-every keystroke with a validator (an invalid input gets Textual's ``-invalid`` class and the
-message line says why; the engine only ever sees valid values and the last good results stay,
-marked stale), and updates the result cells on every valid edit. No physics here: the numbers
-come from :mod:`lowthrust_tui.engine`.
+(:class:`~lowthrust_tui.calculators.Param`, Textual-free, in :mod:`lowthrust_tui.calculators`
+so the CLI reads the same table), its result rows (``Quantity``, ``Heading``) and result
+columns, and a ``compute(values)`` that calls the engine and returns a ``CalcResult``. The
+base class builds the form (symbol, name, value, unit, one-line help, as in the handbook),
+checks every keystroke with a validator (an invalid input gets Textual's ``-invalid`` class
+and the message line says why; the engine only ever sees valid values and the last good
+results stay, marked stale), updates the result cells on every valid edit, runs ``compute``
+in a worker when ``SLOW`` and draws ``CalcResult.plot`` when ``PLOT``. No physics here: the
+numbers come from :mod:`lowthrust_tui.engine`.
 
 Stable ids: inputs ``calc-<name>-<param>``, result cells ``calc-<name>-<quantity>`` (one
 column) or ``calc-<name>-<column>-<quantity>`` (side-by-side columns), the message line
-``calc-<name>-message``.
-
-The concrete screens live in ``spirals.py``, ``orbit_transfer.py``, ``offsets.py``,
-``approach.py``, ``escape.py`` and ``capture.py``; :data:`CALCULATOR_MODULES` lists them.
+``calc-<name>-message``, the plot ``calc-<name>-chart``.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 from textual import on, work
@@ -33,105 +30,19 @@ from textual.widget import Widget
 from textual.widgets import Header, Input, Label, Select, Static
 
 from lowthrust_tui.app.widgets.footer import QuietFooter
-from lowthrust_tui.schema import NumberRange
+from lowthrust_tui.app.widgets.plot import Line, Mark, draw
+from lowthrust_tui.calculators import CalcResult, Heading, Param, Quantity
+from lowthrust_tui.quantities import format_value
 
 __all__ = [
-    "CALCULATOR_MODULES",
-    "CalculatorsScreen",
-    "SCREEN_INFO",
     "CalcResult",
     "CalculatorScreen",
     "Heading",
     "Param",
     "Quantity",
     "RangeValidator",
-    "format_value",
+    "calculator_help",
 ]
-
-#: the modules holding one calculator screen each (each has ``SCREEN_INFO``)
-CALCULATOR_MODULES = (
-    "lowthrust_tui.app.screens.spirals",
-    "lowthrust_tui.app.screens.orbit_transfer",
-    "lowthrust_tui.app.screens.offsets",
-    "lowthrust_tui.app.screens.approach",
-    "lowthrust_tui.app.screens.escape",
-    "lowthrust_tui.app.screens.capture",
-)
-
-DASH = "—"
-
-
-def format_value(value: Any, digits: int = 5) -> str:
-    """A result as shown in a cell: ``digits`` significant figures, NaN as a dash."""
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, str):
-        return value
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        return str(value)
-    if math.isnan(number):
-        return DASH
-    if math.isinf(number):
-        return "∞" if number > 0 else "-∞"
-    return f"{number:.{digits}g}"
-
-
-@dataclass(frozen=True)
-class Param:
-    """One input of a calculator form.
-
-    ``choices`` (value, label) pairs make a Select; otherwise a number Input with the
-    inclusive (or exclusive) range ``minimum``..``maximum``; ``optional`` allows a blank
-    (the value is then None).
-    """
-
-    key: str
-    symbol: str
-    label: str
-    unit: str = ""
-    default: Any = None
-    minimum: float | None = None
-    maximum: float | None = None
-    min_exclusive: bool = False
-    max_exclusive: bool = False
-    choices: tuple[tuple[str, Any], ...] = ()
-    optional: bool = False
-    help: str = ""
-
-    @property
-    def is_choice(self) -> bool:
-        return bool(self.choices)
-
-    @property
-    def number_range(self) -> NumberRange:
-        """The allowed numbers: the schema's rule, shared with the mission form."""
-        return NumberRange(self.minimum, self.maximum, self.min_exclusive, self.max_exclusive)
-
-    def range_text(self) -> str:
-        """The allowed values in words, e.g. ``0 < value <= 500``."""
-        text = self.number_range.text()
-        text = "any number" if text == "a number" else text
-        return text + (" (or blank)" if self.optional else "")
-
-    def parse(self, text: str) -> float | None:
-        """The number typed (None for an allowed blank); ValueError if it is refused."""
-        if not text.strip():
-            if self.optional:
-                return None
-            raise ValueError("a value is needed")
-        try:
-            return self.number_range.parse(text)
-        except ValueError as exc:
-            if str(exc).startswith("out of range"):
-                raise ValueError(f"out of range: allowed {self.range_text()}") from None
-            raise
-
-    def default_text(self) -> str:
-        return "" if self.default is None else f"{self.default:g}"
 
 
 class RangeValidator(Validator):
@@ -147,34 +58,6 @@ class RangeValidator(Validator):
         except ValueError as error:
             return self.failure(str(error), value)
         return self.success()
-
-
-@dataclass(frozen=True)
-class Quantity:
-    """One result row: ``key`` (part of the cell id), symbol, name, unit."""
-
-    key: str
-    symbol: str
-    label: str
-    unit: str = ""
-    digits: int = 5
-
-
-@dataclass(frozen=True)
-class Heading:
-    """A heading row in the results table."""
-
-    text: str
-
-
-@dataclass
-class CalcResult:
-    """What ``compute`` returns: cell values keyed ``quantity`` or ``column-quantity``,
-    notes (infeasibility reasons, warnings) and anything the plots need."""
-
-    cells: dict[str, Any]
-    notes: list[str] = field(default_factory=list)
-    plot: Any = None
 
 
 def calculator_help(cls: type[CalculatorScreen]) -> str:
@@ -512,7 +395,8 @@ class CalculatorScreen(Screen):
             for column, _ in self.COLUMNS:
                 value = result.cells.get(self._cell_key(row.key, column))
                 cell = self.query_one("#" + self.cell_id(row.key, column), Label)
-                text = format_value(value, digits.get(row.key, 5))
+                text = "" if value is None else format_value(
+                    value, f".{digits.get(row.key, 5)}g")
                 if str(cell.content) != text:
                     # the grid fixes the cell's size: repaint it without a layout pass
                     cell.update(text, layout=False)
@@ -524,115 +408,28 @@ class CalculatorScreen(Screen):
         self.draw_plots(result)
 
     def draw_plots(self, result: CalcResult) -> None:
-        """Redraw the plot from ``result.plot``: a dict with ``x``, ``series`` {label: y},
-        optional ``point`` (x, y) marked "current", ``title``, ``xlabel``, ``ylabel``,
-        ``xlog``, ``ylog``; or ``None`` (nothing to plot). NaN points are left out."""
+        """Redraw the plot from ``result.plot``: a dict with ``x`` (or ``xs`` {label: x}),
+        ``series`` {label: y}, optional ``point`` (x, y) marked "current", ``title``,
+        ``xlabel``, ``ylabel``, ``xlog``, ``ylog``; or ``None`` (nothing to plot)."""
         if not self.PLOT:
             return
-        import numpy as np
         from textual_plotext import PlotextPlot
 
         plot = self.query_one(f"#calc-{self.NAME}-chart", PlotextPlot)
-        plt = plot.plt
-        plt.clear_data()
-        plt.clear_figure()
         data = result.plot
         if not data:
-            plt.title("Nothing to plot for these inputs")
-            plot.refresh()
+            draw(plot, [], title="Nothing to plot for these inputs")
             return
-        xlog, ylog = data.get("xlog", False), data.get("ylog", False)
-        for label, y in data["series"].items():
-            x = np.asarray(data.get("xs", {}).get(label, data.get("x")), dtype=float)
-            y = np.asarray(y, dtype=float)
-            ok = np.isfinite(x) & np.isfinite(y)
-            if xlog:
-                ok &= x > 0
-            if ylog:
-                ok &= y > 0
-            if ok.any():
-                plt.plot(x[ok].tolist(), y[ok].tolist(), label=label, marker="braille")
+        xs = data.get("xs", {})
         point = data.get("point")
-        if point is not None and all(np.isfinite(point)):
-            plt.scatter([float(point[0])], [float(point[1])], label="current", marker="●")
-        if xlog:
-            plt.xscale("log")
-        if ylog:
-            plt.yscale("log")
-        plt.title(data.get("title", ""))
-        plt.xlabel(data.get("xlabel", ""))
-        plt.ylabel(data.get("ylabel", ""))
-        plot.refresh()
+        items: list[Line | Mark] = [Line(label, xs.get(label, data.get("x")), y)
+                                    for label, y in data["series"].items()]
+        if point is not None:
+            items.append(Mark(point[0], point[1], "current"))
+        draw(plot, items, title=data.get("title", ""), xlabel=data.get("xlabel", ""),
+             ylabel=data.get("ylabel", ""), xlog=data.get("xlog", False),
+             ylog=data.get("ylog", False))
 
     def cell_text(self, quantity: str, column: str | None = None) -> str:
         """The text shown in a result cell (for tests and copying)."""
         return str(self.query_one("#" + self.cell_id(quantity, column), Label).content)
-
-
-# ---------------------------------------------------------------------------- the hub
-
-SCREEN_INFO = {
-    "name": "calculators",
-    "title": "Calculators",
-    "key": "f8",
-    "help": "The trajectory calculators: spirals, orbit transfer, hyperbolic offsets, "
-            "approach corrections, escape spiral, capture guidance (Enter or 1-6 opens one).",
-}
-
-
-def _calculator_entries() -> list[tuple[dict, type[CalculatorScreen]]]:
-    import importlib
-
-    entries = []
-    for module_name in CALCULATOR_MODULES:
-        module = importlib.import_module(module_name)
-        screen = next(v for v in vars(module).values() if isinstance(v, type)
-                      and issubclass(v, CalculatorScreen) and v is not CalculatorScreen
-                      and v.__module__ == module_name)
-        entries.append((module.SCREEN_INFO, screen))
-    return entries
-
-
-class CalculatorsScreen(Screen):
-    """The calculators in a list; Enter (or its digit) opens one over this screen."""
-
-    AUTO_FOCUS = "#calc-menu"
-    BINDINGS = [
-        *(Binding(str(i + 1), f"open_calculator({i})", f"Calculator {i + 1}", show=False,
-                  id=f"calc-open-{i + 1}") for i in range(len(CALCULATOR_MODULES))),
-    ]
-    HELP = ("# Calculators\n\nThe trajectory models of the handbook and its two supporting "
-            "reports, each with its inputs on the left and live results (and a plot) on the "
-            "right. Enter or the digit opens one; Esc comes back here.")
-    DEFAULT_CSS = """
-    CalculatorsScreen #calc-menu { height: 1fr; border: round $primary-muted; }
-    """
-
-    def compose(self) -> ComposeResult:
-        from textual.widgets import OptionList
-        from textual.widgets.option_list import Option
-
-        self._entries = _calculator_entries()
-        yield Header()
-        from rich.markup import escape
-
-        options: list = []
-        for i, (info, _) in enumerate(self._entries):
-            if options:
-                options.append(None)  # a separator line
-            text = f"[b]{i + 1}  {escape(info['title'])}[/b]\n{escape(info['help'])}"
-            options.append(Option(text, id=info["name"]))
-        menu = OptionList(*options, id="calc-menu")
-        menu.border_title = "Calculators"
-        yield menu
-        yield QuietFooter()
-
-    def on_mount(self) -> None:
-        self.sub_title = "Calculators"
-
-    def on_option_list_option_selected(self, event) -> None:
-        event.stop()
-        self.action_open_calculator(event.option_index)
-
-    def action_open_calculator(self, index: int) -> None:
-        self.app.push_screen(self._entries[index][1]())

@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from lowthrust_tui.calculators import APPROACH_PARAMS, CalcResult, Heading, Quantity
 from lowthrust_tui.engine import (
     PLANETS,
     approach_conditions,
@@ -22,24 +23,12 @@ from lowthrust_tui.engine import (
     miss_distance_coefficients,
 )
 
-from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+from .base import CalculatorScreen
 
-__all__ = ["SCREEN_INFO", "ApproachScreen"]
+__all__ = ["ApproachScreen"]
 
-SCREEN_INFO = {
-    "name": "approach",
-    "title": "Approach corrections",
-    "key": "f12",
-    "help": "Approach-phase corrective impulse that moves the perigee to the target "
-            "(TN D-255): minimum (Eqs. 12-13), tangential, radial, circumferential, "
-            "zero-energy (Eqs. 15-18), circular-orbit entry (19-20), miss coefficients "
-            "(26-27); plotted against R or α₂.",
-}
 
 DIRECTIONS = ("tangential", "radial", "circumferential", "zero-energy")
-_PLANET_CHOICES = (("none", "none"),) + tuple(
-    (key.casefold(), key) for key in PLANETS if key != "Sun"
-)
 
 
 class ApproachScreen(CalculatorScreen):
@@ -70,22 +59,7 @@ class ApproachScreen(CalculatorScreen):
         Quantity("dRp_ddV", "∂R/∂V", "Rp2 per impulse error"),
         Quantity("dRp_dbeta_deg", "∂R/∂β", "Rp2 per degree", "/deg"),
     )
-    PARAMS = (
-        Param("E1", "E₁", "Initial energy", "", 0.0, minimum=-1.0, maximum=1000.0,
-              help="E₁ = (V∞/v*)² for a hyperbola, 0 for a parabola."),
-        Param("Rp1", "Rp₁", "Initial perigee", "÷ r_p2", 5.0, minimum=0.0, maximum=1e6,
-              help="Perigee of the approach trajectory before the correction."),
-        Param("R", "R", "Correction range", "÷ r_p2", 50.0, minimum=0.0, min_exclusive=True,
-              maximum=1e6, help="Radius at which the impulse is applied."),
-        Param("plot_x", "", "Plot against", choices=(("R", "range R"), ("alpha_2", "angle α₂")),
-              default="R", help="Impulse against the correction range R (every direction) "
-                                "or against the corrected angle α₂ (Fig. 2)."),
-        Param("planet", "", "Planet", choices=_PLANET_CHOICES, default="none",
-              help="With a target perigee radius: impulses in km/s too."),
-        Param("r_p2", "r_p2", "Target perigee radius", "km", None, minimum=0.0,
-              min_exclusive=True, maximum=1e9, optional=True,
-              help="Radius of the target perigee (planet radius + altitude)."),
-    )
+    PARAMS = APPROACH_PARAMS
 
     PLOT = True
     SLOW = True  # ~70 ms with the plot sweeps: keep typing smooth

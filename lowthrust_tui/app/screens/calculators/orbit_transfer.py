@@ -7,21 +7,14 @@ from typing import Any
 
 import numpy as np
 
-from lowthrust_tui.engine import PLANETS, orbit_transfer, zero_payload_limit
+from lowthrust_tui.calculators import ORBIT_TRANSFER_PARAMS, CalcResult, Heading, Quantity
+from lowthrust_tui.engine import orbit_transfer, zero_payload_limit
 
-from .calculators import CalcResult, CalculatorScreen, Heading, Param, Quantity
+from .base import CalculatorScreen
 
-__all__ = ["SCREEN_INFO", "OrbitTransferScreen"]
+__all__ = ["OrbitTransferScreen"]
 
-SCREEN_INFO = {
-    "name": "orbit-transfer",
-    "title": "Orbit transfer",
-    "key": "f10",
-    "help": "Tangential spiral between circular orbits (Eqs. 10-11) and its zero-payload "
-            "limit (Eqs. 12-13): least time for a given αw, largest αw for a given time.",
-}
 
-_PLANET_CHOICES = tuple((key.casefold(), key) for key in PLANETS if key != "Sun")
 
 
 class OrbitTransferScreen(CalculatorScreen):
@@ -49,24 +42,7 @@ class OrbitTransferScreen(CalculatorScreen):
         Quantity("T_min", "T_min", "Least time for this αw", "days"),
         Quantity("payload_possible", "", "Payload possible (αw, T)?"),
     )
-    PARAMS = (
-        Param("planet", "", "Planet", choices=_PLANET_CHOICES, default="earth",
-              help="Central body (μ and radius from the planet table)."),
-        Param("rho_0", "ρ₀", "Initial orbit", "radii", 1.05, minimum=0.0,
-              min_exclusive=True, maximum=10000.0, help="Initial circular radius."),
-        Param("rho_1", "ρ₁", "Final orbit", "radii", 6.630, minimum=0.0,
-              min_exclusive=True, maximum=10000.0,
-              help="Final circular radius (6.630 Earth radii: synchronous)."),
-        Param("T", "T", "Thrusting time", "days", 5.0, minimum=0.0, min_exclusive=True,
-              maximum=20000.0, help="Powered time of the transfer."),
-        Param("C", "C", "Exhaust velocity", "km/s", 40.0, minimum=0.0, min_exclusive=True,
-              maximum=1000.0, help="Thruster exhaust velocity."),
-        Param("d", "d", "Efficiency param.", "km/s", 20.0, minimum=0.0, maximum=500.0,
-              help="η = 1/(1 + (d/C)²), enters the zero-payload limit."),
-        Param("alpha_w", "αw", "Powerplant αw", "kg/kW", 15.0, minimum=0.0,
-              min_exclusive=True, maximum=1000.0, optional=True,
-              help="For the least thrusting time at zero payload (blank: skip)."),
-    )
+    PARAMS = ORBIT_TRANSFER_PARAMS
 
     def compute(self, values: dict[str, Any]) -> CalcResult:
         tr = orbit_transfer(values["planet"], values["rho_0"], values["rho_1"], values["T"],

@@ -1,0 +1,49 @@
+"""The calculators: one registry, a base screen, one module per calculator.
+
+A calculator is a :class:`~.base.CalculatorScreen` subclass in a module of this package
+(its inputs are a ``Param`` table in the Textual-free :mod:`lowthrust_tui.calculators`, so the
+CLI can read it too). To add one, write ``calculators/NAME.py`` and add a
+:class:`~lowthrust_tui.app.screens.ScreenEntry` line to :data:`CALCULATORS`: the hub
+(:class:`~.hub.CalculatorsScreen`, F8) lists it, gives it the next digit and pushes it on
+Enter. Modules are imported only when a calculator is first opened.
+"""
+
+from __future__ import annotations
+
+from lowthrust_tui.app.screens import ScreenEntry
+
+__all__ = ["CALCULATORS", "CalculatorsScreen"]
+
+_HERE = __name__
+
+#: the calculators, in the hub's order (digits 1, 2, ...); ``key`` is a suggestion
+CALCULATORS: tuple[ScreenEntry, ...] = (
+    ScreenEntry("spirals", "f9", "Spirals", f"{_HERE}.spirals:SpiralScreen",
+                "Planetocentric escape/capture spiral: Melbourne (Eqs. 1-4) beside "
+                "Breakwell-Rauch (Eqs. 5-8) and the Table IV-3 fit (Eq. 9)."),
+    ScreenEntry("orbit-transfer", "f10", "Orbit transfer",
+                f"{_HERE}.orbit_transfer:OrbitTransferScreen",
+                "Tangential spiral between circular orbits (Eqs. 10-11) and its zero-payload "
+                "limit (Eqs. 12-13): least time for a given αw, largest αw for a given time."),
+    ScreenEntry("offsets", "f11", "Hyperbolic offsets", f"{_HERE}.offsets:OffsetsScreen",
+                "Low-thrust hyperbolic departure: velocity and position offsets δV, δR from "
+                "the exact correction factors D, C beside the fits of Eqs. 24-25 and their "
+                "error; the intercept time G (Appendix B)."),
+    ScreenEntry("approach", "f12", "Approach corrections", f"{_HERE}.approach:ApproachScreen",
+                "Approach-phase corrective impulse that moves the perigee to the target "
+                "(TN D-255): minimum (Eqs. 12-13), tangential, radial, circumferential, "
+                "zero-energy (Eqs. 15-18), circular-orbit entry (19-20), miss coefficients "
+                "(26-27); plotted against R or α₂."),
+    ScreenEntry("escape", "shift+f11", "Escape spiral", f"{_HERE}.escape:EscapeScreen",
+                "Low-thrust escape from a circular orbit, integrated (Eqs. 3-4 ... 3-7), "
+                "beside the Anthony/Benney/Lawden series, Johnson-Stumpf and Zee "
+                "approximations, with the error sensitivities (4-1 ... 4-5) and the spiral "
+                "plotted."),
+    ScreenEntry("capture", "shift+f12", "Capture guidance", f"{_HERE}.capture:CaptureScreen",
+                "Guided low-thrust capture from zero energy at (ρc, φc) into the circular "
+                "orbit with the steering law 4-14 (gain K1, constraint 4-10), beside pure "
+                "negative-tangential thrust; ατ, time, final eccentricity; the path plotted."),
+)
+
+
+from .hub import CalculatorsScreen  # noqa: E402  (the hub reads CALCULATORS)
