@@ -17,6 +17,7 @@ import numpy as np
 
 from . import engine
 from .engine.mission import PowerLaw
+from .errors import MissionError
 from .schema import cross_check, defaults
 
 #: (section, quantity) -> (symbol, label, unit, format) for result cells and exports.
@@ -57,15 +58,6 @@ VARIATION_TITLES = {
 for _variation, _keys in VARIATION_QUANTITIES.items():
     for _key in _keys:
         QUANTITIES[(_variation, _key)] = _SYSTEM_QUANTITIES[_key]
-
-
-class MissionError(ValueError):
-    """A mission that cannot be analysed at all (inputs inconsistent with each other)."""
-
-    def __init__(self, path: str, message: str):
-        self.path = path
-        self.message = message
-        super().__init__(f"{path}: {message}")
 
 
 @dataclass

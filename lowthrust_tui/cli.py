@@ -25,8 +25,11 @@ import os
 import sys
 
 from lowthrust_tui import __version__, missionfile, schema
+from lowthrust_tui.errors import LowThrustError, MissionError, UsageError
 
-__all__ = ["main", "build_parser", "fields_table", "fields_markdown", "CALCULATOR_MODULES"]
+__all__ = [
+    "CALCULATOR_MODULES", "UsageError", "build_parser", "fields_markdown", "fields_table", "main",
+]
 
 CALCULATOR_MODULES = (
     "lowthrust_tui.commands.approach",
@@ -34,10 +37,6 @@ CALCULATOR_MODULES = (
     "lowthrust_tui.commands.staging",
 )
 _COMMANDS = {"solve", "sweep", "presets", "fields", "open"}
-
-
-class UsageError(Exception):
-    """A command-line mistake: printed as one line, exit status 2."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -131,10 +130,9 @@ def _solve(mission: dict, source: str) -> dict:
         raise UsageError(f"the mission analysis is not available ({exc})") from None
     try:
         result = analysis.solve(mission)
-    except analysis.MissionError as exc:
-        raise missionfile.MissionFileError(
-            source, getattr(exc, "path", None), message=getattr(exc, "message", str(exc))
-        ) from None
+    except MissionError as exc:
+        raise missionfile.MissionFileError(source, exc.path or None, message=exc.message) \
+            from None
     return result.to_dict() if hasattr(result, "to_dict") else result
 
 
@@ -336,7 +334,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except SystemExit as exc:  # --help, --version
         return exc.code if isinstance(exc.code, int) else 0
-    except (UsageError, missionfile.MissionFileError) as exc:
+    except LowThrustError as exc:
         print(f"lowthrust: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # e.g. `lowthrust fields | head`: stop quietly

@@ -25,8 +25,6 @@ specific_mass_kg_per_kw = 20.0
 from __future__ import annotations
 
 import contextlib
-import json
-import math
 import os
 import re
 import stat
@@ -37,6 +35,8 @@ from pathlib import Path
 from typing import Any
 
 from lowthrust_tui import schema
+from lowthrust_tui.errors import FileError
+from lowthrust_tui.errors import toml_repr as _toml_repr
 
 __all__ = [
     "MissionFileError",
@@ -61,52 +61,13 @@ DEFAULT_PRESET = "saturn-flyby-snap50"
 _NO_VALUE = object()
 
 
-class MissionFileError(ValueError):
-    """A mission file (or mission dict) that can't be used.
-
-    ``path`` is the file (or the source name given to :func:`loads`), ``key`` the dotted key
-    (None for whole-file problems), ``value`` the refused value (None when there is none),
-    ``message`` the reason; ``line`` the line of a TOML syntax error. ``problems`` lists every
-    problem found (this one first); ``str()`` is a one-line message naming the first.
+class MissionFileError(FileError):
+    """A mission file (or mission dict) that can't be used: a :class:`FileError` (``path``
+    the file, ``key`` the dotted key, ``value``, ``message``, ``line``, ``problems``).
 
     >>> str(MissionFileError("saturn.toml", "mission.duration_days", -1, "must be positive"))
     'saturn.toml: mission.duration_days = -1: must be positive'
     """
-
-    def __init__(self, path, key: str | None = None, value: Any = _NO_VALUE, message: str = "",
-                 *, line: int | None = None, section: bool = False):
-        self.path = str(path)
-        self.key = key
-        self.has_value = value is not _NO_VALUE
-        self.value = value if self.has_value else None
-        self.message = message
-        self.line = line
-        self._shown_key = f"[{key}]" if section else key
-        self.problems: list[MissionFileError] = [self]
-        super().__init__(self._text())
-
-    def _text(self) -> str:
-        where = self.path if self.line is None else f"{self.path}, line {self.line}"
-        if self.key is None:
-            return f"{where}: {self.message}"
-        if not self.has_value:
-            return f"{where}: {self._shown_key}: {self.message}"
-        return f"{where}: {self._shown_key} = {_toml_repr(self.value)}: {self.message}"
-
-
-def _toml_repr(value: Any) -> str:
-    """A value as it would be written in TOML (short)."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)
-    if isinstance(value, int | float):
-        return repr(value) if not isinstance(value, float) or math.isfinite(value) else str(value)
-    if isinstance(value, dict):
-        return "{...}"
-    if isinstance(value, list):
-        return "[...]"
-    return repr(value)
 
 
 # --- reading and validating -----------------------------------------------------------------

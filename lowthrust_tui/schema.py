@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .engine import THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
+from .errors import FieldError
 
 # choices come from the engine's tables: one source for what the engine can compute
 HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
@@ -161,17 +162,6 @@ class Field:
             return self.number_range.parse(value)
         except ValueError as exc:
             raise FieldError(self, raw, str(exc)) from None
-
-
-class FieldError(ValueError):
-    """A refused value: names the field, the value and the allowed range."""
-
-    def __init__(self, field_: Field, value: Any, message: str):
-        self.field = field_
-        self.value = value
-        self.message = message
-        unit = f" {field_.unit}" if field_.unit and field_.kind in ("float", "floats") else ""
-        super().__init__(f"{field_.path} = {value!r}{unit}: {message}")
 
 
 def _fmt(number: float) -> str:

@@ -110,7 +110,7 @@ class LowThrustApp(App):
                 try:
                     mission = bridge.load_mission(path)
                 except bridge.FileProblem as error:
-                    self._startup_notes.append(("error", f"Could not open: {error.message}"))
+                    self._startup_notes.append(("error", f"Could not open: {error}"))
                 else:
                     self.path = path
                     return mission, True
@@ -119,7 +119,7 @@ class LowThrustApp(App):
                     self.preset_name = preset.stem
                     return bridge.load_mission(preset), True
                 except bridge.FileProblem as error:
-                    self._startup_notes.append(("error", f"Could not open: {error.message}"))
+                    self._startup_notes.append(("error", f"Could not open: {error}"))
             else:
                 self.path = path
                 self._startup_notes.append(
@@ -134,7 +134,7 @@ class LowThrustApp(App):
             try:
                 return bridge.load_mission(preset)
             except bridge.FileProblem as error:
-                self._startup_notes.append(("error", f"Preset unreadable: {error.message}"))
+                self._startup_notes.append(("error", f"Preset unreadable: {error}"))
         return schema.defaults()
 
     # --- lifecycle ---------------------------------------------------------------------
@@ -396,7 +396,7 @@ class LowThrustApp(App):
         try:
             bridge.save_mission(self.mission(), path)
         except (bridge.FileProblem, OSError) as error:
-            text = getattr(error, "message", str(error))
+            text = str(error)
             self.notify(f"Not saved: {text}\nYour edits are kept.", severity="error",
                         timeout=10, title="Save failed")
             return False
@@ -424,7 +424,7 @@ class LowThrustApp(App):
         try:
             mission = bridge.load_mission(path)
         except bridge.FileProblem as error:
-            self.notify(f"Not opened: {error.message}", severity="error", timeout=10,
+            self.notify(f"Not opened: {error}", severity="error", timeout=10,
                         title="Open failed")
             return False
         self.preset_name = bridge.shipped_preset_name(path)

@@ -12,6 +12,7 @@ from typing import Any
 
 from lowthrust_tui import analysis, missionfile, schema
 from lowthrust_tui.analysis import VARIATION_TITLES  # noqa: F401 (re-exported)
+from lowthrust_tui.errors import FileError, MissionError
 
 PRESET_NAME = missionfile.DEFAULT_PRESET
 
@@ -43,13 +44,9 @@ RESULT_HELP: dict[str, str] = {
     "m_L_kg": "Net spacecraft mass m_L = μL m_0 [kg], when a mass is given (Sec. V B-D).",
 }
 
-class MissionProblem(Exception):
-    """The mission can't be analysed at all (a cross-check failed): names the field."""
-
-    def __init__(self, path: str, message: str):
-        super().__init__(f"{path}: {message}")
-        self.path = path
-        self.message = message
+#: the app's names for the error family's members (kept for the app's callers)
+MissionProblem = MissionError
+FileProblem = FileError
 
 
 # --------------------------------------------------------------------------------------
@@ -146,33 +143,20 @@ def preset_path() -> Path | None:
     return preset_named(PRESET_NAME)
 
 
-class FileProblem(Exception):
-    """A mission file could not be read or written; ``key`` names the field when known."""
-
-    def __init__(self, message: str, key: str | None = None):
-        super().__init__(message)
-        self.key = key
-        self.message = message
-
-
 def load_mission(path: str | Path) -> dict[str, dict[str, Any]]:
     """Read and validate a mission file (:func:`lowthrust_tui.missionfile.load`)."""
     try:
         return missionfile.load(path)
-    except missionfile.MissionFileError as error:
-        raise FileProblem(str(error), error.key) from error
     except OSError as error:
-        raise FileProblem(f"{path}: {error.strerror or error}") from error
+        raise FileError(path, message=error.strerror or str(error)) from error
 
 
 def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
     """Write a mission file (:func:`lowthrust_tui.missionfile.save`; keeps its comments)."""
     try:
         missionfile.save(mission, path)
-    except missionfile.MissionFileError as error:
-        raise FileProblem(str(error), error.key) from error
     except OSError as error:
-        raise FileProblem(f"{path}: {error.strerror or error}") from error
+        raise FileError(path, message=error.strerror or str(error)) from error
 
 
 # --------------------------------------------------------------------------------------
@@ -182,16 +166,12 @@ def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
 def solve(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """The report dict of :func:`lowthrust_tui.analysis.solve` (contract layout).
 
-    Raises :class:`MissionProblem` when the mission can't be analysed at all.
+    Raises :class:`~lowthrust_tui.errors.MissionError` when the mission can't be analysed at all.
     """
     problems = schema.cross_check(mission)
     if problems:
-        raise MissionProblem(*problems[0])
-    try:
-        report = analysis.solve(mission)
-    except analysis.MissionError as error:
-        raise MissionProblem(getattr(error, "path", ""),
-                             getattr(error, "message", str(error))) from error
+        raise MissionError(*problems[0])
+    report = analysis.solve(mission)
     return report.to_dict() if hasattr(report, "to_dict") else dict(report)
 
 

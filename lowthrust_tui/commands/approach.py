@@ -23,14 +23,11 @@ from lowthrust_tui.engine.approach import (
     circular_orbit_entry,
     miss_distance_coefficients,
 )
+from lowthrust_tui.errors import LowThrustError, UsageError
 
 PROG = "lowthrust approach"
 SPEED_UNITS = {"km/s": 1.0, "ft/s": 0.0003048}  # km/s per unit
 DIRECTION_CHOICES = (*APPROACH_DIRECTIONS, "all")
-
-class UsageError(Exception):
-    """Bad command-line input: reported in one line, exit status 2."""
-
 
 def _planet_table() -> dict[str, tuple[float, float]]:
     """Planet name -> (mu [km^3/s^2], equatorial radius [km]) from the shared table."""
@@ -350,7 +347,7 @@ def run(args) -> int:
         inputs = _inputs(args)
         result = compute(inputs["E1"], inputs["Rp1"], inputs["R"], args.direction,
                          inputs["dimensional"], inputs["R_entry"])
-    except UsageError as exc:
+    except LowThrustError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)
         return 2
     if not result["minimum"]["feasible"]:

@@ -23,11 +23,9 @@ import json
 import math
 import sys
 
+from lowthrust_tui.errors import LowThrustError, UsageError
+
 ALPHA_RANGE = (1e-5, 100.0)
-
-
-class InputError(ValueError):
-    """A bad command-line value (reported on one line, exit code 2)."""
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -83,14 +81,14 @@ def _number(text, name, lo=-math.inf, hi=math.inf, open_lo=False):
     try:
         value = float(text)
     except (TypeError, ValueError):
-        raise InputError(f"{name} must be a number, got {text!r}") from None
+        raise UsageError(f"{name} must be a number, got {text!r}") from None
     if not math.isfinite(value):
-        raise InputError(f"{name} must be finite, got {text!r}")
+        raise UsageError(f"{name} must be finite, got {text!r}")
     if value < lo or (open_lo and value == lo) or value > hi:
         bound = f"> {lo:g}" if open_lo else f">= {lo:g}"
         if math.isfinite(hi):
             bound += f" and <= {hi:g}"
-        raise InputError(f"{name} must be {bound}, got {text!r}")
+        raise UsageError(f"{name} must be {bound}, got {text!r}")
     return value
 
 
@@ -114,7 +112,7 @@ def _escape_payload(args) -> dict:
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
     if args.steering not in esc.STEERINGS:
-        raise InputError(
+        raise UsageError(
             f"--steering must be one of {', '.join(esc.STEERINGS)}, got {args.steering!r}"
         )
     psi = _number(args.psi_deg, "--psi-deg", -360.0, 360.0)
@@ -131,7 +129,7 @@ def _escape_payload(args) -> dict:
         dtheta = _number(args.coast_deg, "--coast-deg", 0.0, 360.0)
         rev = _number(args.coast_at_rev, "--coast-at-rev", 0.0, open_lo=True)
         if result.feasible and rev >= result.revolutions:
-            raise InputError(
+            raise UsageError(
                 f"--coast-at-rev must be below the {result.revolutions:.2f} revolutions to escape"
             )
         out["coast"] = esc.coast_corrected_escape(alpha, dtheta, rev, args.steering).as_dict()
@@ -146,12 +144,12 @@ def _capture_payload(args) -> dict:
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
     if args.rho_c is None or args.phi_c_deg is None:
-        raise InputError("--capture needs --rho-c and --phi-c-deg")
+        raise UsageError("--capture needs --rho-c and --phi-c-deg")
     rho_c = _number(args.rho_c, "--rho-c", 0.0, 1e4, open_lo=True)
     phi_c = _number(args.phi_c_deg, "--phi-c-deg", 0.0, 360.0)
     k1 = _number(args.K1, "--K1", 0.0, 1e4)
     if args.gain not in esc.CAPTURE_GAINS:
-        raise InputError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, got {args.gain!r}")
+        raise UsageError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, got {args.gain!r}")
     guided = esc.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
     tangential = esc.capture_guidance(alpha, rho_c, phi_c, 0.0)
     return {
@@ -193,7 +191,7 @@ def run(args) -> int:
     """Run ``lowthrust escape``; returns the exit code (2 for bad input)."""
     try:
         payload = _capture_payload(args) if args.capture else _escape_payload(args)
-    except (InputError, ValueError) as exc:
+    except (LowThrustError, ValueError) as exc:  # ValueError: the engine refused
         print(f"lowthrust escape: {exc}", file=sys.stderr)
         return 2
     payload = _clean(payload)

@@ -8,6 +8,7 @@ import types
 import pytest
 
 import lowthrust_tui
+from lowthrust_tui.errors import MissionError
 
 NAN = float("nan")
 
@@ -37,12 +38,6 @@ class FakeReport:
 
     def to_dict(self):
         return fake_report(self.mission)
-
-
-class MissionError(ValueError):
-    def __init__(self, path, message):
-        self.path, self.message = path, message
-        super().__init__(f"{path}: {message}")
 
 
 def _fake_solve(mission):

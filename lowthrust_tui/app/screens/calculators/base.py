@@ -32,6 +32,7 @@ from textual.widgets import Header, Input, Label, Select, Static
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.plot import Line, Mark, draw
 from lowthrust_tui.calculators import CalcResult, Heading, Param, Quantity
+from lowthrust_tui.errors import UsageError
 from lowthrust_tui.quantities import format_value
 
 __all__ = [
@@ -163,7 +164,7 @@ class CalculatorScreen(Screen):
         self._params = {p.key: p for p in self.PARAMS}
         unknown = set(values) - set(self._params)
         if unknown:
-            raise ValueError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
+            raise UsageError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
         self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
         self.errors: dict[str, str] = {}
         for key, value in values.items():
@@ -173,14 +174,14 @@ class CalculatorScreen(Screen):
         self._by_widget_id = {self.input_id(p.key): p for p in self.PARAMS}
 
     def _set_initial(self, param: Param, value: Any) -> None:
-        """A constructor value: a choice matched case-insensitively (ValueError if it is not
+        """A constructor value: a choice matched case-insensitively (UsageError if it is not
         one), a number kept even when out of range (the field then opens marked invalid)."""
         if param.is_choice:
             for choice, _ in param.choices:
                 if choice == value or str(choice).casefold() == str(value).strip().casefold():
                     self.values[param.key] = choice
                     return
-            raise ValueError(f"{self.NAME}: {param.key}={value!r}; choose one of "
+            raise UsageError(f"{self.NAME}: {param.key}={value!r}; choose one of "
                              + ", ".join(str(c) for c, _ in param.choices))
         if value is None:
             text = ""
