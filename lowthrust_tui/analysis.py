@@ -18,46 +18,8 @@ import numpy as np
 from . import engine
 from .engine.mission import PowerLaw
 from .errors import MissionError
+from .quantities import VARIATION_QUANTITIES, VARIATION_TITLES  # noqa: F401 (re-exported)
 from .schema import cross_check, defaults
-
-#: (section, quantity) -> (symbol, label, unit, format) for result cells and exports.
-QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
-    ("trajectory", "T_D_days"): ("T_D", "departure spiral time", "days", ".2f"),
-    ("trajectory", "T_H_days"): ("T_H", "heliocentric travel time", "days", ".2f"),
-    ("trajectory", "T_C_days"): ("T_C", "capture spiral time", "days", ".2f"),
-    ("trajectory", "T_HP_days"): ("T_HP", "heliocentric powered time", "days", ".2f"),
-    ("trajectory", "T_p_days"): ("T_p", "total powered time", "days", ".2f"),
-    ("trajectory", "J_D"): ("J_D", "departure J", "m²/s³", ".4f"),
-    ("trajectory", "J_H"): ("J_H", "heliocentric J", "m²/s³", ".4f"),
-    ("trajectory", "J_C"): ("J_C", "capture J", "m²/s³", ".4f"),
-    ("trajectory", "J"): ("J", "total J", "m²/s³", ".4f"),
-}
-_SYSTEM_QUANTITIES = {
-    "C_km_s": ("C", "optimum exhaust velocity", "km/s", ".3f"),
-    "isp_s": ("Isp", "specific impulse", "s", ".0f"),
-    "eta": ("η", "thruster efficiency", "", ".5f"),
-    "mu_w": ("μw", "powerplant fraction", "", ".5f"),
-    "mu_1": ("μ1", "terminal mass fraction", "", ".5f"),
-    "mu_L": ("μL", "net (payload) fraction", "", ".5f"),
-    "alpha_w_max": ("αw,max", "zero-payload specific mass", "kg/kW", ".3f"),
-    "m_0_kg": ("m0", "gross mass", "kg", ",.0f"),
-    "m_L_kg": ("mL", "net mass", "kg", ",.0f"),
-}
-VARIATION_QUANTITIES = {
-    "A": ("C_km_s", "isp_s", "eta", "mu_w", "mu_1", "mu_L", "alpha_w_max", "m_0_kg", "m_L_kg"),
-    "B": ("C_km_s", "isp_s", "eta", "m_0_kg", "m_L_kg", "mu_w", "mu_1", "mu_L"),
-    "C": ("C_km_s", "isp_s", "eta", "mu_w", "mu_1", "mu_L", "m_L_kg"),
-    "D": ("C_km_s", "isp_s", "eta", "m_0_kg", "mu_w", "mu_1", "mu_L"),
-}
-VARIATION_TITLES = {
-    "A": "A. Maximum net mass fraction",
-    "B": "B. Fixed power system (optimum C and gross mass)",
-    "C": "C. Fixed power system and gross mass (optimum C)",
-    "D": "D. Given powerplant and net mass (minimum gross mass)",
-}
-for _variation, _keys in VARIATION_QUANTITIES.items():
-    for _key in _keys:
-        QUANTITIES[(_variation, _key)] = _SYSTEM_QUANTITIES[_key]
 
 
 @dataclass

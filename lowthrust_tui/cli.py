@@ -26,6 +26,7 @@ import sys
 
 from lowthrust_tui import __version__, missionfile, schema
 from lowthrust_tui.errors import LowThrustError, MissionError, UsageError
+from lowthrust_tui.quantities import json_safe
 
 __all__ = [
     "CALCULATOR_MODULES", "UsageError", "build_parser", "fields_markdown", "fields_table", "main",
@@ -190,7 +191,7 @@ def _cmd_sweep(args) -> int:
     out = analysis.sweep(mission, args.field, values)
     names = ("C_km_s", "mu_w", "mu_L", "mu_1", "J")
     rows = [[v] + [float(out[n][i]) for n in names] for i, v in enumerate(values)]
-    clean = [[x if math.isfinite(x) else None for x in row] for row in rows]
+    clean = json_safe(rows)
     if args.format == "json":
         print(json.dumps({"field": args.field, "unit": field.unit, "columns": [args.field, *names],
                           "rows": clean}, allow_nan=False))

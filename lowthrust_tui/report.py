@@ -2,8 +2,8 @@
 
 The report dict has a ``mission`` echo, a ``trajectory`` section, one section per system
 variation (``A`` .. ``D``, and any others the analysis adds), and ``warnings``. Result cells are
-labelled from :data:`lowthrust_tui.analysis.QUANTITIES` (symbol, label, unit, format), the
-variations titled from ``analysis.VARIATION_TITLES``; keys they don't know are shown by name.
+labelled from the result schema :mod:`lowthrust_tui.quantities` (symbol, label, unit, format)
+and the sections titled from its ``SECTION_TITLES``; keys it doesn't know are shown by name.
 An infeasible variation prints its reason instead of numbers; NaN prints as an em dash.
 
 >>> report = {"mission": {"name": "Demo"}, "trajectory": {"J": 17.645, "T_H_days": 884.73},
@@ -33,81 +33,31 @@ import math
 from typing import Any
 
 from lowthrust_tui import schema
+from lowthrust_tui.quantities import (
+    QUANTITIES,
+    SECTION_TITLES,
+    Quantity,
+    format_value,
+    json_safe,
+    quantity,
+)
 
 __all__ = [
-    "SECTION_TITLES",
-    "quantities",
-    "section_titles",
+    "FORMATS",
     "format_value",
-    "to_text",
-    "to_markdown",
+    "json_safe",
+    "render",
     "to_csv",
     "to_json",
-    "sanitize",
-    "FORMATS",
-    "render",
+    "to_markdown",
+    "to_text",
 ]
-
-#: Titles of the report's non-variation sections (variations come from the analysis).
-SECTION_TITLES = {
-    "mission": "Mission",
-    "trajectory": "Trajectory",
-}
 
 _META_KEYS = ("mean", "feasible", "reason", "profile")
 
 
-def quantities() -> dict[tuple[str, str], tuple[str, str, str, str]]:
-    """Labels for result cells, ``analysis.QUANTITIES``: (section, key) -> (symbol, label,
-    unit, format). Empty if the analysis can't be imported (cells are then labelled by key)."""
-    try:
-        from lowthrust_tui.analysis import QUANTITIES
-    except ImportError:
-        return {}
-    return dict(QUANTITIES)
-
-
-def section_titles() -> dict[str, str]:
-    """Section headings: ours for trajectory/mission, ``analysis.VARIATION_TITLES`` for the
-    variations (e.g. ``"A. Maximum net mass fraction"``)."""
-    try:
-        from lowthrust_tui.analysis import VARIATION_TITLES
-    except ImportError:
-        VARIATION_TITLES = {}
-    return {**SECTION_TITLES, **VARIATION_TITLES}
-
-
-def _spec(table, section: str, key: str) -> tuple[str, str, str, str]:
-    if (section, key) in table:
-        return table[(section, key)]
-    for (_, other_key), spec in table.items():
-        if other_key == key:
-            return spec
-    return (key, key.replace("_", " "), "", "")
-
-
 def _is_missing(value: Any) -> bool:
     return value is None or (isinstance(value, float) and math.isnan(value))
-
-
-def format_value(value: Any, fmt: str = "") -> str:
-    """A cell's text: numbers by ``fmt``, NaN/None as an em dash, booleans as yes/no.
-
-    >>> format_value(19600.4, ",.0f"), format_value(float("nan"), ".3f"), format_value(True)
-    ('19,600', '—', 'yes')
-    """
-    if _is_missing(value):
-        return "—"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, int | float):
-        try:
-            return format(float(value), fmt) if fmt else f"{float(value):.6g}"
-        except ValueError:
-            return f"{float(value):.6g}"
-    if isinstance(value, list | tuple):
-        return ", ".join(format_value(v, fmt) for v in value)
-    return str(value)
 
 
 def _result_sections(report: dict) -> list[str]:
@@ -115,8 +65,8 @@ def _result_sections(report: dict) -> list[str]:
             if k not in ("mission", "warnings") and isinstance(v, dict)]
 
 
-def _section_title(name: str, body: dict, titles: dict[str, str]) -> str:
-    title = titles.get(name, name)
+def _section_title(name: str, body: dict) -> str:
+    title = SECTION_TITLES.get(name, name)
     if body.get("mean"):
         title += f" ({body['mean']})"
     if name == "trajectory" and body.get("profile"):
@@ -124,17 +74,13 @@ def _section_title(name: str, body: dict, titles: dict[str, str]) -> str:
     return title
 
 
-def _rows(table, name: str, body: dict) -> list[tuple]:
-    """(key, symbol, label, value, unit, fmt) rows of one section, in the table's order
-    (keys the table doesn't know last, in the report's order); metadata left out."""
-    order = {key: i for i, (section, key) in enumerate(table) if section == name}
+def _rows(name: str, body: dict) -> list[tuple[Quantity, Any]]:
+    """(quantity, value) rows of one section, in the result schema's order (keys it doesn't
+    know last, in the report's order); metadata left out."""
+    order = {key: i for i, (section, key) in enumerate(QUANTITIES) if section == name}
     keys = [k for k, v in body.items() if k not in _META_KEYS and not isinstance(v, dict | list)]
     keys.sort(key=lambda k: order.get(k, len(order)))
-    rows = []
-    for key in keys:
-        symbol, label, unit, fmt = _spec(table, name, key)
-        rows.append((key, symbol, label, body[key], unit, fmt))
-    return rows
+    return [(quantity(name, key), body[key]) for key in keys]
 
 
 def _infeasible(body: dict) -> str | None:
@@ -185,7 +131,6 @@ def _name(report: dict) -> str:
 
 def to_text(report: dict, inputs: bool = False) -> str:
     """A readable, aligned report; ``inputs=True`` also lists the echoed inputs."""
-    table, titles = quantities(), section_titles()
     out = [_name(report)]
     if inputs and report.get("mission"):
         lines = _mission_lines(report["mission"])
@@ -196,12 +141,12 @@ def to_text(report: dict, inputs: bool = False) -> str:
     sections = []
     for name in _result_sections(report):
         body = report[name]
-        rows = [(s, lab, format_value(v, f), u) for _, s, lab, v, u, f in _rows(table, name, body)]
+        rows = [(q.symbol, q.label, q.format(v), q.unit) for q, v in _rows(name, body)]
         sections.append((name, body, rows))
     every = [r for _, body, rows in sections if _infeasible(body) is None for r in rows]
     ws, wl, wv = (max((len(r[i]) for r in every), default=0) for i in range(3))
     for name, body, rows in sections:
-        out += ["", _section_title(name, body, titles)]
+        out += ["", _section_title(name, body)]
         reason = _infeasible(body)
         if reason is not None:
             out.append(f"  infeasible: {reason}")
@@ -219,19 +164,18 @@ def _md(text: str) -> str:
 
 def to_markdown(report: dict) -> str:
     """The report as Markdown: a heading and a table per section, warnings as a list."""
-    table, titles = quantities(), section_titles()
     out = [f"# {_md(_name(report))}"]
     for name in _result_sections(report):
         body = report[name]
-        out += ["", f"## {_section_title(name, body, titles)}", ""]
+        out += ["", f"## {_section_title(name, body)}", ""]
         reason = _infeasible(body)
         if reason is not None:
             out.append(f"**Infeasible:** {_md(reason)}")
             continue
         out += ["| Quantity | Symbol | Value | Unit |", "|---|---|--:|---|"]
-        for _, symbol, label, value, unit, fmt in _rows(table, name, body):
-            out.append(f"| {_md(label)} | {_md(symbol)} | {format_value(value, fmt)} | "
-                       f"{_md(unit)} |")
+        for q, value in _rows(name, body):
+            out.append(f"| {_md(q.label)} | {_md(q.symbol)} | {q.format(value)} | "
+                       f"{_md(q.unit)} |")
     warnings = report.get("warnings") or []
     if warnings:
         out += ["", "## Warnings", ""] + [f"- {_md(w)}" for w in warnings]
@@ -253,7 +197,6 @@ def to_csv(report: dict) -> str:
 
     Numbers are written in full precision; missing (NaN) values are empty.
     """
-    table = quantities()
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(["section", "quantity", "value", "unit"])
@@ -272,35 +215,16 @@ def to_csv(report: dict) -> str:
         for key in _META_KEYS:
             if key in body:
                 writer.writerow([name, key, _csv_value(body[key]), ""])
-        for key, _, _, value, unit, _ in _rows(table, name, body):
-            writer.writerow([name, key, _csv_value(value), unit])
+        for q, value in _rows(name, body):
+            writer.writerow([name, q.key, _csv_value(value), q.unit])
     for warning in report.get("warnings") or []:
         writer.writerow(["warnings", "warning", warning, ""])
     return buffer.getvalue()
 
 
-def sanitize(value: Any) -> Any:
-    """JSON-ready copy: NaN/inf -> None, numpy scalars -> Python numbers, tuples -> lists."""
-    if isinstance(value, dict):
-        return {str(k): sanitize(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [sanitize(v) for v in value]
-    if isinstance(value, bool) or value is None or isinstance(value, str):
-        return value
-    if hasattr(value, "item") and not isinstance(value, int | float):
-        value = value.item()
-        if isinstance(value, bool):
-            return value
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, int):
-        return value
-    return str(value)
-
-
 def to_json(report: dict) -> str:
     """The report as one JSON object (NaN written as null; strict JSON, ``allow_nan=False``)."""
-    return json.dumps(sanitize(report), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    return json.dumps(json_safe(report), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
 
 FORMATS = {"text": to_text, "markdown": to_markdown, "csv": to_csv, "json": to_json}

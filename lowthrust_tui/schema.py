@@ -16,6 +16,7 @@ from typing import Any
 
 from .engine import THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
 from .errors import FieldError
+from .quantities import SECTION_TITLES  # noqa: F401 (the sections' titles live there)
 
 # choices come from the engine's tables: one source for what the engine can compute
 HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
@@ -298,16 +299,6 @@ FIELDS: tuple[Field, ...] = (
 
 SECTIONS: tuple[str, ...] = tuple(dict.fromkeys(f.section for f in FIELDS))
 FIELDS_BY_PATH: dict[str, Field] = {f.path: f for f in FIELDS}
-SECTION_TITLES = {
-    "mission": "Mission",
-    "departure": "Departure",
-    "arrival": "Arrival",
-    "heliocentric": "Heliocentric fit (optional)",
-    "powerplant": "Power plant",
-    "thruster": "Thruster",
-    "vehicle": "Vehicle",
-    "options": "Options",
-}
 
 
 def section_fields(section: str) -> tuple[Field, ...]:

@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import sys
+from functools import partial
 
 from lowthrust_tui.engine.approach import (
     APPROACH_DIRECTIONS,
@@ -24,6 +25,7 @@ from lowthrust_tui.engine.approach import (
     miss_distance_coefficients,
 )
 from lowthrust_tui.errors import LowThrustError, UsageError
+from lowthrust_tui.quantities import format_value, json_safe
 
 PROG = "lowthrust approach"
 SPEED_UNITS = {"km/s": 1.0, "ft/s": 0.0003048}  # km/s per unit
@@ -195,17 +197,6 @@ def _entry(r_entry):
     return r_entry
 
 
-def _clean(value):
-    """JSON-safe: NaN/inf become null."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_clean(v) for v in value]
-    return value
-
-
 def compute(E1: float, Rp1: float, R: float, direction: str = "minimum",
             dims: dict | None = None, R_entry: float | None = None) -> dict:
     """Everything the command reports, as one plain dict."""
@@ -244,15 +235,11 @@ def compute(E1: float, Rp1: float, R: float, direction: str = "minimum",
             out["dimensional"]["entry_radius_km"] = R_entry * rp2
             out["dimensional"]["nonentry_dv_error"] = e["nonentry_dV_error"] * v_star
             out["dimensional"]["nonentry_dv_error_exact"] = e["nonentry_dV_error_exact"] * v_star
-    return _clean(out)
+    return json_safe(out)
 
 
-def _fmt(value, spec: str = ".6g") -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    return format(value, spec)
+#: numbers as the package formats them, a missing value as "-"
+_fmt = partial(format_value, missing="-")
 
 
 def render_text(result: dict) -> str:

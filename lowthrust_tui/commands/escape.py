@@ -22,8 +22,10 @@ import argparse
 import json
 import math
 import sys
+from functools import partial
 
 from lowthrust_tui.errors import LowThrustError, UsageError
+from lowthrust_tui.quantities import format_value, json_safe
 
 ALPHA_RANGE = (1e-5, 100.0)
 
@@ -92,21 +94,6 @@ def _number(text, name, lo=-math.inf, hi=math.inf, open_lo=False):
     return value
 
 
-def _clean(value):
-    """JSON-safe: NaN -> None, numpy scalars -> float."""
-    if isinstance(value, dict):
-        return {k: _clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_clean(v) for v in value]
-    if isinstance(value, bool) or value is None or isinstance(value, str):
-        return value
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        return value
-    return None if math.isnan(value) else value
-
-
 def _escape_payload(args) -> dict:
     from ..engine import escape as esc
 
@@ -164,14 +151,8 @@ def _capture_payload(args) -> dict:
     }
 
 
-def _fmt(value) -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return str(value)
+#: numbers as the package formats them, a missing value as "-"
+_fmt = partial(format_value, missing="-")
 
 
 def _print_text(payload: dict) -> None:
@@ -194,7 +175,7 @@ def run(args) -> int:
     except (LowThrustError, ValueError) as exc:  # ValueError: the engine refused
         print(f"lowthrust escape: {exc}", file=sys.stderr)
         return 2
-    payload = _clean(payload)
+    payload = json_safe(payload)
     if args.json:
         print(json.dumps(payload, allow_nan=False))
     else:

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import tomllib
 
@@ -18,6 +17,7 @@ import numpy as np
 
 from lowthrust_tui.engine import PLANETS, optimum_mixed_staging
 from lowthrust_tui.errors import FileError, LowThrustError
+from lowthrust_tui.quantities import json_safe
 
 PROG = "lowthrust staging"
 _STAGE_KEYS = ("isp_s", "inert_fraction", "planet", "parking_radius")
@@ -110,8 +110,7 @@ def run(args) -> int:
                               departure=problem["departure"], capture=problem["capture"])
     out = r.as_dict()
     if args.json:
-        print(json.dumps({k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                          for k, v in out.items()}, allow_nan=False))
+        print(json.dumps(json_safe(out), allow_nan=False))
         return 0
     if not r.feasible:
         print(f"no optimum: {r.reason}")

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from lowthrust_tui import analysis, schema
-from lowthrust_tui.app import LowThrustApp, bridge
+from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.quantities import QUANTITIES
 
 DATA = Path(__file__).parent / "data"
 SATURN = DATA / "saturn.toml"
@@ -67,9 +68,9 @@ def expected_cells(mission: dict) -> dict[str, str]:
     """What each displayed result cell must say, from analysis.solve directly."""
     report = analysis.solve(mission).to_dict()
     out = {}
-    for (block, key), (_, _, _, fmt) in analysis.QUANTITIES.items():
+    for (block, key), quantity in QUANTITIES.items():
         if block in report and key in report[block]:
-            out[f"result-{block}-{key}"] = bridge.format_number(report[block][key], fmt)
+            out[f"result-{block}-{key}"] = quantity.format(report[block][key])
     return out
 
 

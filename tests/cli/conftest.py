@@ -49,10 +49,7 @@ def _fake_solve(mission):
 @pytest.fixture
 def fake_analysis(monkeypatch):
     """Replace ``lowthrust_tui.analysis`` by the stand-in."""
-    from lowthrust_tui.analysis import QUANTITIES, VARIATION_TITLES
-
     module = types.ModuleType("lowthrust_tui.analysis")
-    module.QUANTITIES, module.VARIATION_TITLES = QUANTITIES, VARIATION_TITLES
     module.solve = _fake_solve
     module.MissionError = MissionError
     monkeypatch.setitem(sys.modules, "lowthrust_tui.analysis", module)

@@ -8,8 +8,7 @@ from textual.containers import VerticalScroll
 from textual.screen import Screen
 from textual.widgets import Header, Markdown
 
-from lowthrust_tui import schema
-from lowthrust_tui.app import bridge
+from lowthrust_tui import quantities, schema
 from lowthrust_tui.app.widgets.footer import QuietFooter
 
 
@@ -34,17 +33,8 @@ def inputs_markdown() -> str:
 
 
 def results_markdown() -> str:
-    """Every result quantity: symbol, unit, meaning and equation."""
-    table = bridge.quantities()
-    lines = ["## Results", "", "| symbol | quantity | unit | meaning |", "|---|---|---|---|"]
-    for variation, key in [("trajectory", k) for k in bridge.trajectory_keys(table)] + \
-            [("A", k) for k in bridge.variation_keys(table)]:
-        symbol, label, unit, _ = bridge.quantity(variation, key, table)
-        lines.append("| " + " | ".join(_cell(x) for x in (
-            symbol, f"{label} (`{key}`)", unit, bridge.RESULT_HELP.get(key, ""))) + " |")
-    lines += ["", "Variations: " + "; ".join(bridge.VARIATION_TITLES.values()) + ".",
-              "Infeasible cases show their reason in place of the numbers."]
-    return "\n".join(lines)
+    """Every result quantity: symbol, unit, meaning and equation (the result schema's)."""
+    return quantities.results_markdown()
 
 
 class HelpScreen(Screen):

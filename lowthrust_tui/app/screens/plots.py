@@ -21,9 +21,9 @@ from textual.widgets import Header, Static
 from textual_plotext import PlotextPlot
 
 from lowthrust_tui import analysis, schema
-from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.plot import Line, Mark, draw
+from lowthrust_tui.quantities import quantity
 
 HELP = """\
 ## Plots
@@ -159,6 +159,6 @@ class PlotsScreen(Screen):
     def _plot(self, selector, x, ys, keys, xlabel, x0, point, title) -> None:
         items = []
         for key in keys:
-            items += [Line(bridge.quantity("A", key)[0], x, ys.get(key, [])),
+            items += [Line(quantity("A", key).symbol, x, ys.get(key, [])),
                       Mark(x0, point.get(key), marker="◆")]
         draw(self.query_one(selector, PlotextPlot), items, title=title, xlabel=xlabel)

@@ -34,6 +34,7 @@ from lowthrust_tui.engine import (
     spiral_fits,
     thruster_mass_model,
 )
+from lowthrust_tui.quantities import format_value as _fmt
 
 __all__ = ["SCREEN_INFO", "TABLE_IDS", "TablesScreen", "UseTableRow"]
 
@@ -66,12 +67,6 @@ class UseTableRow(Message):
     """Apply these mission-file values: ``{"departure.planet": "earth", ...}``."""
 
     path_values: dict[str, object]
-
-
-def _fmt(value: float, digits: int = 6) -> str:
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return "—"
-    return f"{value:.{digits}g}"
 
 
 def _numeric(text: object) -> bool:
@@ -274,7 +269,7 @@ tables.
             if isinstance(model, DampedCosineThrusterMass):
                 params[-1] = math.degrees(params[-1])
             coefficients = [_fmt(v) for v in params]
-            alpha = [_fmt(float(model.alpha_f(c)), 4) for c in _NODES_KM_S]
+            alpha = [_fmt(float(model.alpha_f(c)), ".4g") for c in _NODES_KM_S]
             self._add("table-iii1", [name, *coefficients, *alpha], name,
                       {"thruster.specific_mass_model": name})
 
@@ -286,7 +281,7 @@ tables.
                 continue
             model = thruster_mass_model(name)
             coefficients = [_fmt(a, 5) for a in model.coefficients]
-            alpha = [_fmt(float(model.alpha_f(c)), 4) for c in _NODES_KM_S]
+            alpha = [_fmt(float(model.alpha_f(c)), ".4g") for c in _NODES_KM_S]
             shown = name.removesuffix("-polynomial")
             self._add("table-iii3", [shown, *coefficients, *alpha], name,
                       {"thruster.specific_mass_model": name})

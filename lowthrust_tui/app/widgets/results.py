@@ -1,7 +1,8 @@
 """The live results panel: trajectory block and one column per system variation.
 
 Every number sits in a Static with id ``result-<variation>-<quantity>`` (quantity names as
-in ``lowthrust solve --json``), formatted with the analysis's ``QUANTITIES`` formats.
+in ``lowthrust solve --json``), labelled and formatted by the result schema
+(:mod:`lowthrust_tui.quantities`).
 """
 
 from __future__ import annotations
@@ -13,7 +14,13 @@ from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.markup import escape
 from textual.widgets import Label, Static
 
-from lowthrust_tui.app import bridge
+from lowthrust_tui.quantities import (
+    VARIATION_TITLES,
+    VARIATIONS,
+    quantity,
+    trajectory_keys,
+    variation_keys,
+)
 
 
 class ResultsPanel(VerticalScroll, can_focus=False):
@@ -21,35 +28,34 @@ class ResultsPanel(VerticalScroll, can_focus=False):
 
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
-        self.table = bridge.quantities()
-        self.trajectory_keys = bridge.trajectory_keys(self.table)
-        self.variation_keys = bridge.variation_keys(self.table)
+        self.trajectory_keys = trajectory_keys()
+        self.variation_keys = variation_keys()
 
     def compose(self) -> ComposeResult:
         yield Label("Results", id="results-status", classes="results-title")
         with Vertical(id="trajectory-block"):
             for key in self.trajectory_keys:
-                symbol, label, unit, _ = bridge.quantity("trajectory", key, self.table)
+                q = quantity("trajectory", key)
                 with Horizontal(classes=f"result-row row-trajectory-{key}"):
-                    yield Label(symbol, classes="result-symbol")
+                    yield Label(q.symbol, classes="result-symbol")
                     yield Static("—", id=f"result-trajectory-{key}", classes="result-value")
-                    yield Label(unit, classes="result-unit")
-                    yield Label(label, classes="result-label", markup=False)
+                    yield Label(q.unit, classes="result-unit")
+                    yield Label(q.label, classes="result-label", markup=False)
         yield Static("", id="result-trajectory-profile", classes="result-note")
         with Horizontal(id="variations"):
             with Vertical(classes="variation-labels"):
                 yield Label("", classes="variation-head")
                 for key in self.variation_keys:
-                    symbol, label, unit, _ = bridge.quantity("A", key, self.table)
-                    text = f"{symbol} [dim]{unit}[/]" if unit else symbol
+                    q = quantity("A", key)
+                    text = f"{q.symbol} [dim]{q.unit}[/]" if q.unit else q.symbol
                     cell = Label(text, classes=f"result-symbol q-{key}")
-                    cell.tooltip = label
+                    cell.tooltip = q.label
                     yield cell
-            for variation in bridge.VARIATIONS:
+            for variation in VARIATIONS:
                 with Vertical(classes="variation", id=f"variation-{variation}"):
                     head = Label(variation, classes="variation-head",
                                  id=f"result-{variation}-head")
-                    head.tooltip = bridge.VARIATION_TITLES[variation]
+                    head.tooltip = VARIATION_TITLES[variation]
                     yield head
                     for key in self.variation_keys:
                         yield Static("—", id=f"result-{variation}-{key}",
@@ -58,7 +64,7 @@ class ResultsPanel(VerticalScroll, can_focus=False):
         yield Static("", id="results-warnings", classes="result-note")
 
     def on_mount(self) -> None:
-        for variation in bridge.VARIATIONS[1:]:
+        for variation in VARIATIONS[1:]:
             self.query_one(f"#variation-{variation}").display = False
         # widget lookups once: show() runs on every keystroke
         self._by_id = {w.id: w for w in self.query("*") if w.id}
@@ -91,19 +97,18 @@ class ResultsPanel(VerticalScroll, can_focus=False):
             return
         trajectory = report.get("trajectory", {})
         for key in self.trajectory_keys:
-            fmt = bridge.quantity("trajectory", key, self.table)[3]
-            self._put(f"result-trajectory-{key}", bridge.format_number(trajectory.get(key), fmt),
-                      layout=False)
+            self._put(f"result-trajectory-{key}",
+                      quantity("trajectory", key).format(trajectory.get(key)), layout=False)
             self._display(self._trajectory_rows[key], key in trajectory)
         profile = trajectory.get("profile", "")
         self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
-        shown = [v for v in bridge.VARIATIONS if report.get(v)]
+        shown = [v for v in VARIATIONS if report.get(v)]
         width = max(42, 17 + 10 * len(shown))
         if self.styles.width is None or self.styles.width.value != width:
             self.styles.width = width
         present = set()
         reasons = []
-        for variation in bridge.VARIATIONS:
+        for variation in VARIATIONS:
             block = report.get(variation)
             column = self._by_id[f"variation-{variation}"]
             self._display(column, bool(block))
@@ -119,9 +124,8 @@ class ResultsPanel(VerticalScroll, can_focus=False):
             for key in self.variation_keys:
                 if key in block:
                     present.add(key)
-                fmt = bridge.quantity(variation, key, self.table)[3]
                 cell = self._put(f"result-{variation}-{key}",
-                                 bridge.format_number(block.get(key), fmt), layout=False)
+                                 quantity(variation, key).format(block.get(key)), layout=False)
                 tip = reason if not feasible else None
                 if cell.tooltip != tip:
                     cell.tooltip = tip
