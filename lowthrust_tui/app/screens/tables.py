@@ -280,7 +280,7 @@ tables.
             if not name.endswith("-polynomial"):
                 continue
             model = thruster_mass_model(name)
-            coefficients = [_fmt(a, 5) for a in model.coefficients]
+            coefficients = [_fmt(a, ".5g") for a in model.coefficients]
             alpha = [_fmt(float(model.alpha_f(c)), ".4g") for c in _NODES_KM_S]
             shown = name.removesuffix("-polynomial")
             self._add("table-iii3", [shown, *coefficients, *alpha], name,
@@ -295,9 +295,9 @@ tables.
             departure = {"departure.planet": key} if key in spiral_planets else None
             arrival = {"mission.target": key} if key in _HELIOCENTRIC_TARGETS else None
             self._add("table-planets", [
-                name, _fmt(planet.mu, 10), _fmt(planet.radius, 8),
-                _fmt(planet.distance_au, 8) if planet.distance_au else "—",
-                _fmt(planet.mass_ratio, 5), _fmt(planet.surface_circular_speed, 5),
+                name, _fmt(planet.mu, ".10g"), _fmt(planet.radius, ".8g"),
+                _fmt(planet.distance_au, ".8g") if planet.distance_au else "—",
+                _fmt(planet.mass_ratio, ".5g"), _fmt(planet.surface_circular_speed, ".5g"),
                 planet.source,
             ], key, departure, arrival)
 
