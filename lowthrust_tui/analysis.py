@@ -197,11 +197,9 @@ def _system_dict(result, keys, mean: str) -> dict:
     data = result.as_dict()
     out: dict[str, Any] = {"mean": mean, "feasible": bool(data["feasible"]),
                            "reason": data["reason"]}
-    renames = {"C": "C_km_s"}
     for key, value in data.items():
-        name = renames.get(key, key)
-        if name in keys:
-            out[name] = value
+        if key in keys:
+            out[key] = value
     return out
 
 
@@ -223,7 +221,7 @@ def solve(mission: dict) -> Report:
     if m["mission"]["kind"] == "orbit-transfer":
         def size(J, T):
             r = _variation_a(m, J, T)
-            return float(r.C) if r.feasible else math.nan
+            return float(r.C_km_s) if r.feasible else math.nan
 
         trajectory = _orbit_transfer(m, warnings, size)
     else:
@@ -264,12 +262,10 @@ def solve(mission: dict) -> Report:
     timing = {"T_p": T_p} if mean == "GM" else {"a_bar": _am_average(m, J, T_p)}
     b = engine.fixed_power_system(alpha_w, J, m_w, d, mean=mean, **timing)
     report.variations["B"] = _system_dict(b, VARIATION_QUANTITIES["B"], mean)
-    report.variations["B"]["isp_s"] = _isp(report.variations["B"].get("C_km_s"))
     gross = m["vehicle"].get("gross_mass_kg")
     if gross is not None:
         c = engine.fixed_power_and_gross_mass(alpha_w, J, m_w, gross, d, mean=mean, **timing)
         report.variations["C"] = _system_dict(c, VARIATION_QUANTITIES["C"], mean)
-        report.variations["C"]["isp_s"] = _isp(report.variations["C"].get("C_km_s"))
         b_gross = report.variations["B"].get("m_0_kg")
         if b_gross is not None and math.isfinite(b_gross) and gross < b_gross:
             warnings.append(f"the gross-mass limit {gross:,.0f} kg is below the fixed power "
@@ -278,14 +274,7 @@ def solve(mission: dict) -> Report:
     if net is not None:
         dd = engine.given_powerplant_and_net_mass(alpha_w, J, m_w, net, d, mean=mean, **timing)
         report.variations["D"] = _system_dict(dd, VARIATION_QUANTITIES["D"], mean)
-        report.variations["D"]["isp_s"] = _isp(report.variations["D"].get("C_km_s"))
     return report
-
-
-def _isp(C_km_s):
-    if C_km_s is None or not math.isfinite(C_km_s):
-        return math.nan
-    return C_km_s * 1000.0 / engine._common.STANDARD_GRAVITY_M_S2
 
 
 def _am_average(m: dict, J: float, T_p: float) -> float:
@@ -325,7 +314,7 @@ def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
         m = _merged(mission)
         m["powerplant"]["specific_mass_kg_per_kw"] = values
         r = _variation_a(m, J, T_p)
-        out.update(C_km_s=np.asarray(r.C, dtype=float), mu_w=np.asarray(r.mu_w, dtype=float),
+        out.update(C_km_s=np.asarray(r.C_km_s, dtype=float), mu_w=np.asarray(r.mu_w, dtype=float),
                    mu_L=np.asarray(r.mu_L, dtype=float), mu_1=np.asarray(r.mu_1, dtype=float),
                    J=np.full(values.shape, J))
         return out

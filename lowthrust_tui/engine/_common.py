@@ -41,6 +41,15 @@ def plain(value):
     return value
 
 
+def specific_impulse_s(C_km_s):
+    """Specific impulse Isp = C/g0 [s] of an exhaust velocity C [km/s] (NaN stays NaN).
+
+    >>> round(specific_impulse_s(56.268), 1)
+    5737.7
+    """
+    return C_km_s * 1000.0 / STANDARD_GRAVITY_M_S2
+
+
 class EngineResult:
     """Mixin for the engine's frozen result dataclasses."""
 

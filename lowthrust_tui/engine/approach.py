@@ -177,22 +177,22 @@ class ApproachMinimumImpulse(EngineResult):
     feasible, reason
     """
 
-    dV: object
-    alpha_2_deg: object
-    beta_deg: object
-    V1: object
-    alpha_1_deg: object
-    V2: object
-    E2: object
-    H2: object
-    reverses_rotation: object
-    dV_prograde: object
-    alpha_2_prograde_deg: object
-    beta_prograde_deg: object
-    dV_retrograde: object
-    alpha_2_retrograde_deg: object
-    beta_retrograde_deg: object
-    feasible: object
+    dV: float | np.ndarray
+    alpha_2_deg: float | np.ndarray
+    beta_deg: float | np.ndarray
+    V1: float | np.ndarray
+    alpha_1_deg: float | np.ndarray
+    V2: float | np.ndarray
+    E2: float | np.ndarray
+    H2: float | np.ndarray
+    reverses_rotation: bool | np.ndarray
+    dV_prograde: float | np.ndarray
+    alpha_2_prograde_deg: float | np.ndarray
+    beta_prograde_deg: float | np.ndarray
+    dV_retrograde: float | np.ndarray
+    alpha_2_retrograde_deg: float | np.ndarray
+    beta_retrograde_deg: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -263,11 +263,11 @@ class ApproachImpulseAtAngle(EngineResult):
     Attributes: dV, V2, E2, beta_deg (normalised, degrees), feasible, reason.
     """
 
-    dV: object
-    V2: object
-    E2: object
-    beta_deg: object
-    feasible: object
+    dV: float | np.ndarray
+    V2: float | np.ndarray
+    E2: float | np.ndarray
+    beta_deg: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -316,15 +316,15 @@ class ApproachImpulse(EngineResult):
     feasible, reason
     """
 
-    dV: object
-    alpha_2_deg: object
-    V2: object
-    E2: object
-    dV_min: object
-    excess: object
-    excess_fraction: object
+    dV: float | np.ndarray
+    alpha_2_deg: float | np.ndarray
+    V2: float | np.ndarray
+    E2: float | np.ndarray
+    dV_min: float | np.ndarray
+    excess: float | np.ndarray
+    excess_fraction: float | np.ndarray
     direction: str
-    feasible: object
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -428,14 +428,14 @@ class PerigeeCorrection(EngineResult):
     feasible, reason
     """
 
-    dV: object
-    alpha_2_deg: object
-    solution_b: object
-    dV_A: object
-    b_exists: object
-    dV_B: object
-    alpha_2_B_deg: object
-    feasible: object
+    dV: float | np.ndarray
+    alpha_2_deg: float | np.ndarray
+    solution_b: bool | np.ndarray
+    dV_A: float | np.ndarray
+    b_exists: bool | np.ndarray
+    dV_B: float | np.ndarray
+    alpha_2_B_deg: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -518,16 +518,16 @@ class CircularOrbitEntry(EngineResult):
     feasible, reason
     """
 
-    perigee_intersection_dV: object
-    perigee_intersection_dV_I: object
-    perigee_intersection_dV_II: object
-    E2: object
-    transfer_ellipse_dV: object
-    transfer_ellipse_dV_I: object
-    transfer_ellipse_dV_II: object
-    perigee_intersection_better: object
-    saving_fraction: object
-    feasible: object
+    perigee_intersection_dV: float | np.ndarray
+    perigee_intersection_dV_I: float | np.ndarray
+    perigee_intersection_dV_II: float | np.ndarray
+    E2: float | np.ndarray
+    transfer_ellipse_dV: float | np.ndarray
+    transfer_ellipse_dV_I: float | np.ndarray
+    transfer_ellipse_dV_II: float | np.ndarray
+    perigee_intersection_better: bool | np.ndarray
+    saving_fraction: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -591,12 +591,12 @@ class MissDistanceCoefficients(EngineResult):
     feasible, reason
     """
 
-    dRp_ddV: object
-    dRp_dbeta: object
-    dRp_dbeta_deg: object
-    dV: object
-    E2: object
-    feasible: object
+    dRp_ddV: float | np.ndarray
+    dRp_dbeta: float | np.ndarray
+    dRp_dbeta_deg: float | np.ndarray
+    dV: float | np.ndarray
+    E2: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -647,8 +647,8 @@ def miss_distance_coefficients(E1, Rp1, R):
 class EntryAngle(EngineResult):
     """Trajectory angle at the entry radius (Eq. 8). alpha_deg [deg], feasible, reason."""
 
-    alpha_deg: object
-    feasible: object
+    alpha_deg: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -699,17 +699,17 @@ class ApproachEntry(EngineResult):
     feasible, reason : feasible False when the perturbed orbit misses the atmosphere
     """
 
-    alpha_deg: object
-    alpha_linear_deg: object
-    alpha_on_course_deg: object
-    Rp2: object
-    Rp2_linear: object
-    nonentry_dV_error: object
-    nonentry_beta_error_deg: object
-    nonentry_dV_error_exact: object
-    nonentry_beta_error_exact_plus_deg: object
-    nonentry_beta_error_exact_minus_deg: object
-    feasible: object
+    alpha_deg: float | np.ndarray
+    alpha_linear_deg: float | np.ndarray
+    alpha_on_course_deg: float | np.ndarray
+    Rp2: float | np.ndarray
+    Rp2_linear: float | np.ndarray
+    nonentry_dV_error: float | np.ndarray
+    nonentry_beta_error_deg: float | np.ndarray
+    nonentry_dV_error_exact: float | np.ndarray
+    nonentry_beta_error_exact_plus_deg: float | np.ndarray
+    nonentry_beta_error_exact_minus_deg: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -805,12 +805,12 @@ class ApproachConditions(EngineResult):
     circular_speed [km/s] there; feasible, reason.
     """
 
-    E1: object
-    Rp1: object
-    R: object
-    escape_speed: object
-    circular_speed: object
-    feasible: object
+    E1: float | np.ndarray
+    Rp1: float | np.ndarray
+    R: float | np.ndarray
+    escape_speed: float | np.ndarray
+    circular_speed: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 

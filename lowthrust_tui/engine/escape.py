@@ -189,17 +189,19 @@ _ESCAPE_REASONS = {
 class EscapeSpiral(EngineResult):
     """Conditions at escape (zero energy) from a circular orbit, by integration."""
 
-    tau: object  #: escape time [circular-orbit radians, 1/n0]
-    rho: object  #: escape radius [r0]
-    v: object  #: escape speed [circular speed of r0]
-    phi_deg: object  #: velocity heading from the outward radial at escape [deg]
-    flight_path_deg: object  #: flight-path angle above the local horizontal, 90 - phi [deg]
-    revolutions: object  #: polar angle travelled / 2 pi [rev]
-    char_velocity: object  #: alpha tau [circular speed of r0]
-    local_accel: object  #: alpha rho^2 at escape (thrust/local gravity) [-]
-    v_scaled: object  #: alpha^-1/4 v at escape [-]
-    asymptote_deg: object  #: direction of the escape asymptote from the start radius [deg]
-    feasible: object
+    tau: float | np.ndarray  #: escape time [circular-orbit radians, 1/n0]
+    rho: float | np.ndarray  #: escape radius [r0]
+    v: float | np.ndarray  #: escape speed [circular speed of r0]
+    phi_deg: float | np.ndarray  #: velocity heading from the outward radial at escape [deg]
+    #: flight-path angle above the local horizontal, 90 - phi [deg]
+    flight_path_deg: float | np.ndarray
+    revolutions: float | np.ndarray  #: polar angle travelled / 2 pi [rev]
+    char_velocity: float | np.ndarray  #: alpha tau [circular speed of r0]
+    local_accel: float | np.ndarray  #: alpha rho^2 at escape (thrust/local gravity) [-]
+    v_scaled: float | np.ndarray  #: alpha^-1/4 v at escape [-]
+    #: direction of the escape asymptote from the start radius [deg]
+    asymptote_deg: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -264,15 +266,15 @@ def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_ve
 class EscapeTrajectory(EngineResult):
     """Samples of an escape spiral (for plots: the spiral and its E-h trace)."""
 
-    tau: object  #: time [1/n0]
-    rho: object  #: radius [r0]
-    theta_deg: object  #: polar angle [deg]
-    v: object  #: speed [circular speed of r0]
-    phi_deg: object  #: heading from the outward radial [deg]
-    energy: object  #: E = v^2/2 - 1/rho [-]
-    momentum: object  #: k = rho v sin(phi) [-]
-    x: object  #: rho cos(theta) [r0]
-    y: object  #: rho sin(theta) [r0]
+    tau: float | np.ndarray  #: time [1/n0]
+    rho: float | np.ndarray  #: radius [r0]
+    theta_deg: float | np.ndarray  #: polar angle [deg]
+    v: float | np.ndarray  #: speed [circular speed of r0]
+    phi_deg: float | np.ndarray  #: heading from the outward radial [deg]
+    energy: float | np.ndarray  #: E = v^2/2 - 1/rho [-]
+    momentum: float | np.ndarray  #: k = rho v sin(phi) [-]
+    x: float | np.ndarray  #: rho cos(theta) [r0]
+    y: float | np.ndarray  #: rho sin(theta) [r0]
 
 
 def _trajectory_fields(sol, t_end, n_points):
@@ -404,12 +406,14 @@ def johnson_stumpf_char_velocity(alpha):
 class ZeeSpiral(EngineResult):
     """Zee's asymptotic tangential-thrust spiral at a polar angle (Eqs. 3-50 ... 3-54)."""
 
-    rho: object  #: radius with the oscillation, 1/rho = sqrt(1-4 alpha theta)(1 + e sin theta)
-    rho_mean: object  #: mean radius 1/sqrt(1 - 4 alpha theta) (3-52) = 1/(1 - alpha tau)^2 (3-54)
-    tau: object  #: time (3-53) [1/n0]
-    eccentricity: object  #: amplitude e = 2 alpha (1 - 4 alpha theta)^1/4 (3-51) [-]
-    local_accel: object  #: alpha rho_mean^2 [-]
-    feasible: object
+    #: radius with the oscillation, 1/rho = sqrt(1-4 alpha theta)(1 + e sin theta)
+    rho: float | np.ndarray
+    #: mean radius 1/sqrt(1 - 4 alpha theta) (3-52) = 1/(1 - alpha tau)^2 (3-54)
+    rho_mean: float | np.ndarray
+    tau: float | np.ndarray  #: time (3-53) [1/n0]
+    eccentricity: float | np.ndarray  #: amplitude e = 2 alpha (1 - 4 alpha theta)^1/4 (3-51) [-]
+    local_accel: float | np.ndarray  #: alpha rho_mean^2 [-]
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -457,16 +461,18 @@ def zee_spiral(alpha, theta):
 class EscapeComparison(EngineResult):
     """Integrated escape characteristic velocity beside the analytic approximations."""
 
-    char_velocity: object  #: alpha tau_E by integration [circular speed]
-    series: object  #: Anthony/Benney series (3-16)/(3-17) for this steering [circular speed]
-    series_error: object  #: series - integration [circular speed]
-    lawden_optimum: object  #: Lawden's optimum-steering series (3-18) [circular speed]
-    johnson_stumpf: object  #: Johnson-Stumpf (3-33), circumferential only, else NaN
-    johnson_stumpf_error: object  #: Johnson-Stumpf - integration [circular speed]
-    zee_rho_at_escape: object  #: Zee's mean radius (3-54) at the integrated tau_E [r0]
-    zee_rho_error: object  #: relative error of that radius [-]
-    zee_zero_energy: object  #: alpha tau where Zee's spiral has zero energy, 1 - (2 alpha)^1/4
-    zee_zero_energy_error: object  #: that minus integration [circular speed]
+    char_velocity: float | np.ndarray  #: alpha tau_E by integration [circular speed]
+    #: Anthony/Benney series (3-16)/(3-17) for this steering [circular speed]
+    series: float | np.ndarray
+    series_error: float | np.ndarray  #: series - integration [circular speed]
+    lawden_optimum: float | np.ndarray  #: Lawden's optimum-steering series (3-18) [circular speed]
+    johnson_stumpf: float | np.ndarray  #: Johnson-Stumpf (3-33), circumferential only, else NaN
+    johnson_stumpf_error: float | np.ndarray  #: Johnson-Stumpf - integration [circular speed]
+    zee_rho_at_escape: float | np.ndarray  #: Zee's mean radius (3-54) at the integrated tau_E [r0]
+    zee_rho_error: float | np.ndarray  #: relative error of that radius [-]
+    #: alpha tau where Zee's spiral has zero energy, 1 - (2 alpha)^1/4
+    zee_zero_energy: float | np.ndarray
+    zee_zero_energy_error: float | np.ndarray  #: that minus integration [circular speed]
 
 
 def escape_comparison(alpha, steering: str = "tangential"):
@@ -523,13 +529,16 @@ def escape_comparison(alpha, steering: str = "tangential"):
 class EscapeSensitivity(EngineResult):
     """Logarithmic sensitivities d ln X / d ln alpha of the escape conditions (Eqs. 4-1 ... 4-5)."""
 
-    d_tau: object  #: d ln tau_E / d ln alpha (printed 4-1 reads -4/3) [-]
-    d_rho: object  #: d ln rho_E / d ln alpha (similarity: -1/2; printed 4-2 reads -2) [-]
-    d_v: object  #: d ln v_E / d ln alpha (similarity: +1/4; printed 4-3 reads 4) [-]
-    d_phi: object  #: d ln phi_E / d ln alpha (4-4: 0) [-]
-    d_theta: object  #: d ln theta_E / d ln alpha (from 3-53: -1; printed 4-5 reads -4) [-]
-    revolutions_per_percent: object  #: change of the revolutions for +1 % alpha [rev]
-    asymptote_shift_deg_per_percent: object  #: asymptote rotation for +1 % alpha, (-180, 180]
+    d_tau: float | np.ndarray  #: d ln tau_E / d ln alpha (printed 4-1 reads -4/3) [-]
+    #: d ln rho_E / d ln alpha (similarity: -1/2; printed 4-2 reads -2) [-]
+    d_rho: float | np.ndarray
+    d_v: float | np.ndarray  #: d ln v_E / d ln alpha (similarity: +1/4; printed 4-3 reads 4) [-]
+    d_phi: float | np.ndarray  #: d ln phi_E / d ln alpha (4-4: 0) [-]
+    #: d ln theta_E / d ln alpha (from 3-53: -1; printed 4-5 reads -4) [-]
+    d_theta: float | np.ndarray
+    revolutions_per_percent: float | np.ndarray  #: change of the revolutions for +1 % alpha [rev]
+    #: asymptote rotation for +1 % alpha, (-180, 180]
+    asymptote_shift_deg_per_percent: float | np.ndarray
 
 
 def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9):
@@ -606,14 +615,15 @@ def coast_time(delta_theta_deg, rho):
 class CoastCorrection(EngineResult):
     """A coast inserted into the escape spiral, simulated (Eq. 4-6 checked)."""
 
-    rho_at_coast: object  #: radius where the coast starts [r0]
-    semi_major_axis: object  #: semi-major axis of the coast orbit (its mean radius) [r0]
-    eccentricity: object  #: eccentricity of the coast orbit [-]
-    coast_tau: object  #: coast duration from Eq. (4-6) with the semi-major axis [1/n0]
-    rotation_deg: object  #: asymptote rotation achieved, (0, 360) [deg]
-    rotation_error_deg: object  #: achieved - wanted, (-180, 180] [deg]
-    escape_delay: object  #: escape time with coast - nominal escape time [1/n0]
-    delay_fraction: object  #: escape_delay / nominal escape time [-]
+    rho_at_coast: float | np.ndarray  #: radius where the coast starts [r0]
+    #: semi-major axis of the coast orbit (its mean radius) [r0]
+    semi_major_axis: float | np.ndarray
+    eccentricity: float | np.ndarray  #: eccentricity of the coast orbit [-]
+    coast_tau: float | np.ndarray  #: coast duration from Eq. (4-6) with the semi-major axis [1/n0]
+    rotation_deg: float | np.ndarray  #: asymptote rotation achieved, (0, 360) [deg]
+    rotation_error_deg: float | np.ndarray  #: achieved - wanted, (-180, 180] [deg]
+    escape_delay: float | np.ndarray  #: escape time with coast - nominal escape time [1/n0]
+    delay_fraction: float | np.ndarray  #: escape_delay / nominal escape time [-]
 
 
 @lru_cache(maxsize=64)
@@ -809,12 +819,12 @@ _CAPTURE_REASONS = {
 class CaptureResult(EngineResult):
     """Guided capture from (rho_c, phi_c) at zero energy to the circular orbit (E = -1/2)."""
 
-    char_velocity: object  #: alpha tau [circular speed of the final orbit]
-    tau: object  #: time from capture to E = -1/2 [1/n of the final orbit]
-    eccentricity: object  #: eccentricity of the orbit at E = -1/2 [-]
-    rho_final: object  #: radius at E = -1/2 [r of the final orbit]
-    rho_min: object  #: lowest radius on the way (at the integrator's steps) [-]
-    feasible: object
+    char_velocity: float | np.ndarray  #: alpha tau [circular speed of the final orbit]
+    tau: float | np.ndarray  #: time from capture to E = -1/2 [1/n of the final orbit]
+    eccentricity: float | np.ndarray  #: eccentricity of the orbit at E = -1/2 [-]
+    rho_final: float | np.ndarray  #: radius at E = -1/2 [r of the final orbit]
+    rho_min: float | np.ndarray  #: lowest radius on the way (at the integrator's steps) [-]
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -867,15 +877,15 @@ def capture_guidance(
 class CaptureTrajectory(EngineResult):
     """Samples of a guided capture (the capture path and its E-h trace)."""
 
-    tau: object  #: time from capture [1/n]
-    rho: object  #: radius [final-orbit radii]
-    theta_deg: object  #: polar angle from the capture point [deg]
-    v: object  #: speed [-]
-    phi_deg: object  #: heading [deg]
-    energy: object  #: E [-]
-    momentum: object  #: k [-]
-    x: object  #: rho cos(theta)
-    y: object  #: rho sin(theta)
+    tau: float | np.ndarray  #: time from capture [1/n]
+    rho: float | np.ndarray  #: radius [final-orbit radii]
+    theta_deg: float | np.ndarray  #: polar angle from the capture point [deg]
+    v: float | np.ndarray  #: speed [-]
+    phi_deg: float | np.ndarray  #: heading [deg]
+    energy: float | np.ndarray  #: E [-]
+    momentum: float | np.ndarray  #: k [-]
+    x: float | np.ndarray  #: rho cos(theta)
+    y: float | np.ndarray  #: rho sin(theta)
 
 
 def capture_trajectory(
@@ -913,11 +923,11 @@ def capture_trajectory(
 class CaptureContours(EngineResult):
     """Capture cost over a grid of capture conditions (Fig. 4-8)."""
 
-    rho_c: object  #: capture radii, 1-D [final-orbit radii]
-    phi_c_deg: object  #: capture headings, 1-D [deg]
-    char_velocity: object  #: alpha tau, shape (len(phi_c_deg), len(rho_c)) [-]
-    eccentricity: object  #: final eccentricity, same shape [-]
-    feasible: object  #: converged, same shape
+    rho_c: float | np.ndarray  #: capture radii, 1-D [final-orbit radii]
+    phi_c_deg: float | np.ndarray  #: capture headings, 1-D [deg]
+    char_velocity: float | np.ndarray  #: alpha tau, shape (len(phi_c_deg), len(rho_c)) [-]
+    eccentricity: float | np.ndarray  #: final eccentricity, same shape [-]
+    feasible: bool | np.ndarray  #: converged, same shape
 
 
 def capture_contours(alpha: float, rho_c, phi_c_deg, K1: float = 30.0, gain: str = "linear"):
@@ -972,12 +982,12 @@ def hohmann_char_velocity(rho2):
 class LinearSolution(EngineResult):
     """Linearised (Hill) motion near a circular orbit under constant thrust (Eqs. 2-23 ... 2-26)."""
 
-    xi: object  #: radial offset x / r_i [-]
-    eta: object  #: along-track offset y / r_i [-]
-    dxi: object  #: d xi / d tau [-]
-    deta: object  #: d eta / d tau [-]
-    energy: object  #: E / (n r_i)^2 (2-21), -1/2 on the circular orbit [-]
-    momentum: object  #: h / (n r_i^2) (2-22) [-]
+    xi: float | np.ndarray  #: radial offset x / r_i [-]
+    eta: float | np.ndarray  #: along-track offset y / r_i [-]
+    dxi: float | np.ndarray  #: d xi / d tau [-]
+    deta: float | np.ndarray  #: d eta / d tau [-]
+    energy: float | np.ndarray  #: E / (n r_i)^2 (2-21), -1/2 on the circular orbit [-]
+    momentum: float | np.ndarray  #: h / (n r_i^2) (2-22) [-]
 
 
 def linear_constant_steering(tau, alpha, psi_deg, xi0=0.0, eta0=0.0, dxi0=0.0, deta0=0.0):

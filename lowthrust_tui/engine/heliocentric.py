@@ -46,12 +46,12 @@ class HeliocentricResult(EngineResult):
     table has no data for (Uranus rendezvous) or a non-positive trip time.
     """
 
-    J_H: object
-    T_HP: object
-    in_range: object
+    J_H: float | np.ndarray
+    T_HP: float | np.ndarray
+    in_range: bool | np.ndarray
     T_min: float
     T_max: float
-    feasible: object
+    feasible: bool | np.ndarray
     reason: str
 
 

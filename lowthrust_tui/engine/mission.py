@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -33,6 +32,7 @@ from ._common import (
     as_arrays,
     finish,
     plain,
+    specific_impulse_s,
 )
 
 __all__ = [
@@ -198,19 +198,20 @@ def average_acceleration(J, T_p, mu_1=None, *, mean="GM"):
 class FixedPowerSystem(EngineResult):
     """Variation B: optimum C and gross mass for a given powerplant (Eqs. 18-24).
 
-    C_km_s [km/s], eta, m_0_kg, m_L_kg (net), mu_w, mu_1, mu_L [-], mission_parameter
+    C_km_s [km/s], eta, m_0_kg, m_L_kg (net), mu_w, mu_1, mu_L [-], isp_s [s], mission_parameter
     (GM: J T_p/d^2; AM: J/(a_bar d)), feasible, reason, mean.
     """
 
-    C_km_s: Any
-    eta: Any
-    m_0_kg: Any
-    m_L_kg: Any
-    mu_w: Any
-    mu_1: Any
-    mu_L: Any
-    mission_parameter: Any
-    feasible: Any
+    C_km_s: float | np.ndarray
+    eta: float | np.ndarray
+    m_0_kg: float | np.ndarray
+    m_L_kg: float | np.ndarray
+    mu_w: float | np.ndarray
+    mu_1: float | np.ndarray
+    mu_L: float | np.ndarray
+    isp_s: float | np.ndarray
+    mission_parameter: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
     mean: str
 
@@ -284,6 +285,7 @@ def fixed_power_system(alpha_w, J, m_w_kg, d, *, T_p=None, a_bar=None, mean="GM"
 
 def _finish_variation(cls, scalar, feasible, valid, mean, values, infeasible_reason, keep=()):
     out = {k: (v if k in keep else np.where(feasible, v, np.nan)) for k, v in values.items()}
+    out["isp_s"] = specific_impulse_s(out["C_km_s"])
     out["feasible"] = feasible
     out = finish(scalar, out)
     if scalar:
@@ -304,16 +306,18 @@ def _finish_variation(cls, scalar, feasible, valid, mean, values, infeasible_rea
 class FixedGrossMass(EngineResult):
     """Variation C: optimum C for given powerplant and gross mass (Eqs. 25-26).
 
-    C_km_s [km/s], eta, mu_w (given), mu_1, mu_L [-], m_L_kg [kg], feasible, reason, mean.
+    C_km_s [km/s], eta, mu_w (given), mu_1, mu_L [-], m_L_kg [kg], isp_s [s], feasible,
+    reason, mean.
     """
 
-    C_km_s: Any
-    eta: Any
-    mu_w: Any
-    mu_1: Any
-    mu_L: Any
-    m_L_kg: Any
-    feasible: Any
+    C_km_s: float | np.ndarray
+    eta: float | np.ndarray
+    mu_w: float | np.ndarray
+    mu_1: float | np.ndarray
+    mu_L: float | np.ndarray
+    m_L_kg: float | np.ndarray
+    isp_s: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
     mean: str
 
@@ -392,17 +396,18 @@ class GivenNetMass(EngineResult):
     """Variation D: minimum gross mass for given powerplant and net mass (Eqs. 30-34).
 
     C_km_s [km/s] (the higher of the two roots), eta, m_0_kg [kg], mu_w, mu_1, mu_L [-],
-    system_characteristic gamma^2 (1 + m_L/m_w) [-], feasible, reason, mean.
+    isp_s [s], system_characteristic gamma^2 (1 + m_L/m_w) [-], feasible, reason, mean.
     """
 
-    C_km_s: Any
-    eta: Any
-    m_0_kg: Any
-    mu_w: Any
-    mu_1: Any
-    mu_L: Any
-    system_characteristic: Any
-    feasible: Any
+    C_km_s: float | np.ndarray
+    eta: float | np.ndarray
+    m_0_kg: float | np.ndarray
+    mu_w: float | np.ndarray
+    mu_1: float | np.ndarray
+    mu_L: float | np.ndarray
+    isp_s: float | np.ndarray
+    system_characteristic: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
     mean: str
 

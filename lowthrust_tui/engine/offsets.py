@@ -115,10 +115,10 @@ class InterceptTimeResult(EngineResult):
     """Intercept time G(U_0) of Appendix B (Eq. B-17), exact; ``G_fit`` is the printed Eq.
     (B-18) (NaN for U_0 <= 0) for comparison only, ``G_fit_error`` = G_fit - G."""
 
-    G: object
-    G_fit: object
-    G_fit_error: object
-    feasible: object
+    G: float | np.ndarray
+    G_fit: float | np.ndarray
+    G_fit_error: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -158,20 +158,20 @@ class HyperbolicOffsets(EngineResult):
     G the intercept time [-]; t_1 the dimensional intercept time G (mu_p/f^3)^(1/4) [days].
     """
 
-    dV: object
-    dR: object
-    D: object
-    C: object
-    D_exact: object
-    C_exact: object
-    D_fit: object
-    C_fit: object
-    x: object
-    U0: object
-    G: object
-    t_1: object
+    dV: float | np.ndarray
+    dR: float | np.ndarray
+    D: float | np.ndarray
+    C: float | np.ndarray
+    D_exact: float | np.ndarray
+    C_exact: float | np.ndarray
+    D_fit: float | np.ndarray
+    C_fit: float | np.ndarray
+    x: float | np.ndarray
+    U0: float | np.ndarray
+    G: float | np.ndarray
+    t_1: float | np.ndarray
     exact: bool
-    feasible: object
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -223,10 +223,10 @@ class HyperbolicMassFraction(EngineResult):
     used in D [km/s^2].
     """
 
-    mu_1: object
-    delta_v: object
-    accel_switch: object
-    feasible: object
+    mu_1: float | np.ndarray
+    delta_v: float | np.ndarray
+    accel_switch: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 

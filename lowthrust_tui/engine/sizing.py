@@ -15,9 +15,9 @@ C = sqrt(mu_1 J T_c)/(1 - mu_1) (GM) and C = (1 + mu_1)/(1 - mu_1) J/(2 a_bar) (
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
 
 import numpy as np
 
@@ -33,8 +33,15 @@ from ._common import (
     find_root,
     finish,
     plain,
+    specific_impulse_s,
 )
-from .thrusters import HypotheticalEfficiency, as_efficiency, as_thruster_mass
+from .thrusters import (
+    Efficiency,
+    HypotheticalEfficiency,
+    ThrusterMass,
+    as_efficiency,
+    as_thruster_mass,
+)
 
 __all__ = [
     "terminal_mass_fraction",
@@ -45,6 +52,7 @@ __all__ = [
     "constant_thrust_optimum",
     "constant_thrust_optimum_iterative",
     "constant_thrust_alpha_w_max",
+    "specific_impulse_s",
 ]
 
 
@@ -100,13 +108,13 @@ class VariableThrustOptimum(EngineResult):
     infeasible); feasible (bool or bool array); reason ('' when feasible).
     """
 
-    mu_w: Any
-    mu_L: Any
-    mu_p: Any
-    mu_1: Any
-    beta: Any
-    alpha_w_max: Any
-    feasible: Any
+    mu_w: float | np.ndarray
+    mu_L: float | np.ndarray
+    mu_p: float | np.ndarray
+    mu_1: float | np.ndarray
+    beta: float | np.ndarray
+    alpha_w_max: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -191,7 +199,7 @@ def _reason(scalar: bool, codes, alpha_w_max) -> str:
 class ConstantThrustOptimum(EngineResult):
     """Constant-thrust optimum; NaN where infeasible.
 
-    C [km/s], isp_s [s], eta [-], mu_w, mu_1, mu_L, mu_p [-] (mu_p = 1 - mu_1, the
+    C_km_s [km/s], isp_s [s], eta [-], mu_w, mu_1, mu_L, mu_p [-] (mu_p = 1 - mu_1, the
     propellant), a_0_m_s2 and a_bar_m_s2 [m/s^2] (initial and average thrust acceleration,
     the average of the chosen mean), T_c_days [days] (powered time; for AM it follows from
     mass flow, T_c = C (1 - mu_1)/a_0), alpha_w_max [kg/kW] (the alpha_w at which the
@@ -199,20 +207,27 @@ class ConstantThrustOptimum(EngineResult):
     feasible, reason, mean ("GM" or "AM").
     """
 
-    C: Any
-    isp_s: Any
-    eta: Any
-    mu_w: Any
-    mu_1: Any
-    mu_L: Any
-    mu_p: Any
-    a_0_m_s2: Any
-    a_bar_m_s2: Any
-    T_c_days: Any
-    feasible: Any
+    C_km_s: float | np.ndarray
+    isp_s: float | np.ndarray
+    eta: float | np.ndarray
+    mu_w: float | np.ndarray
+    mu_1: float | np.ndarray
+    mu_L: float | np.ndarray
+    mu_p: float | np.ndarray
+    a_0_m_s2: float | np.ndarray
+    a_bar_m_s2: float | np.ndarray
+    T_c_days: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
     mean: str
-    alpha_w_max_source: Any = field(default=np.nan, repr=False, compare=False)
+    #: alpha_w_max, or a function computing it on first access (the iterative solution)
+    alpha_w_max_source: float | np.ndarray | Callable[[], float | np.ndarray] = field(
+        default=np.nan, repr=False, compare=False)
+
+    @property
+    def C(self) -> float | np.ndarray:
+        """Deprecated: the optimum exhaust velocity is ``C_km_s`` [km/s]."""
+        return self.C_km_s
 
     @cached_property
     def alpha_w_max(self):
@@ -243,10 +258,6 @@ def constant_thrust_alpha_w_max(J, T_c, d):
     return plain(out) if scalar else out
 
 
-def _isp_s(C_km_s):
-    return C_km_s * 1000.0 / STANDARD_GRAVITY_M_S2
-
-
 def constant_thrust_optimum(alpha_w, J, T_c, d):
     """Closed-form geometric-mean constant-thrust optimum (Section II Eqs. 16-20).
 
@@ -263,7 +274,7 @@ def constant_thrust_optimum(alpha_w, J, T_c, d):
     Section VI-A (1000-day Saturn flyby):
 
     >>> r = constant_thrust_optimum(20.0, 17.645, 568.47, 20.0)
-    >>> [round(v, 5) for v in (r.mu_L, r.C, r.mu_1, r.eta, r.mu_w)]
+    >>> [round(v, 5) for v in (r.mu_L, r.C_km_s, r.mu_1, r.eta, r.mu_w)]
     [0.30279, 56.26772, 0.59607, 0.88783, 0.29328]
     >>> round(r.alpha_w_max, 3)
     48.054
@@ -291,7 +302,7 @@ def constant_thrust_optimum(alpha_w, J, T_c, d):
     codes = 2 * (~feasible).astype(np.int8) - (~valid).astype(np.int8)
     blank = np.where(feasible, 1.0, np.nan)
     alpha_w_max *= np.where(valid, 1.0, np.nan)
-    values = {"C": C * blank, "isp_s": C * (1000.0 / STANDARD_GRAVITY_M_S2) * blank,
+    values = {"C_km_s": C * blank, "isp_s": C * (1000.0 / STANDARD_GRAVITY_M_S2) * blank,
               "eta": eta * blank, "mu_w": mu_w * blank, "mu_1": mu_1 * blank,
               "mu_L": mu_L * blank, "mu_p": (1.0 - mu_1) * blank, "a_0_m_s2": a_0 * blank,
               "a_bar_m_s2": a_bar * blank, "T_c_days": T_c * blank, "feasible": feasible}
@@ -322,8 +333,8 @@ class _Model:
     mean: str
     jt: np.ndarray | None  # 0.0864 J T_c, (km/s)^2, GM
     j_over_2abar: np.ndarray | None  # J/(2 a_bar) in km/s, AM
-    efficiency: Any
-    thruster_mass: Any
+    efficiency: Efficiency
+    thruster_mass: ThrusterMass
 
     def subset(self, idx):
         """The same model restricted to flat indices ``idx`` (for the root finder)."""
@@ -470,7 +481,7 @@ def constant_thrust_optimum_iterative(
     trajectory program's exact values are C = 63.80, mu_L = 0.5164, mu_w = 0.22118):
 
     >>> r = constant_thrust_optimum_iterative(5.0, 28.68, a_bar=1.489e-3, mean="AM", d=20.0)
-    >>> round(r.C, 2), round(r.mu_L, 4), round(r.mu_w, 4)
+    >>> round(r.C_km_s, 2), round(r.mu_L, 4), round(r.mu_w, 4)
     (64.84, 0.5163, 0.2251)
     """
     mean = str(mean).upper()
@@ -578,7 +589,7 @@ def _solve_constant_thrust(alpha_w, J, t_c, a_b, rho, sigma, mean, eff, tm, d_se
     # a root must be a root: where the inner problem loses its solution the residual jumps
     # (NaN counts as -1), and the bracketing converges onto that jump, not onto C = Eq. (22)
     is_root = np.abs(model.residual(C)) <= 1e-8
-    return {"C": C, "isp_s": _isp_s(C), "eta": eta, "mu_w": mu_w, "mu_1": mu_1,
+    return {"C_km_s": C, "isp_s": specific_impulse_s(C), "eta": eta, "mu_w": mu_w, "mu_1": mu_1,
             "mu_L": mu_L, "mu_p": 1.0 - mu_1, "a_0_m_s2": a_0,
             "a_bar_m_s2": a_bar_out * np.ones_like(C), "T_c_days": t_c_out,
             "solved": bracketed & np.isfinite(C) & np.isfinite(mu_1) & is_root}

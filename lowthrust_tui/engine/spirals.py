@@ -106,13 +106,13 @@ class SpiralFitResult(EngineResult):
     ``in_range`` is False outside the fitted time range or the listed radii.
     """
 
-    J: object
-    J_hat: object
-    m: object
+    J: float | np.ndarray
+    J_hat: float | np.ndarray
+    m: float | np.ndarray
     T_hat: float
-    in_range: object
-    interpolated: object
-    feasible: object
+    in_range: bool | np.ndarray
+    interpolated: bool | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -201,19 +201,19 @@ class SpiralResult(EngineResult):
     eta : thruster efficiency at C [-]
     """
 
-    mu_1: object
-    mu_w_per_alpha_w: object
-    J: object
-    a_0: object
-    a_am: object
-    a_gm: object
-    A_parking: object
-    Gamma: object
-    delta_v: object
-    eta: object
+    mu_1: float | np.ndarray
+    mu_w_per_alpha_w: float | np.ndarray
+    J: float | np.ndarray
+    a_0: float | np.ndarray
+    a_am: float | np.ndarray
+    a_gm: float | np.ndarray
+    A_parking: float | np.ndarray
+    Gamma: float | np.ndarray
+    delta_v: float | np.ndarray
+    eta: float | np.ndarray
     method: str
     direction: str
-    feasible: object
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -406,11 +406,11 @@ class OrbitTransferResult(EngineResult):
     """Orbit-to-orbit tangential spiral: mu_1 [-], J [m^2/s^3],
     delta_v = |V(rho_0) - V(rho_1)| [km/s], a_0 initial thrust acceleration [m/s^2]."""
 
-    mu_1: object
-    J: object
-    delta_v: object
-    a_0: object
-    feasible: object
+    mu_1: float | np.ndarray
+    J: float | np.ndarray
+    delta_v: float | np.ndarray
+    a_0: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
@@ -476,10 +476,10 @@ class ZeroPayloadResult(EngineResult):
     alpha_w_max : largest powerplant specific mass for the given T [kg/kW] (NaN if T not given)
     """
 
-    alpha_w_per_T: object
-    T_min: object
-    alpha_w_max: object
-    feasible: object
+    alpha_w_per_T: float | np.ndarray
+    T_min: float | np.ndarray
+    alpha_w_max: float | np.ndarray
+    feasible: bool | np.ndarray
     reason: str
 
 
