@@ -127,7 +127,7 @@ def _escape_payload(args) -> dict:
 
 
 def _capture_payload(args) -> dict:
-    from ..engine import escape as esc
+    from ..engine import capture as cap
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
     if args.rho_c is None or args.phi_c_deg is None:
@@ -135,10 +135,10 @@ def _capture_payload(args) -> dict:
     rho_c = _number(args.rho_c, "--rho-c", 0.0, 1e4, open_lo=True)
     phi_c = _number(args.phi_c_deg, "--phi-c-deg", 0.0, 360.0)
     k1 = _number(args.K1, "--K1", 0.0, 1e4)
-    if args.gain not in esc.CAPTURE_GAINS:
-        raise UsageError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, got {args.gain!r}")
-    guided = esc.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
-    tangential = esc.capture_guidance(alpha, rho_c, phi_c, 0.0)
+    if args.gain not in cap.CAPTURE_GAINS:
+        raise UsageError(f"--gain must be one of {', '.join(cap.CAPTURE_GAINS)}, got {args.gain!r}")
+    guided = cap.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
+    tangential = cap.capture_guidance(alpha, rho_c, phi_c, 0.0)
     return {
         "mode": "capture",
         "alpha": alpha,

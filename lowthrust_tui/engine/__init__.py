@@ -6,6 +6,7 @@ characteristic J in m^2/s^3, times in days, gravitational parameters in km^3/s^2
 """
 
 from .approach import *  # noqa: F401,F403
+from .capture import *  # noqa: F401,F403
 from .escape import *  # noqa: F401,F403
 from .heliocentric import *  # noqa: F401,F403
 from .mission import *  # noqa: F401,F403

@@ -1,4 +1,5 @@
-"""Low-thrust escape and capture spirals (Auelmann & Lane, NAS8-20150, 1966).
+"""Low-thrust escape spirals (Auelmann & Lane, NAS8-20150, 1966); capture guidance is in
+:mod:`.capture`, the equations of motion both integrate in :mod:`._polar`.
 
 Normalised units throughout (Section 3.1): radius rho = r/r0 and speed v = V/sqrt(mu/r0)
 on the circular orbit r0 (the initial orbit for escape, the desired final orbit for capture),
@@ -18,8 +19,6 @@ What is here:
   (Eqs. 3-50 ... 3-54), and :func:`escape_comparison` with their errors;
 * :func:`escape_sensitivities` (Eqs. 4-1 ... 4-5, measured by finite differences),
   :func:`coast_time` (Eq. 4-6) and :func:`coast_corrected_escape` (the coast simulated);
-* :func:`capture_guidance` - the capture steering laws (Eqs. 4-9 ... 4-14) with the
-  constraint (4-10), :func:`capture_contours` (Fig. 4-8), :func:`capture_trajectory`;
 * :func:`hohmann_char_velocity` (Eq. 2-9) and :func:`linear_constant_steering`
   (Eqs. 2-23 ... 2-26, corrected; see ``docs/escape.md``).
 
@@ -36,10 +35,11 @@ from functools import lru_cache
 import numpy as np
 
 from ._common import EngineResult, as_arrays, describe_infeasible, find_root, finish
+from ._polar import ATOL, HALF_PI, RTOL, first_event, polar_rhs, trajectory_fields
+from ._polar import energy as _energy
 
 __all__ = [
     "STEERINGS",
-    "CAPTURE_GAINS",
     "EscapeSpiral",
     "escape_spiral",
     "EscapeTrajectory",
@@ -55,12 +55,6 @@ __all__ = [
     "coast_time",
     "CoastCorrection",
     "coast_corrected_escape",
-    "CaptureResult",
-    "capture_guidance",
-    "CaptureTrajectory",
-    "capture_trajectory",
-    "CaptureContours",
-    "capture_contours",
     "hohmann_char_velocity",
     "LinearSolution",
     "linear_constant_steering",
@@ -69,13 +63,6 @@ __all__ = [
 #: escape steering programs: thrust along the velocity, perpendicular to the radius, or at a
 #: fixed angle psi from the outward radial
 STEERINGS = ("tangential", "circumferential", "fixed-angle")
-#: capture gain laws: K constant (4-9), K_1/2 (|E|-E)^1/2 (4-11), K1 (|E|-E) (4-12, 4-14),
-#: K2 (|E|-E)^2 (4-13)
-CAPTURE_GAINS = ("constant", "sqrt", "linear", "quadratic")
-
-_RTOL = 1e-10
-_ATOL = 1e-12
-_HALF_PI = 0.5 * math.pi
 
 
 def _check_steering(steering: str) -> str:
@@ -84,46 +71,21 @@ def _check_steering(steering: str) -> str:
     return steering
 
 
-def _check_gain(gain: str) -> str:
-    if gain not in CAPTURE_GAINS:
-        raise ValueError(f"unknown gain law {gain!r}; expected one of {', '.join(CAPTURE_GAINS)}")
-    return gain
-
-
 def _psi_of(steering: str, psi_deg: float) -> float | None:
     """Fixed thrust angle from the radial [rad], or None for tangential thrust."""
     if steering == "tangential":
         return None
     if steering == "circumferential":
-        return _HALF_PI
+        return HALF_PI
     return math.radians(psi_deg)
 
 
-# --------------------------------------------------------------------------------------------
-# equations of motion (3-4)-(3-7) in (v, phi, rho, theta)
-# --------------------------------------------------------------------------------------------
-
-
 def _polar_rhs(alpha: float, psi: float | None):
-    """Right-hand side of Eqs. (3-4)-(3-7); psi None = tangential (beta = 0)."""
-    sin, cos = math.sin, math.cos
-
-    def rhs(_t, y):
-        v, phi, rho, _theta = y
-        beta = 0.0 if psi is None else phi - psi
-        sp, cp = sin(phi), cos(phi)
-        return [
-            -cp / rho**2 + alpha * cos(beta),
-            (1.0 / rho**2 - v * v / rho) * sp / v - alpha * sin(beta) / v,
-            v * cp,
-            v * sp / rho,
-        ]
-
-    return rhs
-
-
-def _energy(y) -> float:
-    return 0.5 * y[0] ** 2 - 1.0 / y[2]
+    """Eqs. (3-4)-(3-7) with tangential thrust (psi None, beta = 0) or the thrust at the
+    fixed angle psi from the outward radial (beta = phi - psi)."""
+    if psi is None:
+        return polar_rhs(alpha, None)
+    return polar_rhs(alpha, lambda _v, phi, _rho: phi - psi)
 
 
 def _escape_event(_t, y):
@@ -148,12 +110,6 @@ def _asymptote_deg(v, phi, rho, theta) -> float:
     return math.degrees(angle) % 360.0
 
 
-def _hit(sol, index=0):
-    if sol.t_events and len(sol.t_events[index]):
-        return float(sol.t_events[index][0]), np.asarray(sol.y_events[index][0], dtype=float)
-    return None, None
-
-
 @lru_cache(maxsize=512)
 def _escape_point(alpha: float, psi: float | None, max_char_velocity: float):
     """(tau, v, phi, rho, theta, asymptote_deg, code) at zero energy; code 0 = escaped."""
@@ -166,13 +122,13 @@ def _escape_point(alpha: float, psi: float | None, max_char_velocity: float):
     sol = solve_ivp(
         _polar_rhs(alpha, psi),
         (0.0, tau_max),
-        [1.0, _HALF_PI, 1.0, 0.0],
+        [1.0, HALF_PI, 1.0, 0.0],
         method="DOP853",
-        rtol=_RTOL,
-        atol=_ATOL,
+        rtol=RTOL,
+        atol=ATOL,
         events=_escape_event,
     )
-    tau, y = _hit(sol)
+    tau, y = first_event(sol)
     if tau is None:
         return (nan,) * 6 + (2,)
     v, phi, rho, theta = y
@@ -277,22 +233,6 @@ class EscapeTrajectory(EngineResult):
     y: float | np.ndarray  #: rho sin(theta) [r0]
 
 
-def _trajectory_fields(sol, t_end, n_points):
-    t = np.linspace(0.0, t_end, int(n_points))
-    v, phi, rho, theta = sol.sol(t)
-    return dict(
-        tau=t,
-        rho=rho,
-        theta_deg=np.degrees(theta),
-        v=v,
-        phi_deg=np.degrees(phi),
-        energy=0.5 * v * v - 1.0 / rho,
-        momentum=rho * v * np.sin(phi),
-        x=rho * np.cos(theta),
-        y=rho * np.sin(theta),
-    )
-
-
 def escape_trajectory(
     alpha: float,
     steering: str = "tangential",
@@ -320,17 +260,17 @@ def escape_trajectory(
     sol = solve_ivp(
         _polar_rhs(alpha, psi),
         (0.0, max_char_velocity / alpha),
-        [1.0, _HALF_PI, 1.0, 0.0],
+        [1.0, HALF_PI, 1.0, 0.0],
         method="DOP853",
-        rtol=_RTOL,
-        atol=_ATOL,
+        rtol=RTOL,
+        atol=ATOL,
         events=_escape_event,
         dense_output=True,
     )
-    tau, _ = _hit(sol)
+    tau, _ = first_event(sol)
     if tau is None:
         return None
-    return EscapeTrajectory(**_trajectory_fields(sol, tau, n_points))
+    return EscapeTrajectory(**trajectory_fields(sol, tau, n_points))
 
 
 # --------------------------------------------------------------------------------------------
@@ -642,15 +582,15 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
 
     at_angle.terminal = True
     at_angle.direction = 1.0
-    opts = dict(method="DOP853", rtol=_RTOL, atol=_ATOL)
+    opts = dict(method="DOP853", rtol=RTOL, atol=ATOL)
     first = solve_ivp(
         _polar_rhs(alpha, psi),
         (0.0, nominal[0]),
-        [1.0, _HALF_PI, 1.0, 0.0],
+        [1.0, HALF_PI, 1.0, 0.0],
         events=[_escape_event, at_angle],
         **opts,
     )
-    t1, y1 = _hit(first, 1)
+    t1, y1 = first_event(first, 1)
     if t1 is None:
         return (math.nan,) * 8
     energy = _energy(y1)
@@ -658,7 +598,7 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
     k = y1[2] * y1[0] * math.sin(y1[1])
     ecc = math.sqrt(max(0.0, 1.0 + 2.0 * energy * k * k))
     dtau = a**1.5 * math.radians(delta_theta_deg)
-    coast = solve_ivp(_polar_rhs(0.0, None), (t1, t1 + dtau), y1, **opts)
+    coast = solve_ivp(polar_rhs(0.0, None), (t1, t1 + dtau), y1, **opts)
     y2 = coast.y[:, -1]
     last = solve_ivp(
         _polar_rhs(alpha, psi),
@@ -667,7 +607,7 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
         events=_escape_event,
         **opts,
     )
-    t3, y3 = _hit(last)
+    t3, y3 = first_event(last)
     if t3 is None:
         return (math.nan,) * 8
     rotation = (_asymptote_deg(*y3) - nominal[5]) % 360.0
@@ -710,247 +650,6 @@ def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str =
         for name, value in zip(names, row):
             out[name][idx] = value
     return CoastCorrection(**finish(scalar, out))
-
-
-# --------------------------------------------------------------------------------------------
-# capture guidance (Sections 4.2, 4.3)
-# --------------------------------------------------------------------------------------------
-
-
-def _capture_rhs(alpha: float, gain: str, K: float):
-    """Eqs. (3-4)-(3-7) with the steering law beta = pi + K(E) (pi/2 - phi), (4-9)-(4-14).
-
-    K(E) = K (constant, 4-9), K (|E| - E)^1/2 (4-11), K (|E| - E) (4-12, 4-14) or
-    K (|E| - E)^2 (4-13); beta is held in [pi/2, 3 pi/2] (4-10).
-    """
-    sin, cos, pi = math.sin, math.cos, math.pi
-    power = {"constant": 0.0, "sqrt": 0.5, "linear": 1.0, "quadratic": 2.0}[gain]
-
-    def rhs(_t, y):
-        v, phi, rho, _theta = y
-        energy = 0.5 * v * v - 1.0 / rho
-        s = abs(energy) - energy
-        gain_now = K if power == 0.0 else K * s**power
-        beta = pi + gain_now * (_HALF_PI - phi)
-        beta = min(max(beta, _HALF_PI), 1.5 * pi)
-        sp, cp = sin(phi), cos(phi)
-        return [
-            -cp / rho**2 + alpha * cos(beta),
-            (1.0 / rho**2 - v * v / rho) * sp / v - alpha * sin(beta) / v,
-            v * cp,
-            v * sp / rho,
-        ]
-
-    return rhs
-
-
-def _circular_event(_t, y):
-    return 0.5 * y[0] ** 2 - 1.0 / y[2] + 0.5
-
-
-_circular_event.terminal = True
-_circular_event.direction = -1.0
-
-
-def _stall_event(_t, y):
-    # the speed has (nearly) vanished: the thrust exceeds gravity and "pinwheels"
-    return y[0] - 1e-3 / math.sqrt(y[2])
-
-
-_stall_event.terminal = True
-_stall_event.direction = -1.0
-
-
-def _capture_start(rho_c: float, phi_c_deg: float):
-    """Initial state at capture (E = 0, Eq. 4-8); a retrograde heading is mirrored."""
-    phi = math.radians(phi_c_deg % 360.0)
-    if phi > math.pi:  # retrograde: the mirror image (theta -> -theta) has the same cost
-        phi = 2.0 * math.pi - phi
-    return [math.sqrt(2.0 / rho_c), phi, rho_c, 0.0]
-
-
-def _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity, dense=False):
-    from scipy.integrate import solve_ivp
-
-    return solve_ivp(
-        _capture_rhs(alpha, gain, K),
-        (0.0, max_char_velocity / alpha),
-        _capture_start(rho_c, phi_c_deg),
-        method="DOP853",
-        rtol=_RTOL,
-        atol=_ATOL,
-        events=[_circular_event, _stall_event],
-        dense_output=dense,
-    )
-
-
-@lru_cache(maxsize=4096)
-def _capture_point(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity):
-    """(tau, rho, eccentricity, rho_min, code) at E = -1/2; code 0 = reached."""
-    nan = math.nan
-    if not (
-        alpha > 0
-        and math.isfinite(alpha)
-        and rho_c > 0
-        and math.isfinite(rho_c)
-        and math.isfinite(phi_c_deg)
-        and math.isfinite(K)
-    ):
-        return (nan, nan, nan, nan, 1)
-    sol = _capture_solve(alpha, rho_c, phi_c_deg, K, gain, max_char_velocity)
-    rho_min = float(np.min(sol.y[2]))
-    tau, y = _hit(sol, 0)
-    if tau is None:
-        return (nan, nan, nan, rho_min, 2 if len(sol.t_events[1]) else 3)
-    v, phi, rho, _theta = y
-    k = rho * v * math.sin(phi)
-    ecc = math.sqrt(max(0.0, 1.0 - k * k))  # e = sqrt(1 + 2 E k^2) at E = -1/2
-    return (tau, rho, ecc, rho_min, 0)
-
-
-_CAPTURE_REASONS = {
-    1: "alpha and rho_c must be positive and finite",
-    2: "no convergence: the speed fell to zero where the thrust exceeds gravity",
-    3: "no convergence: E = -1/2 not reached within the characteristic-velocity limit",
-}
-
-
-@dataclass(frozen=True)
-class CaptureResult(EngineResult):
-    """Guided capture from (rho_c, phi_c) at zero energy to the circular orbit (E = -1/2)."""
-
-    char_velocity: float | np.ndarray  #: alpha tau [circular speed of the final orbit]
-    tau: float | np.ndarray  #: time from capture to E = -1/2 [1/n of the final orbit]
-    eccentricity: float | np.ndarray  #: eccentricity of the orbit at E = -1/2 [-]
-    rho_final: float | np.ndarray  #: radius at E = -1/2 [r of the final orbit]
-    rho_min: float | np.ndarray  #: lowest radius on the way (at the integrator's steps) [-]
-    feasible: bool | np.ndarray
-    reason: str
-
-
-def capture_guidance(
-    alpha, rho_c, phi_c_deg, K1, gain: str = "linear", max_char_velocity: float = 3.0
-):
-    """Capture with the terminal guidance law (Eqs. 4-14 and 4-10), by integration.
-
-    Starts at zero energy (4-8) at radius rho_c with heading phi_c from the outward radial
-    (v_c = sqrt(2/rho_c)), steers beta = pi + K1 (|E| - E)(pi/2 - phi) held in
-    [pi/2, 3 pi/2], and stops at E = -1/2, the energy of the circular orbit rho = 1.
-    ``gain`` picks the law: "linear" (4-14; default), "constant" (4-9, K = K1),
-    "sqrt" (4-11) or "quadratic" (4-13). K1 = 0 is pure negative-tangential thrust
-    (beta = pi), the nominal capture: the time reverse of the tangential escape, which
-    starts at (rho_E, 180 deg - phi_E). A heading above 180 deg (retrograde) is the mirror image
-    of 360 deg - phi_c and costs the same (the symmetry of Fig. 4-8).
-
-    alpha : thrust acceleration / gravity of the final circular orbit [-];
-    rho_c : capture radius [final-orbit radii]; phi_c_deg : heading at capture [deg];
-    K1 : gain coefficient [-].
-
-    >>> r = capture_guidance(1e-3, 40.0, 147.0, 30.0)
-    >>> r.eccentricity < 3e-3, round(r.char_velocity, 3)
-    (True, 0.955)
-    """
-    _check_gain(gain)
-    (alpha, rho_c, phi_c_deg, K1), scalar = as_arrays(alpha, rho_c, phi_c_deg, K1)
-    names = ["tau", "rho_final", "eccentricity", "rho_min"]
-    out = {name: np.full(alpha.shape, np.nan) for name in names}
-    codes = np.zeros(alpha.shape, dtype=int)
-    for idx in np.ndindex(alpha.shape):
-        tau, rho, ecc, rho_min, code = _capture_point(
-            float(alpha[idx]),
-            float(rho_c[idx]),
-            float(phi_c_deg[idx]),
-            float(K1[idx]),
-            gain,
-            float(max_char_velocity),
-        )
-        out["tau"][idx], out["rho_final"][idx], out["eccentricity"][idx] = tau, rho, ecc
-        out["rho_min"][idx] = rho_min
-        codes[idx] = code
-    feasible = codes == 0
-    values = dict(char_velocity=alpha * out["tau"], **out, feasible=feasible)
-    reason = describe_infeasible(feasible, codes, _CAPTURE_REASONS, scalar)
-    return CaptureResult(**finish(scalar, values), reason=reason)
-
-
-@dataclass(frozen=True)
-class CaptureTrajectory(EngineResult):
-    """Samples of a guided capture (the capture path and its E-h trace)."""
-
-    tau: float | np.ndarray  #: time from capture [1/n]
-    rho: float | np.ndarray  #: radius [final-orbit radii]
-    theta_deg: float | np.ndarray  #: polar angle from the capture point [deg]
-    v: float | np.ndarray  #: speed [-]
-    phi_deg: float | np.ndarray  #: heading [deg]
-    energy: float | np.ndarray  #: E [-]
-    momentum: float | np.ndarray  #: k [-]
-    x: float | np.ndarray  #: rho cos(theta)
-    y: float | np.ndarray  #: rho sin(theta)
-
-
-def capture_trajectory(
-    alpha: float,
-    rho_c: float,
-    phi_c_deg: float,
-    K1: float,
-    gain: str = "linear",
-    n_points: int = 2000,
-    max_char_velocity: float = 3.0,
-):
-    """Samples of the guided capture of :func:`capture_guidance` (scalar inputs).
-
-    Returns a :class:`CaptureTrajectory` sampled evenly in tau up to E = -1/2 (or up to
-    where the run stopped).
-
-    >>> tr = capture_trajectory(1e-2, 8.78, 128.9, 30.0, n_points=3)
-    >>> round(float(tr.energy[0]), 6), round(float(tr.energy[-1]), 6)
-    (0.0, -0.5)
-    """
-    _check_gain(gain)
-    sol = _capture_solve(
-        float(alpha),
-        float(rho_c),
-        float(phi_c_deg),
-        float(K1),
-        gain,
-        float(max_char_velocity),
-        dense=True,
-    )
-    return CaptureTrajectory(**_trajectory_fields(sol, sol.t[-1], n_points))
-
-
-@dataclass(frozen=True)
-class CaptureContours(EngineResult):
-    """Capture cost over a grid of capture conditions (Fig. 4-8)."""
-
-    rho_c: float | np.ndarray  #: capture radii, 1-D [final-orbit radii]
-    phi_c_deg: float | np.ndarray  #: capture headings, 1-D [deg]
-    char_velocity: float | np.ndarray  #: alpha tau, shape (len(phi_c_deg), len(rho_c)) [-]
-    eccentricity: float | np.ndarray  #: final eccentricity, same shape [-]
-    feasible: bool | np.ndarray  #: converged, same shape
-
-
-def capture_contours(alpha: float, rho_c, phi_c_deg, K1: float = 30.0, gain: str = "linear"):
-    """Characteristic velocity of the guided capture over a (rho_c, phi_c) grid (Fig. 4-8).
-
-    alpha : thrust acceleration [-]; rho_c, phi_c_deg : 1-D grids [radii], [deg];
-    K1 : gain. Rows follow phi_c_deg, columns rho_c (ready for a contour plot).
-
-    >>> c = capture_contours(1e-2, [8.0, 10.0], [120.0, 240.0])
-    >>> c.char_velocity.shape, bool(abs(c.char_velocity[0, 0] - c.char_velocity[1, 0]) < 1e-9)
-    ((2, 2), True)
-    """
-    rho_c = np.atleast_1d(np.asarray(rho_c, dtype=float))
-    phi_c_deg = np.atleast_1d(np.asarray(phi_c_deg, dtype=float))
-    rr, pp = np.meshgrid(rho_c, phi_c_deg)
-    res = capture_guidance(alpha, rr, pp, K1, gain)
-    return CaptureContours(
-        rho_c=rho_c,
-        phi_c_deg=phi_c_deg,
-        char_velocity=np.asarray(res.char_velocity),
-        eccentricity=np.asarray(res.eccentricity),
-        feasible=np.asarray(res.feasible),
-    )
 
 
 # --------------------------------------------------------------------------------------------
