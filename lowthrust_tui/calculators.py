@@ -24,6 +24,7 @@ from lowthrust_tui.engine import (
 from lowthrust_tui.schema import NumberRange
 
 __all__ = [
+    "APPROACH_DIMENSIONAL_PARAMS",
     "APPROACH_PARAMS",
     "CAPTURE_PARAMS",
     "CAPTURE_PLOTS",
@@ -205,6 +206,31 @@ APPROACH_PARAMS = (
     Param("r_p2", "r_p2", "Target perigee radius", "km", None, minimum=0.0,
           min_exclusive=True, maximum=1e9, optional=True,
           help="Radius of the target perigee (planet radius + altitude)."),
+)
+
+#: the approach command's dimensional inputs (``lowthrust approach``), beside the
+#: calculator's normalised E1, Rp1, R: the same Param rule, one range each
+APPROACH_DIMENSIONAL_PARAMS = (
+    Param("mu_km3_s2", "μ", "Gravitational parameter", "km³/s²", minimum=0.0,
+          min_exclusive=True, help="gravitational parameter [km^3/s^2]"),
+    Param("radius_km", "r_planet", "Planet radius", "km", minimum=0.0, min_exclusive=True,
+          help="planet radius [km] (with --mu-km3-s2)"),
+    Param("perigee_altitude_km", "h_p2", "Target perigee altitude", "km",
+          help="target perigee altitude [km]"),
+    Param("perigee_radius_km", "r_p2", "Target perigee radius", "km",
+          help="target perigee radius [km]"),
+    Param("v_inf", "V∞", "Hyperbolic excess speed", "", minimum=0.0,
+          help="hyperbolic excess speed [--speed-unit]"),
+    Param("initial_perigee_altitude_km", "h_p1", "Initial perigee altitude", "km",
+          help="perigee altitude of the initial trajectory [km]"),
+    Param("initial_perigee_radius_km", "r_p1", "Initial perigee radius", "km",
+          help="perigee radius of the initial trajectory [km]"),
+    Param("range_km", "r", "Correction range", "km", minimum=0.0, min_exclusive=True,
+          help="distance from the planet's centre where the impulse is applied [km]"),
+    Param("R_entry", "R_e", "Entry radius", "÷ r_p2",
+          help="entry radius / target perigee (>= 1)"),
+    Param("entry_altitude_km", "h_e", "Entry altitude", "km",
+          help="altitude of the top of the atmosphere [km] (dimensional inputs)"),
 )
 
 # ---------------------------------------------------------------------------- escape

@@ -10,10 +10,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from functools import partial
 
+from lowthrust_tui.calculators import (
+    APPROACH_DIMENSIONAL_PARAMS,
+    APPROACH_PARAMS,
+    Param,
+    params_by_key,
+)
 from lowthrust_tui.engine.approach import (
     APPROACH_DIRECTIONS,
     approach_conditions,
@@ -30,6 +35,23 @@ from lowthrust_tui.quantities import format_value, json_safe
 PROG = "lowthrust approach"
 SPEED_UNITS = {"km/s": 1.0, "ft/s": 0.0003048}  # km/s per unit
 DIRECTION_CHOICES = (*APPROACH_DIRECTIONS, "all")
+
+#: the normalised inputs are the approach calculator's own (same symbols, ranges, help)
+NORMALISED = ("E1", "Rp1", "R")
+DIMENSIONAL = ("planet", "mu_km3_s2", "radius_km", "perigee_altitude_km", "perigee_radius_km",
+               "v_inf", "initial_perigee_altitude_km", "initial_perigee_radius_km", "range_km")
+#: every numeric option, by its argparse dest: the parameter describing it
+OPTIONS: dict[str, Param] = {
+    **{k: p for k, p in params_by_key(APPROACH_PARAMS).items() if k in NORMALISED},
+    **params_by_key(APPROACH_DIMENSIONAL_PARAMS),
+}
+GROUPS = (
+    ("normalised inputs (Friedlander & Harry, Eq. 4)", NORMALISED),
+    ("dimensional inputs", DIMENSIONAL),
+    ("atmospheric entry (Fig. 9)", ("R_entry", "entry_altitude_km")),
+)
+_METAVARS = {"E1": "E1", "Rp1": "RP1", "R": "R", "mu_km3_s2": "MU", "v_inf": "V",
+             "R_entry": "R"}
 
 def _planet_table() -> dict[str, tuple[float, float]]:
     """Planet name -> (mu [km^3/s^2], equatorial radius [km]) from the shared table."""
@@ -50,27 +72,18 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         ),
     )
     p.set_defaults(handler=run)
-    norm = p.add_argument_group("normalised inputs (Friedlander & Harry, Eq. 4)")
-    norm.add_argument("--E1", metavar="E1", help="initial energy, (v_inf / v*)^2")
-    norm.add_argument("--Rp1", metavar="RP1", help="initial perigee / target perigee")
-    norm.add_argument("--R", metavar="R", help="radius of the correction / target perigee")
-    dim = p.add_argument_group("dimensional inputs")
-    dim.add_argument("--planet", metavar="NAME", help="planet name (mu and radius from the table)")
-    dim.add_argument("--mu-km3-s2", metavar="MU", help="gravitational parameter [km^3/s^2]")
-    dim.add_argument("--radius-km", metavar="KM", help="planet radius [km] (with --mu-km3-s2)")
-    dim.add_argument("--perigee-altitude-km", metavar="KM", help="target perigee altitude [km]")
-    dim.add_argument("--perigee-radius-km", metavar="KM", help="target perigee radius [km]")
-    dim.add_argument("--v-inf", metavar="V", help="hyperbolic excess speed [--speed-unit]")
-    dim.add_argument("--initial-perigee-altitude-km", metavar="KM",
-                     help="perigee altitude of the initial trajectory [km]")
-    dim.add_argument("--initial-perigee-radius-km", metavar="KM",
-                     help="perigee radius of the initial trajectory [km]")
-    dim.add_argument("--range-km", metavar="KM",
-                     help="distance from the planet's centre where the impulse is applied [km]")
-    entry = p.add_argument_group("atmospheric entry (Fig. 9)")
-    entry.add_argument("--R-entry", metavar="R", help="entry radius / target perigee (>= 1)")
-    entry.add_argument("--entry-altitude-km", metavar="KM",
-                       help="altitude of the top of the atmosphere [km] (dimensional inputs)")
+    for title, keys in GROUPS:
+        group = p.add_argument_group(title)
+        for key in keys:
+            if key == "planet":
+                group.add_argument("--planet", metavar="NAME",
+                                   help="planet name (mu and radius from the table)")
+                continue
+            param = OPTIONS[key]
+            bounded = param.minimum is not None or param.maximum is not None
+            group.add_argument(_flag(key), dest=key, metavar=_METAVARS.get(key, "KM"),
+                               help=param.help + (f" (allowed: {param.range_text()})"
+                                                  if bounded else ""))
     p.add_argument("--speed-unit", default="km/s", metavar="UNIT",
                    help="km/s (default) or ft/s, for --v-inf and the dimensional output")
     p.add_argument("--direction", default="minimum", metavar="DIR",
@@ -79,17 +92,37 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return p
 
 
-def _number(args, name: str, label: str) -> float | None:
-    text = getattr(args, name, None)
-    if text is None:
-        return None
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        raise UsageError(f"{label} must be a number, got {text!r}") from None
-    if not math.isfinite(value):
-        raise UsageError(f"{label} must be finite, got {text!r}")
-    return value
+def _flag(key: str) -> str:
+    """The option of a parameter: ``--E1``, ``--mu-km3-s2``, ``--R-entry``."""
+    return "--" + key.replace("_", "-")
+
+
+def _refusal(flag: str, param: Param, text: str, why: str) -> str:
+    """One line naming the option, the rule and the value."""
+    if why.startswith("out of range"):
+        number = float(text.strip().replace("_", ""))
+        low, high = param.minimum, param.maximum
+        if low == 0.0 and high is None:
+            rule = "be positive" if param.min_exclusive else "not be negative"
+        else:
+            rule = f"lie in {param.range_text()}"
+        return f"{flag} must {rule}, got {number:g}"
+    return f"{flag} {why.replace('a finite number', 'finite')}, got {text!r}"
+
+
+def _values(args) -> dict[str, float | None]:
+    """Every numeric option parsed by its parameter's rule (None where not given)."""
+    out = {}
+    for key, param in OPTIONS.items():
+        text = getattr(args, key, None)
+        if text is None:
+            out[key] = None
+            continue
+        try:
+            out[key] = param.number_range.parse(text)
+        except ValueError as exc:
+            raise UsageError(_refusal(_flag(key), param, text, str(exc))) from None
+    return out
 
 
 def _one_of(a, b, label_a: str, label_b: str, required: bool = True):
@@ -100,71 +133,70 @@ def _one_of(a, b, label_a: str, label_b: str, required: bool = True):
     return a, b
 
 
+def _either(values: dict, key_a: str, key_b: str, required: bool = True):
+    return _one_of(values[key_a], values[key_b], _flag(key_a), _flag(key_b), required)
+
+
 def _inputs(args) -> dict:
     """Normalised (E1, Rp1, R) and, for a dimensional approach, its scales."""
-    normalised = {k: _number(args, k, f"--{k}") for k in ("E1", "Rp1", "R")}
-    dim_names = ("planet", "mu_km3_s2", "radius_km", "perigee_altitude_km", "perigee_radius_km",
-                 "v_inf", "initial_perigee_altitude_km", "initial_perigee_radius_km", "range_km")
-    dimensional = any(getattr(args, k, None) is not None for k in dim_names)
-    if any(v is not None for v in normalised.values()):
-        if dimensional:
+    values = _values(args)
+    given = {k for k in (*NORMALISED, *DIMENSIONAL) if values.get(k) is not None}
+    if args.planet is not None:
+        given.add("planet")
+    if given & set(NORMALISED):
+        if given & set(DIMENSIONAL):
             raise UsageError("give either --E1/--Rp1/--R or the dimensional inputs, not both")
-        missing = [f"--{k}" for k, v in normalised.items() if v is None]
+        missing = [_flag(k) for k in NORMALISED if values[k] is None]
         if missing:
             raise UsageError(f"missing {', '.join(missing)}")
-        if getattr(args, "entry_altitude_km", None) is not None:
+        if values["entry_altitude_km"] is not None:
             raise UsageError("--entry-altitude-km needs the dimensional inputs; use --R-entry")
-        return {**normalised, "R_entry": _entry(_number(args, "R_entry", "--R-entry")),
+        return {**{k: values[k] for k in NORMALISED}, "R_entry": _entry(values["R_entry"]),
                 "dimensional": None}
-    if not dimensional:
+    if not given:
         raise UsageError("give --E1 --Rp1 --R, or --planet (or --mu-km3-s2) with the perigees,"
                          " --v-inf and --range-km")
-    mu = _number(args, "mu_km3_s2", "--mu-km3-s2")
-    radius = _number(args, "radius_km", "--radius-km")
-    if args.planet is not None:
-        if mu is not None:
-            raise UsageError("give --planet or --mu-km3-s2, not both")
-        table = _planet_table()
-        folded = {name.casefold(): name for name in table}
-        key = folded.get(str(args.planet).strip().casefold())
-        if key is None:
-            raise UsageError(f"unknown planet {args.planet!r}; choose one of {', '.join(table)}")
-        mu, table_radius = table[key]
-        radius = table_radius if radius is None else radius
-        planet = key
-    else:
+    return _dimensional(args, values)
+
+
+def _central_body(args, values) -> tuple[str | None, float, float | None]:
+    """(planet, mu [km^3/s^2], radius [km] or None) from --planet or --mu-km3-s2."""
+    mu, radius = values["mu_km3_s2"], values["radius_km"]
+    if args.planet is None:
         if mu is None:
             raise UsageError("missing --planet (or --mu-km3-s2)")
-        if not mu > 0:
-            raise UsageError(f"--mu-km3-s2 must be positive, got {mu:g}")
-        planet = None
-    alt2, rad2 = _one_of(_number(args, "perigee_altitude_km", "--perigee-altitude-km"),
-                         _number(args, "perigee_radius_km", "--perigee-radius-km"),
-                         "--perigee-altitude-km", "--perigee-radius-km")
-    alt1, rad1 = _one_of(
-        _number(args, "initial_perigee_altitude_km", "--initial-perigee-altitude-km"),
-        _number(args, "initial_perigee_radius_km", "--initial-perigee-radius-km"),
-        "--initial-perigee-altitude-km", "--initial-perigee-radius-km")
+        return None, mu, radius
+    if mu is not None:
+        raise UsageError("give --planet or --mu-km3-s2, not both")
+    table = _planet_table()
+    folded = {name.casefold(): name for name in table}
+    key = folded.get(str(args.planet).strip().casefold())
+    if key is None:
+        raise UsageError(f"unknown planet {args.planet!r}; choose one of {', '.join(table)}")
+    mu, table_radius = table[key]
+    return key, mu, table_radius if radius is None else radius
+
+
+def _radius(radius, altitude, given):
+    """A radius given directly, or as an altitude over the planet radius."""
+    return given if given is not None else radius + altitude
+
+
+def _dimensional(args, values) -> dict:
+    planet, mu, radius = _central_body(args, values)
+    alt2, rad2 = _either(values, "perigee_altitude_km", "perigee_radius_km")
+    alt1, rad1 = _either(values, "initial_perigee_altitude_km", "initial_perigee_radius_km")
     if (alt2 is not None or alt1 is not None) and radius is None:
         raise UsageError("altitudes need the planet radius: give --radius-km")
-    if radius is not None and not radius > 0:
-        raise UsageError(f"--radius-km must be positive, got {radius:g}")
-    rp2 = rad2 if rad2 is not None else radius + alt2
-    rp1 = rad1 if rad1 is not None else radius + alt1
-    v_inf = _number(args, "v_inf", "--v-inf")
-    r = _number(args, "range_km", "--range-km")
-    if v_inf is None:
-        raise UsageError("missing --v-inf")
-    if r is None:
-        raise UsageError("missing --range-km")
-    if v_inf < 0:
-        raise UsageError(f"--v-inf must not be negative, got {v_inf:g}")
+    rp2, rp1 = _radius(radius, alt2, rad2), _radius(radius, alt1, rad1)
+    for key in ("v_inf", "range_km"):
+        if values[key] is None:
+            raise UsageError(f"missing {_flag(key)}")
     if not rp2 > 0:
         raise UsageError(f"the target perigee radius must be positive, got {rp2:g} km")
     if not rp1 >= 0:
         raise UsageError(f"the initial perigee radius must not be negative, got {rp1:g} km")
-    if not r > 0:
-        raise UsageError(f"--range-km must be positive, got {r:g}")
+    v_inf, r = values["v_inf"], values["range_km"]
     unit = SPEED_UNITS[args.speed_unit]
     c = approach_conditions(mu, rp2, v_inf * unit, rp1, r)
     dims = {
@@ -179,10 +211,7 @@ def _inputs(args) -> dict:
         "escape_speed": c.escape_speed / unit,
         "circular_speed": c.circular_speed / unit,
     }
-    r_entry = _number(args, "R_entry", "--R-entry")
-    entry_alt = _number(args, "entry_altitude_km", "--entry-altitude-km")
-    if r_entry is not None and entry_alt is not None:
-        raise UsageError("give --R-entry or --entry-altitude-km, not both")
+    r_entry, entry_alt = _either(values, "R_entry", "entry_altitude_km", required=False)
     if entry_alt is not None:
         if radius is None:
             raise UsageError("--entry-altitude-km needs the planet radius: give --radius-km")
