@@ -1,5 +1,5 @@
-"""QA: the engine's public functions with NaN, zero and negative inputs answer (NaN), they
-don't hang or raise."""
+"""Bad inputs: the engine's public functions with NaN, zero and negative inputs answer (NaN),
+they don't hang or raise."""
 
 import math
 import signal

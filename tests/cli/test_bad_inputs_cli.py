@@ -1,5 +1,5 @@
-"""QA: command-line inputs users get wrong (one stderr line, status 2) and outputs that must
-stay valid (JSON without NaN/Infinity)."""
+"""Bad inputs: command-line inputs users get wrong (one stderr line, status 2) and outputs that
+must stay valid (JSON without NaN/Infinity)."""
 
 import json
 import warnings
