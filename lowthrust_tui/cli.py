@@ -34,6 +34,7 @@ __all__ = [
 
 CALCULATOR_MODULES = (
     "lowthrust_tui.commands.approach",
+    "lowthrust_tui.commands.constants",
     "lowthrust_tui.commands.escape",
     "lowthrust_tui.commands.staging",
 )
