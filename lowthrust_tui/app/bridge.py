@@ -97,11 +97,9 @@ def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
 def solve(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """The report dict of :func:`lowthrust_tui.analysis.solve` (contract layout).
 
-    Raises :class:`~lowthrust_tui.errors.MissionError` when the mission can't be analysed at all.
+    Raises :class:`~lowthrust_tui.errors.MissionError` when the mission can't be analysed at all
+    (the analysis runs :func:`~lowthrust_tui.schema.cross_check` once, itself).
     """
-    problems = schema.cross_check(mission)
-    if problems:
-        raise MissionError(*problems[0])
     report = analysis.solve(mission)
     return report.to_dict() if hasattr(report, "to_dict") else dict(report)
 
