@@ -16,7 +16,10 @@ from typing import Any
 
 from .engine import THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
 from .errors import FieldError
-from .quantities import SECTION_TITLES  # noqa: F401 (the sections' titles live there)
+from .quantities import (
+    SECTION_TITLES,  # noqa: F401 (the sections' titles live there)
+    format_value,
+)
 
 # choices come from the engine's tables: one source for what the engine can compute
 HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
@@ -38,10 +41,12 @@ class NumberRange:
         """The range in words, e.g. ``0 < value <= 500`` (``a number`` when unbounded)."""
         parts = []
         if self.minimum is not None:
-            parts.append(f"{_fmt(self.minimum)} {'<' if self.min_exclusive else '<='} ")
+            low = format_value(self.minimum, "g")
+            parts.append(f"{low} {'<' if self.min_exclusive else '<='} ")
         parts.append("value")
         if self.maximum is not None:
-            parts.append(f" {'<' if self.max_exclusive else '<='} {_fmt(self.maximum)}")
+            high = format_value(self.maximum, "g")
+            parts.append(f" {'<' if self.max_exclusive else '<='} {high}")
         return "".join(parts) if len(parts) > 1 else "a number"
 
     def parse(self, value: Any) -> float:
@@ -163,10 +168,6 @@ class Field:
             return self.number_range.parse(value)
         except ValueError as exc:
             raise FieldError(self, raw, str(exc)) from None
-
-
-def _fmt(number: float) -> str:
-    return f"{number:g}"
 
 
 _FIT_HELP = "Own fit constants instead of the built-in table (as deck F668 takes them)"
