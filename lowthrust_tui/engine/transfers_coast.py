@@ -575,7 +575,7 @@ def _gm_sizing(J_m2_s3, Tp_days, alpha_w, d):
     from .sizing import constant_thrust_optimum
 
     opt = constant_thrust_optimum(alpha_w, J_m2_s3, Tp_days, d)
-    return float(opt.C), float(opt.a_0_m_s2)
+    return float(opt.C_km_s), float(opt.a_0_m_s2)
 
 
 def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
