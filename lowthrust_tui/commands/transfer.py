@@ -21,11 +21,13 @@ import json
 import math
 import sys
 
+from lowthrust_tui.errors import LowThrustError, UsageError
+from lowthrust_tui.quantities import format_value, json_safe
+
 MAX_POINTS = 400
 
 
-class InputError(ValueError):
-    """A bad command-line value (reported on one line, exit code 2)."""
+InputError = UsageError  #: the one error family's usage error, under this command's name
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -88,16 +90,6 @@ def parse_days(text: str) -> list[float]:
     return values
 
 
-def _clean(value):
-    if isinstance(value, dict):
-        return {k: _clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_clean(v) for v in value]
-    if isinstance(value, float) and math.isnan(value):
-        return None
-    return value
-
-
 def _compute(args):
     from lowthrust_tui.engine import transfers as tr
     from lowthrust_tui.engine.heliocentric import heliocentric_fits, heliocentric_requirement
@@ -136,9 +128,8 @@ def _compute(args):
 
 
 def _fmt(value, spec=".5g") -> str:
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return "-"
-    return format(value, spec)
+    """A number as the package formats them, a missing one as "-"."""
+    return format_value(value, spec, missing="-")
 
 
 def _print_text(payload: dict, fit) -> None:
@@ -180,7 +171,7 @@ def run(args) -> int:
     """Run ``lowthrust transfer``; returns the exit code (2 for bad input)."""
     try:
         payload, fit = _compute(args)
-    except (InputError, ValueError, NotImplementedError) as exc:
+    except (LowThrustError, ValueError, NotImplementedError) as exc:
         print(f"lowthrust transfer: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     if args.toml:
@@ -192,7 +183,7 @@ def run(args) -> int:
         print(fit.toml(f"computed {payload['kind']}, {payload['thrust']} thrust, "
                        f"{payload['origin']} -> {payload['target']}"), end="")
     elif args.json:
-        print(json.dumps(_clean(payload), allow_nan=False))
+        print(json.dumps(json_safe(payload), allow_nan=False))
     elif args.csv:
         buf = io.StringIO()
         rows = payload["points"]
