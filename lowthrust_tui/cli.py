@@ -27,8 +27,12 @@ import sys
 import warnings
 
 from lowthrust_tui import __version__, missionfile, schema
+from lowthrust_tui.errors import LowThrustError, MissionError, UsageError
+from lowthrust_tui.quantities import json_safe
 
-__all__ = ["main", "build_parser", "fields_table", "fields_markdown", "CALCULATOR_MODULES"]
+__all__ = [
+    "CALCULATOR_MODULES", "UsageError", "build_parser", "fields_markdown", "fields_table", "main",
+]
 
 CALCULATOR_MODULES = (
     "lowthrust_tui.commands.approach",
@@ -38,10 +42,6 @@ CALCULATOR_MODULES = (
     "lowthrust_tui.commands.transfer",
 )
 _COMMANDS = {"solve", "sweep", "presets", "fields", "open"}
-
-
-class UsageError(Exception):
-    """A command-line mistake: printed as one line, exit status 2."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -135,10 +135,9 @@ def _solve(mission: dict, source: str) -> dict:
         raise UsageError(f"the mission analysis is not available ({exc})") from None
     try:
         result = analysis.solve(mission)
-    except analysis.MissionError as exc:
-        raise missionfile.MissionFileError(
-            source, getattr(exc, "path", None), message=getattr(exc, "message", str(exc))
-        ) from None
+    except MissionError as exc:
+        raise missionfile.MissionFileError(source, exc.path or None, message=exc.message) \
+            from None
     return result.to_dict() if hasattr(result, "to_dict") else result
 
 
@@ -196,7 +195,7 @@ def _cmd_sweep(args) -> int:
     out = analysis.sweep(mission, args.field, values)
     names = ("C_km_s", "mu_w", "mu_L", "mu_1", "J")
     rows = [[v] + [float(out[n][i]) for n in names] for i, v in enumerate(values)]
-    clean = [[x if math.isfinite(x) else None for x in row] for row in rows]
+    clean = json_safe(rows)
     if args.format == "json":
         print(json.dumps({"field": args.field, "unit": field.unit, "columns": [args.field, *names],
                           "rows": clean}, allow_nan=False))
@@ -341,7 +340,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except SystemExit as exc:  # --help, --version
         return exc.code if isinstance(exc.code, int) else 0
-    except (UsageError, missionfile.MissionFileError) as exc:
+    except LowThrustError as exc:
         print(f"lowthrust: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # e.g. `lowthrust fields | head`: stop quietly

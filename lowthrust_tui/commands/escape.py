@@ -22,6 +22,10 @@ import argparse
 import json
 import math
 import sys
+from functools import partial
+
+from lowthrust_tui.errors import LowThrustError, UsageError
+from lowthrust_tui.quantities import format_value, json_safe
 
 # alpha = thrust acceleration / gravity of the circular orbit. The handbook expects 1e-5 to
 # 1e-3 of g for advanced electric systems (Sec. IV), but each escape is integrated exactly
@@ -34,10 +38,6 @@ ALPHA_RANGE = (1e-4, 100.0)
 # at 1e-4); below this alpha they follow Perkins' similarity instead (see the error message)
 SENSITIVITY_ALPHA_MIN = 2e-4
 HOHMANN_RHO2_RANGE = (1e-3, 1e4)  # final / initial orbit radius
-
-
-class InputError(ValueError):
-    """A bad command-line value (reported on one line, exit code 2)."""
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -93,30 +93,15 @@ def _number(text, name, lo=-math.inf, hi=math.inf, open_lo=False):
     try:
         value = float(text)
     except (TypeError, ValueError):
-        raise InputError(f"{name} must be a number, got {text!r}") from None
+        raise UsageError(f"{name} must be a number, got {text!r}") from None
     if not math.isfinite(value):
-        raise InputError(f"{name} must be finite, got {text!r}")
+        raise UsageError(f"{name} must be finite, got {text!r}")
     if value < lo or (open_lo and value == lo) or value > hi:
         bound = f"> {lo:g}" if open_lo else f">= {lo:g}"
         if math.isfinite(hi):
             bound += f" and <= {hi:g}"
-        raise InputError(f"{name} must be {bound}, got {text!r}")
+        raise UsageError(f"{name} must be {bound}, got {text!r}")
     return value
-
-
-def _clean(value):
-    """JSON-safe: NaN -> None, numpy scalars -> float."""
-    if isinstance(value, dict):
-        return {k: _clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_clean(v) for v in value]
-    if isinstance(value, bool) or value is None or isinstance(value, str):
-        return value
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        return value
-    return None if math.isnan(value) else value
 
 
 def _escape_payload(args) -> dict:
@@ -124,13 +109,13 @@ def _escape_payload(args) -> dict:
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
     if args.sensitivities and alpha < SENSITIVITY_ALPHA_MIN:
-        raise InputError(
+        raise UsageError(
             f"--sensitivities needs --alpha >= {SENSITIVITY_ALPHA_MIN:g} (it integrates 11 "
             f"spirals); below it Perkins' similarity gives d ln rho = -1/2, d ln v = 1/4, "
             f"d ln phi = 0, d ln theta ~ -1 per d ln alpha"
         )
     if args.steering not in esc.STEERINGS:
-        raise InputError(
+        raise UsageError(
             f"--steering must be one of {', '.join(esc.STEERINGS)}, got {args.steering!r}"
         )
     psi = _number(args.psi_deg, "--psi-deg", -360.0, 360.0)
@@ -147,7 +132,7 @@ def _escape_payload(args) -> dict:
         dtheta = _number(args.coast_deg, "--coast-deg", 0.0, 360.0)
         rev = _number(args.coast_at_rev, "--coast-at-rev", 0.0, open_lo=True)
         if result.feasible and rev >= result.revolutions:
-            raise InputError(
+            raise UsageError(
                 f"--coast-at-rev must be below the {result.revolutions:.2f} revolutions to escape"
             )
         out["coast"] = esc.coast_corrected_escape(alpha, dtheta, rev, args.steering).as_dict()
@@ -158,18 +143,18 @@ def _escape_payload(args) -> dict:
 
 
 def _capture_payload(args) -> dict:
-    from ..engine import escape as esc
+    from ..engine import capture as cap
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
     if args.rho_c is None or args.phi_c_deg is None:
-        raise InputError("--capture needs --rho-c and --phi-c-deg")
+        raise UsageError("--capture needs --rho-c and --phi-c-deg")
     rho_c = _number(args.rho_c, "--rho-c", 0.0, 1e4, open_lo=True)
     phi_c = _number(args.phi_c_deg, "--phi-c-deg", 0.0, 360.0)
     k1 = _number(args.K1, "--K1", 0.0, 1e4)
-    if args.gain not in esc.CAPTURE_GAINS:
-        raise InputError(f"--gain must be one of {', '.join(esc.CAPTURE_GAINS)}, got {args.gain!r}")
-    guided = esc.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
-    tangential = esc.capture_guidance(alpha, rho_c, phi_c, 0.0)
+    if args.gain not in cap.CAPTURE_GAINS:
+        raise UsageError(f"--gain must be one of {', '.join(cap.CAPTURE_GAINS)}, got {args.gain!r}")
+    guided = cap.capture_guidance(alpha, rho_c, phi_c, k1, args.gain)
+    tangential = cap.capture_guidance(alpha, rho_c, phi_c, 0.0)
     return {
         "mode": "capture",
         "alpha": alpha,
@@ -182,14 +167,8 @@ def _capture_payload(args) -> dict:
     }
 
 
-def _fmt(value) -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return str(value)
+#: numbers as the package formats them, a missing value as "-"
+_fmt = partial(format_value, missing="-")
 
 
 def _print_text(payload: dict) -> None:
@@ -209,10 +188,10 @@ def run(args) -> int:
     """Run ``lowthrust escape``; returns the exit code (2 for bad input)."""
     try:
         payload = _capture_payload(args) if args.capture else _escape_payload(args)
-    except (InputError, ValueError) as exc:
+    except (LowThrustError, ValueError) as exc:  # ValueError: the engine refused
         print(f"lowthrust escape: {exc}", file=sys.stderr)
         return 2
-    payload = _clean(payload)
+    payload = json_safe(payload)
     if args.json:
         print(json.dumps(payload, allow_nan=False))
     else:

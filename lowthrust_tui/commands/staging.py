@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import tomllib
 
 import numpy as np
 
 from lowthrust_tui.engine import PLANETS, optimum_mixed_staging
+from lowthrust_tui.errors import FileError, LowThrustError
+from lowthrust_tui.quantities import json_safe
 from lowthrust_tui.schema import NumberRange
 
 PROG = "lowthrust staging"
@@ -38,10 +39,6 @@ RANGES = {
 MAX_TABLE_VALUES = 1000  # speeds per axis
 
 
-class StagingFileError(ValueError):
-    """A staging file that can't be used: names the file and the key."""
-
-
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register the ``staging`` subcommand on an argparse ``subparsers`` object."""
     p = subparsers.add_parser(
@@ -58,18 +55,18 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 def _stage(data: dict, section: str, source: str) -> dict:
     stage = data.get(section)
     if not isinstance(stage, dict):
-        raise StagingFileError(f"{source}: missing section [{section}]")
+        raise FileError(source, message=f"missing section [{section}]")
     unknown = set(stage) - set(_STAGE_KEYS)
     if unknown:
-        raise StagingFileError(f"{source}: unknown key {section}.{sorted(unknown)[0]}; "
+        raise FileError(source, message=f"unknown key {section}.{sorted(unknown)[0]}; "
                                f"allowed: {', '.join(_STAGE_KEYS)}")
     missing = [k for k in _STAGE_KEYS if k not in stage]
     if missing:
-        raise StagingFileError(f"{source}: {section}: missing {missing[0]}")
+        raise FileError(source, message=f"{section}: missing {missing[0]}")
     planet = PLANETS.get(stage["planet"]) if isinstance(stage["planet"], str) else None
     if planet is None:
         names = ", ".join(n for n in PLANETS if n != "Sun")
-        raise StagingFileError(f"{source}: {section}.planet = {stage['planet']!r}: "
+        raise FileError(source, message=f"{section}.planet = {stage['planet']!r}: "
                                f"must be one of {names}")
     numbers = []
     for key in ("isp_s", "inert_fraction", "parking_radius"):
@@ -79,10 +76,10 @@ def _stage(data: dict, section: str, source: str) -> dict:
                 raise ValueError("must be a number")
             numbers.append(RANGES[key].parse(value))
         except ValueError as exc:
-            raise StagingFileError(f"{source}: {section}.{key} = {value!r}: {exc}") from None
+            raise FileError(source, message=f"{section}.{key} = {value!r}: {exc}") from None
     isp, delta, r_p = numbers
     if delta >= 1.0:  # unreachable with RANGES; the stage equation divides by 1 - delta
-        raise StagingFileError(f"{source}: {section}.inert_fraction must be below 1")
+        raise FileError(source, message=f"{section}.inert_fraction must be below 1")
     return {"isp_s": isp, "inert_fraction": delta, "r_parking_km": r_p * planet.radius,
             "mu_km3_s2": planet.mu}
 
@@ -95,18 +92,18 @@ def _number_list(value) -> bool:
 def _speeds(value, name: str, path: str, minimum: int = 2) -> np.ndarray:
     """An increasing 1-D list of hyperbolic speeds [km/s] in :data:`RANGES`."""
     if not _number_list(value) or not minimum <= len(value) <= MAX_TABLE_VALUES:
-        raise StagingFileError(f"{path}: electric: {name} must be a flat list of numbers "
+        raise FileError(path, message=f"electric: {name} must be a flat list of numbers "
                                f"(km/s), {minimum} to {MAX_TABLE_VALUES} of them")
     speeds = []
     for v in value:
         try:
             speeds.append(RANGES["speed_km_s"].parse(v))
         except ValueError as exc:
-            raise StagingFileError(f"{path}: electric: {name} value {v!r}: {exc} km/s") \
+            raise FileError(path, message=f"electric: {name} value {v!r}: {exc} km/s") \
                 from None
     speeds = np.asarray(speeds, dtype=float)
     if np.any(np.diff(speeds) <= 0):
-        raise StagingFileError(f"{path}: electric: the speeds of {name} must increase")
+        raise FileError(path, message=f"electric: the speeds of {name} must increase")
     return speeds
 
 
@@ -118,44 +115,44 @@ def _mu_h_table(value, rows: int, columns: int, path: str) -> np.ndarray:
         value = [[v] for v in value]
     if not (isinstance(value, list) and len(value) == rows
             and all(_number_list(row) and len(row) == columns for row in value)):
-        raise StagingFileError(f"{path}: electric: {shape_text}")
+        raise FileError(path, message=f"electric: {shape_text}")
     for row in value:
         for v in row:
             try:
                 RANGES["mu_H"].parse(v)
             except ValueError as exc:
-                raise StagingFileError(f"{path}: electric: mu_H value {v!r}: {exc}") from None
+                raise FileError(path, message=f"electric: mu_H value {v!r}: {exc}") from None
     return np.asarray(value, dtype=float)
 
 
 def load_staging(path: str) -> dict:
-    """The staging problem from a file, validated; :class:`StagingFileError` if unusable."""
+    """The staging problem from a file, validated; a ``FileError`` if it is unusable."""
     try:
         with open(path, "rb") as handle:
             data = tomllib.load(handle)
     except OSError as exc:
-        raise StagingFileError(f"{path}: {exc.strerror}") from None
+        raise FileError(path, message=f"{exc.strerror}") from None
     except tomllib.TOMLDecodeError as exc:
-        raise StagingFileError(f"{path}: not valid TOML: {exc}") from None
+        raise FileError(path, message=f"not valid TOML: {exc}") from None
     except RecursionError:
-        raise StagingFileError(f"{path}: not valid TOML: values nested too deeply") from None
+        raise FileError(path, message="not valid TOML: values nested too deeply") from None
     except UnicodeDecodeError as exc:
-        raise StagingFileError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") \
+        raise FileError(path, message=f"not UTF-8 text ({exc.reason} at byte {exc.start})") \
             from None
     electric = data.get("electric")
     if not isinstance(electric, dict):
-        raise StagingFileError(f"{path}: missing section [electric]")
+        raise FileError(path, message="missing section [electric]")
     if "V_D_km_s" not in electric or "mu_H" not in electric:
         missing = "V_D_km_s" if "V_D_km_s" not in electric else "mu_H"
-        raise StagingFileError(f"{path}: electric: missing {missing!r}")
+        raise FileError(path, message=f"electric: missing {missing!r}")
     v_d = _speeds(electric["V_D_km_s"], "V_D_km_s", path)
     v_c = _speeds(electric.get("V_C_km_s", [0.0]), "V_C_km_s", path, minimum=1)
     if v_d.size < 2:
-        raise StagingFileError(f"{path}: electric: V_D_km_s needs 2 or more speeds")
+        raise FileError(path, message="electric: V_D_km_s needs 2 or more speeds")
     mu_h = _mu_h_table(electric["mu_H"], v_d.size, v_c.size, path)
     capture = _stage(data, "capture", path) if "capture" in data else None
     if capture is None and v_c.size > 1:
-        raise StagingFileError(f"{path}: electric: without a [capture] section (a flyby) mu_H "
+        raise FileError(path, message="electric: without a [capture] section (a flyby) mu_H "
                                "takes one value per V_D_km_s; drop V_C_km_s or add [capture]")
     return {"V_D": v_d, "V_C": v_c if capture else None, "mu_H": mu_h,
             "departure": _stage(data, "departure", path), "capture": capture}
@@ -165,15 +162,14 @@ def run(args) -> int:
     """Solve the staging file of ``args.file``; 2 on a bad file."""
     try:
         problem = load_staging(args.file)
-    except StagingFileError as exc:
+    except LowThrustError as exc:
         print(f"{PROG}: {exc}", file=sys.stderr)
         return 2
     r = optimum_mixed_staging(problem["V_D"], problem["V_C"], problem["mu_H"],
                               departure=problem["departure"], capture=problem["capture"])
     out = r.as_dict()
     if args.json:
-        print(json.dumps({k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                          for k, v in out.items()}, allow_nan=False))
+        print(json.dumps(json_safe(out), allow_nan=False))
         return 0
     if not r.feasible:
         print(f"no optimum: {r.reason}")

@@ -8,6 +8,7 @@ import types
 import pytest
 
 import lowthrust_tui
+from lowthrust_tui.errors import MissionError
 
 NAN = float("nan")
 
@@ -39,12 +40,6 @@ class FakeReport:
         return fake_report(self.mission)
 
 
-class MissionError(ValueError):
-    def __init__(self, path, message):
-        self.path, self.message = path, message
-        super().__init__(f"{path}: {message}")
-
-
 def _fake_solve(mission):
     if mission["mission"]["name"] == "unanalysable":
         raise MissionError("mission.duration_days", "too short for any profile")
@@ -54,10 +49,7 @@ def _fake_solve(mission):
 @pytest.fixture
 def fake_analysis(monkeypatch):
     """Replace ``lowthrust_tui.analysis`` by the stand-in."""
-    from lowthrust_tui.analysis import QUANTITIES, VARIATION_TITLES
-
     module = types.ModuleType("lowthrust_tui.analysis")
-    module.QUANTITIES, module.VARIATION_TITLES = QUANTITIES, VARIATION_TITLES
     module.solve = _fake_solve
     module.MissionError = MissionError
     monkeypatch.setitem(sys.modules, "lowthrust_tui.analysis", module)

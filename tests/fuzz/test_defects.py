@@ -87,7 +87,7 @@ def test_approach_absurd_mu_is_one_line_error_naming_the_range(capsys, mu):
                  "--perigee-altitude-km", "200", "--v-inf", "3",
                  "--initial-perigee-altitude-km", "500", "--range-km", "100000"])
     assert code == 2
-    assert "0.0001 <= value <= 1e+12 km^3/s^2" in one_line_error(capsys)
+    assert "0.0001 <= value <= 1e+12 km³/s²" in one_line_error(capsys)
 
 
 def test_approach_small_body_inside_the_range_answers(capsys):
@@ -201,7 +201,7 @@ def test_approach_overflowing_inputs_give_one_line(capsys):
                  "--v-inf", "1e308", "--initial-perigee-altitude-km", "500",
                  "--range-km", "1e308"])
     assert code == 2
-    assert "allowed" in one_line_error(capsys)
+    assert "must lie in" in one_line_error(capsys)
 
 
 # --- 9. saves killed midway -----------------------------------------------------------------
