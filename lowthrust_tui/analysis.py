@@ -251,11 +251,37 @@ def _system_dict(result, keys, mean: str) -> dict:
     return out
 
 
-def solve(mission: dict) -> Report:
+#: The sections the interplanetary time split (Sec. V Eq. 1) reads: a change anywhere else
+#: (powerplant, thruster, vehicle, options) re-sizes without re-splitting.
+SPLIT_SECTIONS = ("mission", "departure", "arrival", "heliocentric")
+
+
+def _split_key(m: dict):
+    return repr([sorted((k, v) for k, v in m.get(s, {}).items() if (s, k) != ("mission", "name"))
+                 for s in SPLIT_SECTIONS])
+
+
+def _cached_interplanetary(m: dict, warnings: list[str], cache: dict | None) -> dict:
+    """:func:`_interplanetary`, reusing ``cache`` (a dict the caller keeps) when given."""
+    if cache is None:
+        return _interplanetary(m, warnings)
+    key = _split_key(m)
+    if key not in cache:
+        split_warnings: list[str] = []
+        cache.clear()  # one entry: the split of the mission being edited
+        cache[key] = (_interplanetary(m, split_warnings), split_warnings)
+    trajectory, split_warnings = cache[key]
+    warnings.extend(split_warnings)
+    return dict(trajectory)
+
+
+def solve(mission: dict, split_cache: dict | None = None) -> Report:
     """Analyse a validated mission: time split, J, and every system variation it allows.
 
     Raises :class:`MissionError` only when the inputs contradict each other
     (:func:`lowthrust_tui.schema.cross_check`); infeasible missions are reported.
+    ``split_cache``: a dict kept between calls (the app's session) to reuse the time split
+    while only fields outside :data:`SPLIT_SECTIONS` change.
     """
     problems = cross_check(mission)
     if problems:
@@ -273,7 +299,7 @@ def solve(mission: dict) -> Report:
 
         trajectory = _orbit_transfer(m, warnings, size)
     else:
-        trajectory = _interplanetary(m, warnings)
+        trajectory = _cached_interplanetary(m, warnings, split_cache)
     J, T_p = trajectory["J"], trajectory["T_p_days"]
     report = Report(mission=_echo(m), trajectory=trajectory, warnings=warnings)
     if not (math.isfinite(J) and math.isfinite(T_p)):

@@ -1,13 +1,16 @@
 """LowThrustApp: the spreadsheet-style sizing app.
 
-The app owns the state: the committed field values (``values``, flat ``section.key`` ->
-validated value), the cells that hold refused text (``invalid``), the last good report and
-whether it is stale. Screens show that state and report what the user does. Solving runs
-in an exclusive thread worker that posts :class:`Solved` / :class:`Unsolvable`.
+The app holds one :class:`~lowthrust_tui.session.MissionSession` (the committed values,
+what was saved, the invalid cells, the value being typed, the last good report, undo) and
+renders it: the form posts what the user does (:mod:`.widgets.form` messages), the app
+asks the session and bumps ``revision``; the screens redraw from the session. Solving runs
+in an exclusive thread worker that posts :class:`Solved` / :class:`Unsolvable` with the
+session generation it was asked for; a result for an older generation is dropped.
 """
 
 from __future__ import annotations
 
+import gc
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -25,6 +28,8 @@ from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.screens import SCREENS
 from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
+from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
+from lowthrust_tui.session import MissionSession, check
 
 #: Solves faster than this (seconds) run on every keystroke; slower ones are debounced.
 FAST_SOLVE_S = 0.03
@@ -33,18 +38,18 @@ DEBOUNCE_S = 0.06
 
 @dataclass(eq=False)
 class Solved(Message):
-    """A report for the mission of request ``seq``."""
+    """A report for the mission of session generation ``generation``."""
 
-    seq: int
+    generation: int
     report: dict
     seconds: float
 
 
 @dataclass(eq=False)
 class Unsolvable(Message):
-    """The mission of request ``seq`` can't be analysed: ``path`` names the field."""
+    """The mission of ``generation`` can't be analysed: ``path`` names the field."""
 
-    seq: int
+    generation: int
     path: str
     message: str
 
@@ -72,14 +77,18 @@ class LowThrustApp(App):
                 tooltip="Export the results as Markdown, CSV or JSON"),
         Binding("ctrl+y", "copy_results", "Copy", id="copy-results",
                 tooltip="Copy the results to the clipboard (Markdown)"),
+        Binding("ctrl+z", "undo", "Undo", id="undo", show=False,
+                tooltip="Take back the cell being typed in, then the last committed edit"),
+        Binding("ctrl+shift+z,f9", "redo", "Redo", id="redo", show=False,
+                tooltip="Do again the last edit undone"),
         *_screen_bindings(),
     ]
 
-    #: bumped whenever the report, the invalid cells or the mission problem change
+    #: bumped whenever the session changed what the screens show
     revision = var(0)
     #: bumped when the committed values are replaced wholesale (a file was opened)
-    generation = var(0)
-    #: paths whose committed values were set from outside the form (a table row)
+    loaded = var(0)
+    #: paths whose committed values were set from outside the cell (a table row, undo)
     cell_updates = var((), always_update=True)
 
     def __init__(self, mission_path: str | Path | None = None) -> None:
@@ -87,17 +96,36 @@ class LowThrustApp(App):
         self.path: Path | None = None
         #: the shipped preset shown (opened unsaved: Save asks for a name), if any
         self.preset_name: str | None = bridge.PRESET_NAME
-        self.report: dict | None = None
-        self.invalid: dict[str, str] = {}
-        self.problem: bridge.MissionProblem | None = None
         self.last_solve_seconds = 0.0
-        self._seq = 0
-        self._preview: tuple[str, Any] | None = None
+        self._solves = 0
         self._debounce = None
+        self._split_cache: dict = {}
+        self._frozen: set[str] = set()
         self._startup_notes: list[tuple[str, str]] = []
         mission, saved = self._initial(mission_path)
-        self.values: dict[str, Any] = bridge.flatten(mission)
-        self.saved_values: dict[str, Any] = dict(self.values) if saved else {}
+        self.session = MissionSession(bridge.flatten(mission), saved=saved)
+
+    # the session's state, read-only views for the screens and tests
+
+    @property
+    def values(self) -> dict[str, Any]:
+        return self.session.values
+
+    @property
+    def saved_values(self) -> dict[str, Any]:
+        return self.session.saved_values
+
+    @property
+    def invalid(self) -> dict[str, str]:
+        return self.session.invalid
+
+    @property
+    def report(self) -> dict | None:
+        return self.session.report
+
+    @property
+    def problem(self):
+        return self.session.problem
 
     def _initial(self, mission_path):
         if mission_path is not None:
@@ -150,13 +178,24 @@ class LowThrustApp(App):
 
     def first_solve(self) -> None:
         """Solve once the form is on screen (the first solve imports scipy: paint first)."""
-        if self._seq == 0:
+        if self._solves == 0:
             self.solve_now()
+
+    def freeze_heap(self, name: str) -> None:
+        """Once a view is built, keep its objects out of the garbage collector's scans.
+
+        A full collection walks every live object: with a few thousand widgets that took
+        150-850 ms on a busy 2-core machine, every few seconds, and keys typed meanwhile
+        arrived together (issue 10). Frozen objects are never scanned (``gc.freeze``).
+        """
+        if name not in self._frozen:
+            self._frozen.add(name)
+            self.call_after_refresh(gc.freeze)
 
     @property
     def dirty(self) -> bool:
         """Committed values differ from the file."""
-        return self.values != self.saved_values
+        return self.session.dirty
 
     def _update_title(self) -> None:
         if self.path is not None:
@@ -165,73 +204,80 @@ class LowThrustApp(App):
             name = f"{self.preset_name} (preset, not saved)"
         else:
             name = "new mission (not saved)"
-        self.sub_title = f"{name}{' ●' if self.dirty else ''}"
+        title = f"{name}{' ●' if self.dirty else ''}"
+        if self.sub_title != title:
+            self.sub_title = title
 
     def mission(self) -> dict:
         """The committed mission as a nested dict (only validated values)."""
-        return bridge.nest(self.values)
+        return self.session.mission()
 
-    # --- editing (called by the screens) -----------------------------------------------
+    # --- editing: the form's messages ----------------------------------------------------
 
-    def preview(self, path: str, value: Any, text: str = "") -> None:
-        """A valid keystroke: show results for it without committing."""
-        was_invalid = self.invalid.pop(path, None) is not None
-        previous = self._preview
-        if value == self.values.get(path):
-            self._preview = None
-            if previous is None and not was_invalid:
-                return
-        else:
-            self._preview = (path, value)
-        if was_invalid:
+    def on_cell_edited(self, event: CellEdited) -> None:
+        """A keystroke: validate once, show results for it without committing."""
+        path = event.field.path
+        ok, _value, _why = self.session.edit(path, event.text)
+        self._changed()
+        if ok:
+            self._schedule()
+
+    def on_cell_committed(self, event: CellCommitted) -> None:
+        """Enter, leaving a cell or a choice: commit the cell's text (when valid)."""
+        ok, value, why = check(event.field, event.text)
+        if ok:
+            self.commit(event.field.path, value)
+        elif self.session.mark_invalid(event.field.path, why):
             self._changed()
-        self._schedule()
+
+    def on_cell_reverted(self, event: CellReverted) -> None:
+        self.revert(event.field.path)
 
     def commit(self, path: str, value: Any) -> None:
         """Make ``value`` (None: blank) the committed value of ``path`` and solve."""
-        was_invalid = self.invalid.pop(path, None) is not None
-        unchanged = value == self.values.get(path) and self._preview is None
-        self._preview = None
-        if value is None:
-            self.values.pop(path, None)
-        else:
-            self.values[path] = value
+        changed = self.session.commit(path, value)
         self._update_title()
-        if unchanged and not was_invalid and self.problem is None and self.report is not None:
-            return
-        self._changed()
-        self.solve_now()
-
-    def mark_invalid(self, path: str, why: str) -> None:
-        """A cell holds refused text: the results stay, marked stale."""
-        if self.invalid.get(path) == why:
-            return
-        self.invalid[path] = why
-        self._preview = None
-        self._changed()
+        if changed or self.problem is not None or self.report is None:
+            self._changed()
+            self.solve_now()
 
     def revert(self, path: str) -> None:
-        """Esc: forget the cell's edits; results for the committed mission again."""
-        self.invalid.pop(path, None)
-        self._preview = None
+        """Esc: forget the cell's edits, put its committed value back, solve."""
+        self.session.revert(path)
+        self.cell_updates = (path,)
         self._changed()
         self.solve_now()
+
+    def action_undo(self) -> None:
+        """Undo: a cell being typed in first goes back; then the last committed edit."""
+        field = getattr(self.focused, "field", None)
+        if field is not None and (field.path in self.invalid or (
+                self.session.preview is not None and self.session.preview[0] == field.path)):
+            self.revert(field.path)
+            return
+        self._after_history(self.session.undo(), "Nothing to undo")
+
+    def action_redo(self) -> None:
+        self._after_history(self.session.redo(), "Nothing to redo")
+
+    def _after_history(self, paths: list[str], nothing: str) -> None:
+        if not paths:
+            self.notify(nothing, timeout=2)
+            return
+        self._update_title()
+        self.cell_updates = tuple(paths)
+        self._changed()
+        self.solve_now()
+        self.notify(", ".join(f"{schema.FIELDS_BY_PATH[p].label} = "
+                              f"{bridge.format_input(schema.FIELDS_BY_PATH[p], self.values.get(p))}"
+                              for p in paths), timeout=3)
 
     @property
     def stale(self) -> bool:
-        return bool(self.invalid) or self.problem is not None
+        return self.session.stale
 
     def stale_why(self) -> str:
-        if self.invalid:
-            path, why = next(iter(self.invalid.items()))
-            field = schema.FIELDS_BY_PATH[path]
-            more = f" (+{len(self.invalid) - 1} more)" if len(self.invalid) > 1 else ""
-            return f"{field.label}: {why}{more}"
-        if self.problem is not None:
-            field = schema.FIELDS_BY_PATH.get(self.problem.path)
-            label = field.label if field else self.problem.path
-            return f"{label}: {self.problem.message}"
-        return ""
+        return self.session.stale_why()
 
     @property
     def solving(self) -> bool:
@@ -258,59 +304,36 @@ class LowThrustApp(App):
         if self._debounce is not None:
             self._debounce.stop()
             self._debounce = None
-        values = dict(self.values)
-        if self._preview is not None:
-            path, value = self._preview
-            if value is None:
-                values.pop(path, None)
-            else:
-                values[path] = value
-        self._seq += 1
-        self._solve(self._seq, bridge.nest(values))
+        self._solves += 1
+        self._solve(self.session.request())
 
     @work(thread=True, exclusive=True, group="solve")
-    def _solve(self, seq: int, mission: dict) -> None:
+    def _solve(self, request) -> None:
         start = time.perf_counter()
         try:
-            report = bridge.solve(mission)
+            report = bridge.solve(request.mission, split_cache=self._split_cache)
         except bridge.MissionProblem as problem:
-            self.post_message(Unsolvable(seq, problem.path, problem.message))
+            self.post_message(Unsolvable(request.generation, problem.path, problem.message))
             return
         except Exception as error:  # noqa: BLE001 - a bug must not kill the UI
-            self.post_message(Unsolvable(seq, "", f"analysis failed: {error!r}"))
+            self.post_message(Unsolvable(request.generation, "",
+                                         f"analysis failed: {error!r}"))
             return
-        self.post_message(Solved(seq, report, time.perf_counter() - start))
+        self.post_message(Solved(request.generation, report, time.perf_counter() - start))
 
     def on_solved(self, message: Solved) -> None:
         self.last_solve_seconds = message.seconds
-        if message.seq != self._seq:
-            return
-        self.report = message.report
-        self.problem = None
-        self._changed()
+        if self.session.accept(message.generation, message.report):
+            self._changed()
+            self.freeze_heap("first-results")
 
     def on_unsolvable(self, message: Unsolvable) -> None:
-        if message.seq != self._seq:
-            return
-        self.problem = bridge.MissionProblem(message.path, message.message)
-        self._changed()
+        if self.session.reject(message.generation, message.path, message.message):
+            self._changed()
 
     def apply_values(self, path_values: dict[str, Any]) -> list[str]:
         """Commit several values at once (a table row); returns the refusals."""
-        refused, applied = [], []
-        for path, value in path_values.items():
-            field = schema.FIELDS_BY_PATH.get(path)
-            if field is None:
-                refused.append(f"{path}: not a mission-file field")
-                continue
-            try:
-                self.values[path] = field.validate(value)
-            except schema.FieldError as error:
-                refused.append(str(error))
-                continue
-            self.invalid.pop(path, None)
-            applied.append(path)
-        self._preview = None
+        applied, refused = self.session.apply(path_values)
         self._update_title()
         self.cell_updates = tuple(applied)
         self._changed()
@@ -335,6 +358,7 @@ class LowThrustApp(App):
     def action_show_screen(self, name: str) -> None:
         if self.current_mode != name:
             self.switch_mode(name)
+            self.freeze_heap(name)
 
     def action_help(self) -> None:
         from lowthrust_tui.app.screens.help import HelpScreen
@@ -348,8 +372,8 @@ class LowThrustApp(App):
 
     def _commit_pending(self) -> None:
         """A valid value still being typed counts as typed: Save and the guard see it."""
-        if self._preview is not None:
-            self.commit(*self._preview)
+        if self.session.preview is not None:
+            self.commit(*self.session.preview)
 
     def _guard(self, doing: str, proceed: Callable[[], Any]) -> None:
         """Run ``proceed`` now, or after asking save/discard/cancel when edits are unsaved."""
@@ -401,7 +425,7 @@ class LowThrustApp(App):
                         timeout=10, title="Save failed")
             return False
         self.path = Path(path)
-        self.saved_values = dict(self.values)
+        self.session.mark_saved()
         self._update_title()
         if self.invalid:
             cells = ", ".join(schema.FIELDS_BY_PATH[p].label for p in self.invalid)
@@ -429,13 +453,9 @@ class LowThrustApp(App):
             return False
         self.preset_name = bridge.shipped_preset_name(path)
         self.path = None if self.preset_name else Path(path)  # a preset: Save asks where
-        self.values = bridge.flatten(mission)
-        self.saved_values = dict(self.values)
-        self.invalid.clear()
-        self.problem = None
-        self._preview = None
+        self.session.replace(bridge.flatten(mission))
         self._update_title()
-        self.generation += 1
+        self.loaded += 1
         self._changed()
         self.solve_now()
         return True
@@ -507,6 +527,10 @@ class LowThrustApp(App):
                                 lambda fmt=fmt: self.action_export(fmt))
         yield SystemCommand("Copy results", "Copy the results to the clipboard (Markdown)"
                             + self._keys("copy-results"), self.action_copy_results)
+        yield SystemCommand("Undo edit", "Take back the last edit" + self._keys("undo"),
+                            self.action_undo)
+        yield SystemCommand("Redo edit", "Do again the last edit undone" + self._keys("redo"),
+                            self.action_redo)
         yield SystemCommand("Help", "Describe this screen in handbook terms"
                             + self._keys("help"), self.action_help)
         for entry in SCREENS:

@@ -10,7 +10,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from lowthrust_tui import analysis, missionfile, schema
+from lowthrust_tui import analysis, missionfile, schema, session
 from lowthrust_tui.analysis import VARIATION_TITLES  # noqa: F401 (re-exported)
 
 PRESET_NAME = missionfile.DEFAULT_PRESET
@@ -108,19 +108,7 @@ def format_input(field: schema.Field, value: Any) -> str:
 # Missions
 
 
-def nest(values: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """{"section.key": value} -> {section: {key: value}} (absent fields simply missing)."""
-    out: dict[str, dict[str, Any]] = {}
-    for path, value in values.items():
-        section, key = path.split(".", 1)
-        out.setdefault(section, {})[key] = value
-    return out
-
-
-def flatten(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """{section: {key: value}} -> {"section.key": value} for fields the schema knows."""
-    return {f"{s}.{k}": v for s, keys in mission.items() if isinstance(keys, dict)
-            for k, v in keys.items() if f"{s}.{k}" in schema.FIELDS_BY_PATH}
+nest, flatten = session.nest, session.flatten
 
 
 def preset_named(name: str) -> Path | None:
@@ -179,20 +167,27 @@ def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
 # Solving
 
 
-def solve(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
+def solve(mission: dict[str, dict[str, Any]], split_cache: dict | None = None
+          ) -> dict[str, Any]:
     """The report dict of :func:`lowthrust_tui.analysis.solve` (contract layout).
 
-    Raises :class:`MissionProblem` when the mission can't be analysed at all.
+    Raises :class:`MissionProblem` when the mission can't be analysed at all (the
+    cross-check runs once, in ``analysis.solve``). ``split_cache``: see there.
     """
-    problems = schema.cross_check(mission)
-    if problems:
-        raise MissionProblem(*problems[0])
     try:
-        report = analysis.solve(mission)
+        report = analysis.solve(mission, split_cache=split_cache)
     except analysis.MissionError as error:
         raise MissionProblem(getattr(error, "path", ""),
                              getattr(error, "message", str(error))) from error
     return report.to_dict() if hasattr(report, "to_dict") else dict(report)
+
+
+def sweep(mission: dict[str, dict[str, Any]], path: str, values) -> dict[str, Any]:
+    """Variation A as one field varies (:func:`lowthrust_tui.analysis.sweep`)."""
+    try:
+        return analysis.sweep(mission, path, values)
+    except analysis.MissionError as error:
+        raise MissionProblem(error.path, error.message) from error
 
 
 # --------------------------------------------------------------------------------------

@@ -1,4 +1,7 @@
-"""A tiny App that shows one screen (for the Pilot tests, snapshots and looking in tmux).
+"""The one Pilot harness of the app tests (no async pytest plugin: :func:`pilot_test`).
+
+Helpers to run, settle and type into the app, what a result cell must say, and a tiny App
+that shows one screen (for the screen tests, snapshots and looking in tmux)::
 
     python -m tests.app.harness spirals        # or tables, orbit-transfer, offsets, ...
 """
@@ -9,8 +12,13 @@ import asyncio
 import functools
 import importlib
 import sys
+from pathlib import Path
 
 from textual.app import App
+
+DATA = Path(__file__).parent / "data"
+SATURN = DATA / "saturn.toml"
+SIZE = (120, 40)
 
 SCREENS = {
     "tables": ("lowthrust_tui.app.screens.tables", "TablesScreen"),
@@ -58,13 +66,69 @@ def pilot_test(test):
 
 
 async def settle(pilot) -> None:
-    """Let workers finish and their results repaint."""
+    """Let pending solves and workers finish and their messages repaint the screen."""
+    from textual.worker import WorkerCancelled
+
+    app = pilot.app
     for _ in range(100):
         await pilot.pause()
-        await pilot.app.workers.wait_for_complete()
+        try:
+            await app.workers.wait_for_complete()
+        except WorkerCancelled:  # superseded by a newer one: fine
+            pass
         await pilot.pause()
-        if not any(w.is_running for w in pilot.app.workers):
+        if not any(not w.is_finished for w in app.workers) \
+                and not getattr(app, "solving", False):
             break
+        await asyncio.sleep(0.02)
+
+
+async def type_into(pilot, widget_id: str, text: str, enter: bool = True) -> None:
+    """Focus a cell, replace its text and (optionally) press Enter."""
+    cell = pilot.app.screen.query_one(f"#{widget_id}")
+    cell.focus()
+    await pilot.pause()
+    # all but the last character set directly, the last one typed: the keystroke path is
+    # exercised without paying Pilot's ~70 ms per key
+    cell.value = text[:-1]
+    cell.cursor_position = len(cell.value)
+    if text:
+        await pilot.press(text[-1])
+    if enter:
+        await pilot.press("enter")
+    await settle(pilot)
+
+
+def cell_text(app, widget_id: str) -> str:
+    return str(app.screen.query_one(f"#{widget_id}").render())
+
+
+def expected_cells(mission: dict) -> dict[str, str]:
+    """What each displayed result cell must say, from analysis.solve directly."""
+    from lowthrust_tui import analysis
+    from lowthrust_tui.app import bridge
+
+    report = analysis.solve(mission).to_dict()
+    out = {}
+    for (block, key), (_, _, _, fmt) in analysis.QUANTITIES.items():
+        if block in report and key in report[block]:
+            out[f"result-{block}-{key}"] = bridge.format_number(report[block][key], fmt)
+    return out
+
+
+def saturn_mission() -> dict:
+    """The test file's mission, read without the app (schema validation only)."""
+    import tomllib
+
+    from lowthrust_tui import schema
+
+    data = tomllib.loads(SATURN.read_text())
+    mission = {}
+    for section, keys in data.items():
+        for key, value in keys.items():
+            mission.setdefault(section, {})[key] = schema.FIELDS_BY_PATH[
+                f"{section}.{key}"].validate(value)
+    return mission
 
 
 async def settle_for_snapshot(pilot) -> None:

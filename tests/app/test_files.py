@@ -9,7 +9,7 @@ import pytest
 from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
 
-from .conftest import SATURN, SIZE, cell_text, pilot_test, saturn_mission, settle, type_into
+from .harness import SATURN, SIZE, cell_text, pilot_test, saturn_mission, settle, type_into
 
 
 @pytest.mark.slow
@@ -195,7 +195,7 @@ async def test_new_file_path_starts_dirty_and_save_creates_it(tmp_path):
 async def test_opens_on_the_saturn_preset_and_presets_by_name():
     from lowthrust_tui import missionfile
 
-    from .conftest import expected_cells
+    from .harness import expected_cells
 
     app = LowThrustApp()
     async with app.run_test(size=SIZE) as pilot:

@@ -10,7 +10,7 @@ from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens import SCREENS
 from lowthrust_tui.app.screens.help import HelpScreen, inputs_markdown, results_markdown
 
-from .conftest import SATURN, SIZE, pilot_test, settle
+from .harness import SATURN, SIZE, pilot_test, settle
 
 
 def test_bindings_have_ids_and_tooltips():
@@ -105,7 +105,7 @@ async def test_plots_follow_edits_and_theme_changes():
 async def test_a_table_row_goes_into_the_mission():
     from lowthrust_tui.app.screens.tables import UseTableRow
 
-    from .conftest import cell_text, expected_cells, saturn_mission, type_into
+    from .harness import cell_text, expected_cells, saturn_mission, type_into
 
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SIZE) as pilot:

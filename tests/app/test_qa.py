@@ -5,7 +5,7 @@ from __future__ import annotations
 from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens.dialogs import UnsavedDialog
 
-from .conftest import SATURN, SIZE, pilot_test, settle, type_into
+from .harness import SATURN, SIZE, pilot_test, settle, type_into
 
 
 @pilot_test

@@ -10,7 +10,7 @@ from textual.widgets import Input, Select
 from lowthrust_tui import schema
 from lowthrust_tui.app import LowThrustApp
 
-from .conftest import (
+from .harness import (
     SATURN,
     SIZE,
     cell_text,

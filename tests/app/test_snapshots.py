@@ -11,8 +11,8 @@ from textual.widgets import Input
 
 from lowthrust_tui.app import LowThrustApp
 
-from .conftest import SATURN, SIZE, type_into
-from .conftest import settle as _settle
+from .harness import SATURN, SIZE, type_into
+from .harness import settle as _settle
 
 
 async def settle(pilot):

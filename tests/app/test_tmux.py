@@ -15,7 +15,7 @@ import pytest
 
 from lowthrust_tui.app import bridge
 
-from .conftest import SATURN, expected_cells, saturn_mission
+from .harness import SATURN, expected_cells, saturn_mission
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -20,7 +20,7 @@ from textual.screen import Screen
 from textual.widgets import Header, Static
 from textual_plotext import PlotextPlot
 
-from lowthrust_tui import analysis, schema
+from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
 
@@ -97,7 +97,7 @@ class PlotsScreen(Screen):
 
     def _maybe_update(self, *_):
         app = self.app
-        report = app.report
+        report = app.session.report
         if report is None or not self.is_current:
             return
         stale = f" — STALE: {app.stale_why()}" if app.stale else ""
@@ -107,11 +107,7 @@ class PlotsScreen(Screen):
         self._drawn_for = report
         self._status(" — computing…" + stale)
         self._seq += 1
-        mission = app.mission()
-        if app._preview is not None:  # plot what the results panel shows
-            path, value = app._preview
-            section, key = path.split(".", 1)
-            mission.setdefault(section, {})[key] = value
+        mission = app.session.shown_mission()  # what the results panel shows
         alpha_w = float(mission["powerplant"][ALPHA.split(".")[1]])
         duration = float(mission["mission"]["duration_days"])
         self._sweep(self._seq, mission, alpha_values(report, alpha_w),
@@ -126,8 +122,8 @@ class PlotsScreen(Screen):
         curves = {}
         for path, values in ((ALPHA, alphas), (DURATION, durations)):
             try:
-                curves[path] = (values, analysis.sweep(mission, path, values))
-            except analysis.MissionError:
+                curves[path] = (values, bridge.sweep(mission, path, values))
+            except bridge.MissionProblem:
                 curves[path] = (values, {})
         self.post_message(SweepDone(seq, curves))
 

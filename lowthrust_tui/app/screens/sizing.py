@@ -12,7 +12,6 @@ from lowthrust_tui import schema
 from lowthrust_tui.app.bridge import format_input
 from lowthrust_tui.app.widgets import MissionForm, ResultsPanel
 from lowthrust_tui.app.widgets.footer import QuietFooter
-from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 
 HELP = """\
 ## Sizing screen
@@ -51,7 +50,7 @@ class SizingScreen(Screen):
 
     def on_mount(self) -> None:
         self.watch(self.app, "revision", self._show_results, init=False)
-        self.watch(self.app, "generation", self._reload, init=False)
+        self.watch(self.app, "loaded", self._reload, init=False)
         self.watch(self.app, "cell_updates", self._update_cells, init=False)
         self._show_results()
         self.query_one(MissionForm).cell(schema.FIELDS[0]).focus()
@@ -60,9 +59,11 @@ class SizingScreen(Screen):
     # --- the app's state, shown ----------------------------------------------------------
 
     def _show_results(self, *_):
-        self.query_one(ResultsPanel).show(self.app.report, self.app.stale, self.app.stale_why())
+        session = self.app.session
+        self.query_one(ResultsPanel).show(session.report, session.stale, session.stale_why())
         self._fit_help()
-        problem = self.app.problem
+        self._say_focused()
+        problem = session.problem
         marks = dict(self.app.invalid)
         if problem is not None and problem.path in schema.FIELDS_BY_PATH:
             marks.setdefault(problem.path, problem.message)
@@ -90,7 +91,8 @@ class SizingScreen(Screen):
         self._fit_help()
 
     def _update_cells(self, paths) -> None:
-        """Show committed values set from elsewhere; other cells keep what was typed."""
+        """Show committed values set from elsewhere (a table row, Esc, undo); the other
+        cells keep what was typed. Results never write into a cell."""
         form = self.query_one(MissionForm)
         for path in paths:
             field = schema.FIELDS_BY_PATH[path]
@@ -111,36 +113,17 @@ class SizingScreen(Screen):
             # fixed one-line size: no layout pass (focus moves stay quick)
             self.query_one("#message-line", Static).update(text, layout=False)
 
-    # --- what the user does --------------------------------------------------------------
+    # --- the message line: the focused cell's hint, or why it is refused ------------------
 
-    def on_cell_edited(self, event: CellEdited) -> None:
-        if event.ok:
-            self.app.preview(event.field.path, event.value, event.text)
-            self.say(self._hint(event.field))
-        else:
-            self.app.mark_invalid(event.field.path, event.why)
-            self.say(f"[b]{escape(event.field.label)}[/]: {escape(event.why)}")
-
-    def on_cell_committed(self, event: CellCommitted) -> None:
-        if event.ok:
-            self.app.commit(event.field.path, event.value)
-        else:
-            self.app.mark_invalid(event.field.path, event.why)
-
-    def on_cell_reverted(self, event: CellReverted) -> None:
-        f = event.field
-        self.app.revert(f.path)
-        cell = self.query_one(MissionForm).cell(f)
-        cell.value = format_input(f, self.app.values.get(f.path))
-        cell.show_problem("")
-        self.say(f"{f.label}: reverted")
-
-    def on_descendant_focus(self, event) -> None:
-        field = getattr(event.widget, "field", None)
-        if field is None:
+    def _say_focused(self) -> None:
+        field = getattr(self.app.focused, "field", None)
+        if field is None or self.app.focused.screen is not self:
             return
         why = self.app.invalid.get(field.path)
         self.say(f"[b]{escape(field.label)}[/]: {escape(why)}" if why else self._hint(field))
+
+    def on_descendant_focus(self, event) -> None:
+        self._say_focused()
 
     @staticmethod
     def _hint(field: schema.Field) -> str:

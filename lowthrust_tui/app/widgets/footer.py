@@ -24,7 +24,7 @@ class QuietFooter(Footer):
     def bindings_changed(self, screen: Screen) -> None:
         if self.is_attached and screen is self.screen and screen.app.app_focus:
             shown = self._signature(screen)
-            if shown == self._shown and self._bindings_ready:
+            if shown == self._shown:
                 return
             self._shown = shown
         super().bindings_changed(screen)

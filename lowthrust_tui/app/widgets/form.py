@@ -16,57 +16,22 @@ from textual.binding import Binding
 from textual.containers import Horizontal, VerticalScroll
 from textual.geometry import Size
 from textual.message import Message
-from textual.validation import ValidationResult, Validator
 from textual.widgets import Input, Label, Select
-from textual.widgets._input import Selection
+from textual.widgets.input import Selection
 
 from lowthrust_tui import schema
 from lowthrust_tui.app.bridge import format_input
+from lowthrust_tui.app.widgets.editing import OrderedInput, OrderedSelect
 
 NUMERIC = ("float", "floats")
 
 
-def explain(field: schema.Field, message: str) -> str:
-    """A refusal in words, always with the allowed range."""
-    allowed = field.range_text()
-    if field.kind in NUMERIC and allowed not in message:
-        message = f"{message} (allowed {allowed})"
-    return message
-
-
-def check(field: schema.Field, text: str) -> tuple[bool, Any, str]:
-    """(ok, value, why) for a cell's text; a blank optional cell is ok with value None."""
-    if not text.strip():
-        if field.required:
-            return False, None, explain(field, "a value is required")
-        return True, None, ""
-    try:
-        return True, field.validate(text if field.kind != "str" else text), ""
-    except schema.FieldError as error:
-        return False, None, explain(field, error.message)
-
-
-class FieldValidator(Validator):
-    """Textual validator backed by :meth:`Field.validate` (gives the ``-invalid`` class)."""
-
-    def __init__(self, field: schema.Field) -> None:
-        super().__init__()
-        self.field = field
-
-    def validate(self, value: str) -> ValidationResult:
-        ok, _, why = check(self.field, value)
-        return self.success() if ok else self.failure(why)
-
-
 @dataclass
 class CellEdited(Message):
-    """The user typed in a cell (``ok``: the text passed validation)."""
+    """The user typed in a cell: its whole text (the app validates it, once)."""
 
     field: schema.Field
     text: str
-    ok: bool
-    value: Any
-    why: str
 
 
 @dataclass
@@ -75,9 +40,6 @@ class CellCommitted(Message):
 
     field: schema.Field
     text: str
-    ok: bool
-    value: Any
-    why: str
 
 
 @dataclass
@@ -87,15 +49,15 @@ class CellReverted(Message):
     field: schema.Field
 
 
-class CellInput(Input):
+class CellInput(OrderedInput):
     """A number or text cell. Enter commits, Esc reverts, leaving the cell commits."""
 
     BINDINGS = [Binding("escape", "revert", "Revert cell", show=False, id="revert-cell")]
 
     def __init__(self, field: schema.Field, value: Any) -> None:
-        validators = [FieldValidator(field)] if field.kind in NUMERIC else []
-        super().__init__(format_input(field, value), id=field.widget_id,
-                         validators=validators, validate_on=["changed", "submitted"],
+        # validate_on=(): the session validates each keystroke once and the screen sets
+        # -invalid; Input's own validation would restyle the cell on every key
+        super().__init__(format_input(field, value), id=field.widget_id, validate_on=(),
                          placeholder="—" if not field.required else "",
                          select_on_focus=True, compact=True)
         self.field = field
@@ -104,13 +66,11 @@ class CellInput(Input):
     def on_mount(self) -> None:
         self.call_after_refresh(self._show_start)
 
-    def _watch_value(self, value: str) -> None:
+    def validate_virtual_size(self, size: Size) -> Size:
         # Input sets virtual_size (the text's width) on every change, which asks for a
-        # layout of the whole screen: ~30 ms a keystroke with this many widgets. A cell has
-        # a fixed size, so the new virtual size needs no layout: set it quietly first, and
-        # Input's own assignment is then a no-op. (Textual is pinned: 8.2.8.)
-        self.set_reactive(Input.virtual_size, Size(self.content_width, 1))
-        super()._watch_value(value)
+        # layout of the whole screen. A cell has a fixed size: keep its virtual size the
+        # cell's own, so a keystroke needs no layout (a reactive validator: public API).
+        return Size(self.content_width, 1)
 
     def _show_start(self) -> None:
         if not self.has_focus:
@@ -131,8 +91,7 @@ class CellInput(Input):
         self.post_message(CellReverted(self.field))
 
     def _report(self, cls) -> None:
-        ok, value, why = check(self.field, self.value)
-        self.post_message(cls(self.field, self.value, ok, value, why))
+        self.post_message(cls(self.field, self.value))
 
     def on_input_changed(self, event: Input.Changed) -> None:
         event.stop()
@@ -153,7 +112,7 @@ class CellInput(Input):
         self.tooltip = f"{why}\n\n{self.field.help}" if why else self.field.help
 
 
-class CellSelect(Select):
+class CellSelect(OrderedSelect):
     """A choice cell; picking an option commits it."""
 
     def __init__(self, field: schema.Field, value: Any) -> None:
@@ -164,8 +123,7 @@ class CellSelect(Select):
 
     def on_select_changed(self, event: Select.Changed) -> None:
         event.stop()
-        text = str(event.value)
-        self.post_message(CellCommitted(self.field, text, True, text, ""))
+        self.post_message(CellCommitted(self.field, str(event.value)))
 
     def show_problem(self, why: str) -> None:
         self.set_class(bool(why), "-invalid")

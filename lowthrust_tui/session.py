@@ -1,0 +1,309 @@
+"""MissionSession: what the user has typed, saved and been shown, without Textual.
+
+The app holds one session and renders it; the form posts what the user does, the app
+calls the session and redraws what changed. A session holds
+
+* ``values``: the committed field values (flat ``section.key`` -> validated value);
+* ``saved_values``: the values as last read from or written to the file (``dirty``);
+* ``invalid``: cells holding refused text, with the reason (the results are then stale);
+* ``preview``: a valid value still being typed in one cell (shown, not yet committed);
+* ``report`` / ``problem``: the last good results, and why the current mission can't be
+  analysed, if it can't;
+* ``generation``: bumped on every change of what is to be solved. A solve carries the
+  generation it was asked for; a result for an older generation is dropped, so a result
+  for an outdated input never reaches the screen;
+* undo/redo of committed edits.
+
+Every keystroke is validated once, here (:func:`check`); the engine only sees values that
+passed. The interplanetary time split is cached on the fields it reads, so a powerplant,
+thruster or vehicle change re-sizes without re-splitting (:data:`analysis.SPLIT_SECTIONS`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from lowthrust_tui import schema
+
+NUMERIC = ("float", "floats")
+
+
+def explain(f: schema.Field, message: str) -> str:
+    """A refusal in words, always with the allowed range."""
+    allowed = f.range_text()
+    if f.kind in NUMERIC and allowed not in message:
+        message = f"{message} (allowed {allowed})"
+    return message
+
+
+def check(f: schema.Field, text: str) -> tuple[bool, Any, str]:
+    """(ok, value, why) for a cell's text; a blank optional cell is ok with value None."""
+    if not str(text).strip():
+        if f.required:
+            return False, None, explain(f, "a value is required")
+        return True, None, ""
+    try:
+        return True, f.validate(text), ""
+    except schema.FieldError as error:
+        return False, None, explain(f, error.message)
+
+
+@dataclass(frozen=True)
+class Problem:
+    """The mission can't be analysed: ``path`` names the field ('' when none)."""
+
+    path: str
+    message: str
+
+
+@dataclass(frozen=True)
+class SolveRequest:
+    """A mission to solve (nested dict) and the generation it belongs to."""
+
+    generation: int
+    mission: dict
+
+
+@dataclass
+class _Edit:
+    """One undoable change: {path: (before, after)} (None: absent)."""
+
+    changes: dict[str, tuple[Any, Any]] = field(default_factory=dict)
+
+
+def nest(values: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """{"section.key": value} -> {section: {key: value}} (absent fields simply missing)."""
+    out: dict[str, dict[str, Any]] = {}
+    for path, value in values.items():
+        section, key = path.split(".", 1)
+        out.setdefault(section, {})[key] = value
+    return out
+
+
+def flatten(mission: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """{section: {key: value}} -> {"section.key": value} for fields the schema knows."""
+    return {f"{s}.{k}": v for s, keys in mission.items() if isinstance(keys, dict)
+            for k, v in keys.items() if f"{s}.{k}" in schema.FIELDS_BY_PATH}
+
+
+class MissionSession:
+    """The state of one editing session (see the module docstring)."""
+
+    def __init__(self, values: dict[str, Any] | None = None, saved: bool = True) -> None:
+        self.values: dict[str, Any] = dict(values or {})
+        self.saved_values: dict[str, Any] = dict(self.values) if saved else {}
+        self.invalid: dict[str, str] = {}
+        self.preview: tuple[str, Any] | None = None
+        self.report: dict | None = None
+        self.problem: Problem | None = None
+        self.generation = 0
+        #: generation of the report shown (None: nothing solved yet)
+        self.shown_generation: int | None = None
+        self._undo: list[_Edit] = []
+        self._redo: list[_Edit] = []
+
+    # --- what is shown ---------------------------------------------------------------
+
+    @property
+    def dirty(self) -> bool:
+        """Committed values differ from the file."""
+        return self.values != self.saved_values
+
+    @property
+    def stale(self) -> bool:
+        """The results shown are not those of what the cells say."""
+        return bool(self.invalid) or self.problem is not None
+
+    def stale_why(self) -> str:
+        """Why the results are stale, in one line naming the field ('' when they are not)."""
+        if self.invalid:
+            path, why = next(iter(self.invalid.items()))
+            more = f" (+{len(self.invalid) - 1} more)" if len(self.invalid) > 1 else ""
+            return f"{schema.FIELDS_BY_PATH[path].label}: {why}{more}"
+        if self.problem is not None:
+            f = schema.FIELDS_BY_PATH.get(self.problem.path)
+            return f"{f.label if f else self.problem.path}: {self.problem.message}"
+        return ""
+
+    def mission(self) -> dict:
+        """The committed mission as a nested dict (only validated values)."""
+        return nest(self.values)
+
+    def shown_values(self) -> dict[str, Any]:
+        """The committed values with the value being typed (what the results are for)."""
+        values = dict(self.values)
+        if self.preview is not None:
+            path, value = self.preview
+            if value is None:
+                values.pop(path, None)
+            else:
+                values[path] = value
+        return values
+
+    def shown_mission(self) -> dict:
+        return nest(self.shown_values())
+
+    # --- editing ---------------------------------------------------------------------
+
+    def _bump(self) -> None:
+        self.generation += 1
+
+    def edit(self, path: str, text: str) -> tuple[bool, Any, str]:
+        """A keystroke in cell ``path`` (its whole text): validate once, preview or mark.
+
+        Returns :func:`check`'s (ok, value, why). The generation moves on whenever what is
+        to be solved or shown changes.
+        """
+        ok, value, why = check(schema.FIELDS_BY_PATH[path], text)
+        if ok:
+            self.set_preview(path, value)
+        else:
+            self.mark_invalid(path, why)
+        return ok, value, why
+
+    def set_preview(self, path: str, value: Any) -> bool:
+        """A valid value being typed; True when the results must follow."""
+        was_invalid = self.invalid.pop(path, None) is not None
+        previous = self.preview
+        self.preview = None if value == self.values.get(path) else (path, value)
+        if self.preview == previous and not was_invalid:
+            return False
+        self._bump()
+        return True
+
+    def mark_invalid(self, path: str, why: str) -> bool:
+        """Cell ``path`` holds refused text: the results stay, marked stale."""
+        if self.invalid.get(path) == why:
+            return False
+        self.invalid[path] = why
+        if self.preview is not None and self.preview[0] == path:
+            self.preview = None
+        self._bump()
+        return True
+
+    def commit(self, path: str, value: Any) -> bool:
+        """Make ``value`` (None: blank) the committed value of ``path``; True if changed."""
+        was_invalid = self.invalid.pop(path, None) is not None
+        had_preview = self.preview is not None
+        self.preview = None
+        before = self.values.get(path)
+        if value != before:
+            self._record({path: (before, value)})
+            self._put(path, value)
+        elif not (was_invalid or had_preview):
+            return False
+        self._bump()
+        return True
+
+    def revert(self, path: str) -> None:
+        """Esc: forget the cell's uncommitted text; the committed mission again."""
+        self.invalid.pop(path, None)
+        self.preview = None
+        self._bump()
+
+    def apply(self, path_values: dict[str, Any]) -> tuple[list[str], list[str]]:
+        """Commit several values at once (a table row): (applied paths, refusals)."""
+        refused, applied, changes = [], [], {}
+        for path, value in path_values.items():
+            f = schema.FIELDS_BY_PATH.get(path)
+            if f is None:
+                refused.append(f"{path}: not a mission-file field")
+                continue
+            try:
+                new = f.validate(value)
+            except schema.FieldError as error:
+                refused.append(str(error))
+                continue
+            if new != self.values.get(path):
+                changes[path] = (self.values.get(path), new)
+            self._put(path, new)
+            self.invalid.pop(path, None)
+            applied.append(path)
+        self._record(changes)
+        self.preview = None
+        self._bump()
+        return applied, refused
+
+    def replace(self, values: dict[str, Any]) -> None:
+        """A file was opened: its values, saved, nothing invalid, no history."""
+        self.values = dict(values)
+        self.saved_values = dict(values)
+        self.invalid.clear()
+        self.preview = None
+        self.problem = None
+        self._undo.clear()
+        self._redo.clear()
+        self._bump()
+
+    def mark_saved(self) -> None:
+        self.saved_values = dict(self.values)
+
+    def _put(self, path: str, value: Any) -> None:
+        if value is None:
+            self.values.pop(path, None)
+        else:
+            self.values[path] = value
+
+    # --- undo ------------------------------------------------------------------------
+
+    def _record(self, changes: dict[str, tuple[Any, Any]]) -> None:
+        if changes:
+            self._undo.append(_Edit(dict(changes)))
+            self._redo.clear()
+
+    @property
+    def can_undo(self) -> bool:
+        return bool(self._undo)
+
+    @property
+    def can_redo(self) -> bool:
+        return bool(self._redo)
+
+    def undo(self) -> list[str]:
+        """Take back the last committed edit; returns the paths it changed."""
+        return self._step(self._undo, self._redo, 0)
+
+    def redo(self) -> list[str]:
+        """Do again the last edit undone; returns the paths it changed."""
+        return self._step(self._redo, self._undo, 1)
+
+    def _step(self, source: list[_Edit], target: list[_Edit], side: int) -> list[str]:
+        if not source:
+            return []
+        edit = source.pop()
+        for path, pair in edit.changes.items():
+            self._put(path, pair[side])
+            self.invalid.pop(path, None)
+        target.append(edit)
+        self.preview = None
+        self._bump()
+        return list(edit.changes)
+
+    # --- solving ---------------------------------------------------------------------
+
+    def request(self) -> SolveRequest:
+        """What to solve now: the shown values, tagged with the current generation."""
+        return SolveRequest(self.generation, self.shown_mission())
+
+    def accept(self, generation: int, report: dict) -> bool:
+        """A result: kept only when it is for the current generation."""
+        if generation != self.generation:
+            return False
+        self.report = report
+        self.problem = None
+        self.shown_generation = generation
+        return True
+
+    def reject(self, generation: int, path: str, message: str) -> bool:
+        """The mission of ``generation`` can't be analysed: kept only when current."""
+        if generation != self.generation:
+            return False
+        self.problem = Problem(path, message)
+        self.shown_generation = generation
+        return True
+
+    @property
+    def current(self) -> bool:
+        """The results shown are for the current generation."""
+        return self.shown_generation == self.generation
