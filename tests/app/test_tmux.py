@@ -97,3 +97,105 @@ def test_real_terminal_session(tmp_path):
             raise AssertionError("the app did not quit on ctrl+q")
     finally:
         _tmux("kill-server")
+
+
+def _start(tmp_path, session: str) -> Path:
+    work = tmp_path / "mission.toml"
+    work.write_text(SATURN.read_text())
+    command = (f"env -u COLUMNS -u LINES PYTHONPATH={shlex.quote(str(ROOT))} "
+               f"TERM=xterm-256color "
+               f"{shlex.quote(sys.executable)} -m lowthrust_tui {shlex.quote(str(work))}")
+    _tmux("-f", "/dev/null", "new-session", "-d", "-s", session, "-x", "120", "-y", "40",
+          "-c", str(tmp_path), command, check=True)
+    return work
+
+
+def _burst(session: str, *keys: str) -> None:
+    """Send keys in one go: the terminal delivers them together, as when the app is busy."""
+    _tmux("send-keys", "-t", session, *keys)
+
+
+def _cell(session: str, label: str) -> str:
+    """The text in the value column of the form row labelled ``label``."""
+    for line in _tmux("capture-pane", "-p", "-t", session).splitlines():
+        if label[:20] in line[8:35]:
+            return line[35:52].strip()
+    raise AssertionError(f"no row {label!r}")
+
+
+def _wait_cell(session: str, label: str, text: str, timeout: float = 15.0) -> None:
+    deadline = time.monotonic() + timeout
+    seen = None
+    while time.monotonic() < deadline:
+        seen = _cell(session, label)
+        if seen == text:
+            return
+        time.sleep(0.1)
+    raise AssertionError(f"{label}: {seen!r}, typed {text!r}")
+
+
+def _keys_for(text_keys):
+    return ["BSpace" if k == "backspace" else k for k in text_keys]
+
+
+def test_fast_keys_in_a_real_terminal_lose_nothing(tmp_path):
+    """Every field kind: bursts with backspaces while solves run; every character checked
+    on screen and (for the committed fields) in the saved file (issue 10 item 1)."""
+    import random
+
+    from lowthrust_tui import schema
+    from lowthrust_tui.session import check
+
+    from .test_keystrokes import edited, random_keys
+
+    session = f"lowthrust-test-{uuid.uuid4().hex[:8]}"
+    work = _start(tmp_path, session)
+    order = [f.path for f in schema.FIELDS]
+    rng = random.Random("tmux-keystrokes")
+    try:
+        _wait_for(session, expected_cells(saturn_mission())["result-A-mu_L"])
+        typed = {}
+        at = 0
+        for path in ("mission.duration_days", "powerplant.specific_mass_kg_per_kw",
+                     "thruster.efficiency_table_C_km_s", "mission.name"):
+            field = schema.FIELDS_BY_PATH[path]
+            step = order.index(path) - at
+            _burst(session, *(["Tab"] * step if step > 0 else ["BTab"] * -step))
+            at = order.index(path)
+            _wait_for(session, field.help[:40])  # the message line: focus has arrived
+            # focusing selects the whole value: the first key replaces it
+            start = {"float": "95", "floats": "6,", "str": "ab"}[field.kind]
+            _burst(session, *start)
+            _wait_cell(session, field.label, start)
+            text = start
+            for _ in range(3):
+                keys = [k for k in random_keys(rng, field.kind, 6) if k != " "]
+                keys = keys[: max(0, 13 - len(edited(text, keys)))] or ["backspace"]
+                text = edited(text, keys)
+                _burst(session, *_keys_for(keys))
+                time.sleep(0.15)  # the next burst lands while these keys' solves run
+            # the issue's sequence, one key every 50 ms
+            for key in ("BSpace", "1", "BSpace", "2"):
+                _burst(session, key)
+                time.sleep(0.05)
+            text = text[:-1] + "2"
+            _wait_cell(session, field.label, text)
+            typed[path] = text
+            _burst(session, "Enter")
+        _burst(session, "Tab")  # leave the last cell: every cell committed
+        time.sleep(0.5)
+        _tmux("send-keys", "-t", session, "C-s")
+        deadline = time.monotonic() + 10
+        while "ab" not in work.read_text() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        import tomllib
+
+        saved = tomllib.loads(work.read_text())
+        assert saved["mission"]["name"] == typed["mission.name"]
+        for path in ("mission.duration_days", "powerplant.specific_mass_kg_per_kw"):
+            section, key = path.split(".")
+            ok, value, _why = check(schema.FIELDS_BY_PATH[path], typed[path])
+            # a refused text is never saved: the file keeps the last valid value
+            assert saved[section][key] == (value if ok else saturn_mission()[section][key])
+    finally:
+        _tmux("kill-server")

@@ -1,0 +1,146 @@
+"""MissionSession without Textual: editing, staleness, generations, undo, the split cache."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from lowthrust_tui import analysis, schema
+from lowthrust_tui.session import MissionSession, check, flatten, nest
+
+from .app.harness import saturn_mission
+
+DURATION = "mission.duration_days"
+ALPHA = "powerplant.specific_mass_kg_per_kw"
+
+
+@pytest.fixture
+def session():
+    return MissionSession(flatten(saturn_mission()))
+
+
+def test_the_session_imports_no_textual():
+    code = "import sys, lowthrust_tui.session; print('textual' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_nest_and_flatten_are_inverse(session):
+    assert flatten(nest(session.values)) == session.values
+
+
+def test_a_valid_keystroke_previews_without_committing(session):
+    before = session.generation
+    ok, value, why = session.edit(DURATION, "950")
+    assert (ok, value, why) == (True, 950.0, "")
+    assert session.preview == (DURATION, 950.0)
+    assert session.values[DURATION] == 1000.0 and not session.dirty
+    assert session.generation == before + 1
+    assert session.request().mission["mission"]["duration_days"] == 950.0
+    assert session.mission()["mission"]["duration_days"] == 1000.0
+
+
+def test_a_refused_keystroke_marks_the_cell_and_the_results_stale(session):
+    ok, _value, why = session.edit(ALPHA, "-5")
+    assert not ok and "allowed 0 < value <= 1000" in why
+    assert session.invalid == {ALPHA: why}
+    assert session.stale and session.stale_why().startswith("Powerplant specific mass: ")
+    # the same refusal again changes nothing
+    generation = session.generation
+    session.edit(ALPHA, "-5")
+    assert session.generation == generation
+    # a valid text clears the mark
+    session.edit(ALPHA, "25")
+    assert not session.invalid and not session.stale
+
+
+def test_check_validates_like_the_schema():
+    field = schema.FIELDS_BY_PATH[DURATION]
+    assert check(field, "1.5e3") == (True, 1500.0, "")
+    assert check(field, "")[0] is False  # required
+    assert check(schema.FIELDS_BY_PATH["vehicle.gross_mass_kg"], "  ") == (True, None, "")
+
+
+def test_a_result_for_an_outdated_input_is_dropped(session):
+    session.edit(DURATION, "95")
+    old = session.request()
+    session.edit(DURATION, "950")
+    new = session.request()
+    assert not session.accept(old.generation, {"for": 95})
+    assert session.report is None and not session.current
+    assert session.accept(new.generation, {"for": 950})
+    assert session.report == {"for": 950} and session.current
+    assert not session.reject(old.generation, DURATION, "too late")
+    assert session.problem is None
+
+
+def test_commit_revert_and_dirty(session):
+    session.edit(DURATION, "950")
+    assert session.commit(DURATION, 950.0)
+    assert session.values[DURATION] == 950.0 and session.dirty and session.preview is None
+    assert not session.commit(DURATION, 950.0)  # nothing new
+    session.mark_saved()
+    assert not session.dirty
+    session.edit(DURATION, "abc")
+    session.revert(DURATION)
+    assert not session.invalid and session.values[DURATION] == 950.0
+
+
+def test_undo_and_redo_of_committed_edits(session):
+    session.commit(DURATION, 950.0)
+    session.commit(ALPHA, 25.0)
+    assert session.undo() == [ALPHA] and session.values[ALPHA] == 20.0
+    assert session.undo() == [DURATION] and session.values[DURATION] == 1000.0
+    assert session.undo() == [] and not session.can_undo
+    assert session.redo() == [DURATION] and session.values[DURATION] == 950.0
+    session.commit("vehicle.gross_mass_kg", 5000.0)  # a new edit forgets the redo
+    assert not session.can_redo
+    assert session.undo() == ["vehicle.gross_mass_kg"]
+    assert "vehicle.gross_mass_kg" not in session.values
+
+
+def test_a_table_row_is_one_undo_step_and_refusals_are_named(session):
+    applied, refused = session.apply({DURATION: 1200.0, ALPHA: -1.0, "x.y": 3})
+    assert applied == [DURATION]
+    assert len(refused) == 2 and "x.y: not a mission-file field" in refused
+    assert session.undo() == [DURATION] and session.values[DURATION] == 1000.0
+
+
+def test_opening_a_file_replaces_everything(session):
+    session.edit(ALPHA, "-5")
+    session.commit(DURATION, 950.0)
+    session.replace({DURATION: 700.0})
+    assert session.values == session.saved_values == {DURATION: 700.0}
+    assert not session.invalid and not session.can_undo and not session.dirty
+
+
+def test_a_powerplant_change_resizes_without_resplitting(monkeypatch):
+    calls = []
+    real = analysis.engine.optimum_time_split
+
+    def counted(*args, **kwargs):
+        calls.append(args[0])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(analysis.engine, "optimum_time_split", counted)
+    mission = saturn_mission()
+    cache: dict = {}
+    first = analysis.solve(mission, split_cache=cache).to_dict()
+    assert len(calls) == 1
+    for section, key, value in (("powerplant", "specific_mass_kg_per_kw", 31.0),
+                                ("thruster", "efficiency_parameter_km_s", 25.0),
+                                ("vehicle", "structure_factor", 0.05),
+                                ("options", "mean", "AM")):
+        mission.setdefault(section, {})[key] = value
+        cached = analysis.solve(mission, split_cache=cache).to_dict()
+        assert len(calls) == 1, f"{section}.{key} re-split the mission"
+        assert cached == analysis.solve(mission).to_dict()  # same numbers as a fresh solve
+        calls.pop()  # the fresh solve's own split
+    assert cached["trajectory"] == first["trajectory"]
+    calls.clear()
+    mission["mission"]["duration_days"] = 950.0  # the split reads this one
+    analysis.solve(mission, split_cache=cache)
+    assert len(calls) == 1
