@@ -20,14 +20,17 @@ from typing import Any
 from textual import work
 from textual.app import App, SystemCommand
 from textual.binding import Binding
+from textual.command import CommandList, CommandPalette
 from textual.message import Message
 from textual.reactive import var
 from textual.screen import Screen
+from textual.widgets import OptionList
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.screens import SCREENS
 from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
+from lowthrust_tui.app.widgets.editing import page
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 from lowthrust_tui.session import MissionSession, check
 
@@ -82,6 +85,10 @@ class LowThrustApp(App):
         Binding("ctrl+shift+z,f9", "redo", "Redo", id="redo", show=False,
                 tooltip="Do again the last edit undone"),
         *_screen_bindings(),
+        # PageUp/PageDown in any list (palette, a Select's list, menus) wait for its first
+        # layout instead of crashing in OptionList (issue 11 defect 1)
+        Binding("pageup", "page_list(-1)", show=False, priority=True, id="page-up-list"),
+        Binding("pagedown", "page_list(1)", show=False, priority=True, id="page-down-list"),
     ]
 
     #: bumped whenever the session changed what the screens show
@@ -352,6 +359,27 @@ class LowThrustApp(App):
             self.notify(f"Mission: {shown}", timeout=5)
         if self.current_mode != "sizing":
             self.switch_mode("sizing")
+
+    def _paged_list(self) -> OptionList | None:
+        """The list PageUp/PageDown move: the focused one, or the command palette's."""
+        if isinstance(self.focused, OptionList):
+            return self.focused
+        if isinstance(self.screen, CommandPalette):
+            lists = self.screen.query(CommandList)
+            return lists.first() if lists else self.screen
+        return None
+
+    def check_action(self, action: str, parameters) -> bool | None:
+        if action == "page_list":
+            return self._paged_list() is not None
+        return super().check_action(action, parameters)
+
+    def action_page_list(self, direction: int, tries: int = 3) -> None:
+        target = self._paged_list()
+        if isinstance(target, OptionList):
+            page(target, direction)
+        elif target is not None and tries:  # the palette is still being built
+            self.call_after_refresh(self.action_page_list, direction, tries - 1)
 
     # --- screens -----------------------------------------------------------------------
 

@@ -129,3 +129,43 @@ async def test_choice_keys_sent_together_pick_the_right_option():
         await settle(pilot)
         assert cell.value == field.choices[start - 2]
         assert app.values["mission.target"] == field.choices[start - 2]
+
+
+@pytest.mark.parametrize("keys", [["ctrl+p", "pagedown"], ["ctrl+p", "pageup", "pagedown"]])
+@pilot_test
+async def test_page_keys_right_after_the_palette_opens_do_not_crash(keys):
+    """Issue 11 defect 1: PageDown reaching an OptionList before its first layout."""
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await burst(pilot, keys)
+        await settle(pilot)
+        assert app.return_code is None  # still running: no crash
+        await pilot.press("escape")
+        await settle(pilot)
+        assert app.return_code is None
+
+
+@pilot_test
+async def test_page_keys_right_after_a_select_opens_do_not_crash():
+    field = schema.FIELDS_BY_PATH["mission.target"]
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        cell = app.screen.query_one(f"#{field.widget_id}")
+        cell.focus()
+        await settle(pilot)
+        await burst(pilot, ["enter", "pagedown", "pageup", "pagedown", "enter"])
+        await settle(pilot)
+        assert app.return_code is None
+        assert cell.value == field.choices[-1]
+
+
+@pilot_test
+async def test_page_keys_right_after_the_calculators_menu_opens_do_not_crash():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await burst(pilot, ["f8", "pagedown", "pageup", "pagedown"])
+        await settle(pilot)
+        assert app.return_code is None

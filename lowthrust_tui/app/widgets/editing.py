@@ -139,6 +139,9 @@ class OrderedSelect(Select):
         elif key == "escape":
             self.expanded = False
             self.focus()
+        elif key in ("pageup", "pagedown") and options.size.height <= 0:
+            # the list opened this very moment: a page is more than it holds
+            (options.action_last if key == "pagedown" else options.action_first)()
         elif key in ("pageup", "pagedown"):
             page(options, 1 if key == "pagedown" else -1)
         else:
