@@ -169,3 +169,22 @@ async def test_page_keys_right_after_the_calculators_menu_opens_do_not_crash():
         await burst(pilot, ["f8", "pagedown", "pageup", "pagedown"])
         await settle(pilot)
         assert app.return_code is None
+
+
+@pytest.mark.parametrize("calculator", ["spirals", "approach", "escape", "capture", "offsets",
+                                        "orbit-transfer"])
+@pilot_test
+async def test_a_theme_change_with_a_calculator_plot_open_does_not_crash(calculator):
+    """Issue 11 defect 2: the calculator's plot redraws for the new theme."""
+    from textual_plotext import PlotextPlot
+
+    from .harness import ScreenTestApp, screen_class
+
+    app = ScreenTestApp(screen_class(calculator))
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        for theme in ("textual-light", "nord", "textual-dark"):
+            app.theme = theme
+            await settle(pilot)
+            assert app.return_code is None
+        assert "Nothing to plot" not in str(app.screen.query_one(PlotextPlot).render())

@@ -341,9 +341,9 @@ class CalculatorScreen(Screen):
                     results.border_title = "Results"
                     yield Grid(*self._result_cells(), id="calc-grid")
                 if self.PLOT:
-                    from textual_plotext import PlotextPlot
+                    from lowthrust_tui.app.widgets.plot import StablePlot
 
-                    yield PlotextPlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
+                    yield StablePlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
                 yield from self.compose_extra()
         yield QuietFooter()
 

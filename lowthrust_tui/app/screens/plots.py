@@ -23,6 +23,7 @@ from textual_plotext import PlotextPlot
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.plot import StablePlot
 
 HELP = """\
 ## Plots
@@ -81,10 +82,10 @@ class PlotsScreen(Screen):
         yield Header()
         yield Static("", id="plots-status")
         with Grid(id="plots-grid"):
-            yield PlotextPlot(id="plot-alpha-mu")
-            yield PlotextPlot(id="plot-alpha-C")
-            yield PlotextPlot(id="plot-duration-mu")
-            yield PlotextPlot(id="plot-duration-C")
+            yield StablePlot(id="plot-alpha-mu")
+            yield StablePlot(id="plot-alpha-C")
+            yield StablePlot(id="plot-duration-mu")
+            yield StablePlot(id="plot-duration-C")
         yield QuietFooter()
 
     def on_mount(self) -> None:
