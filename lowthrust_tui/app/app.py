@@ -394,7 +394,12 @@ class LowThrustApp(App):
         if isinstance(self.screen, HelpScreen):
             self.pop_screen()
             return
-        self.push_screen(HelpScreen(getattr(self.screen, "HELP", "")))
+        # one help screen per view, built once and kept (installed screens outlive a pop)
+        text = getattr(self.screen, "HELP", "")
+        name = f"help-{type(self.screen).__name__}"
+        if not self.is_screen_installed(name):
+            self.install_screen(HelpScreen(text), name)
+        self.push_screen(name)
 
     # --- files -------------------------------------------------------------------------
 

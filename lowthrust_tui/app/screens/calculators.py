@@ -441,13 +441,22 @@ class CalculatorScreen(Screen):
             self.query_one(f"#calc-{self.NAME}-help", Static).update(text)
 
     def action_close(self) -> None:
-        """Back to where the calculator was opened from."""
+        """Esc: cancel a computation under way; else back to where it was opened from."""
+        if self._computing is not None:
+            self.cancel_computing()
+            return
         if self.is_current and len(self.app.screen_stack) > 1:
             self.dismiss()
 
+    def cancel_computing(self) -> None:
+        """Stop waiting for the slow computation; its result, if it comes, is dropped."""
+        self.workers.cancel_group(self, "calc")
+        self._computing = None
+        self.query_one("#calc-results").border_title = "Results (cancelled: edit to recompute)"
+
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action == "close":  # only when pushed (not as an app mode's base screen)
-            return len(self.app.screen_stack) > 1
+        if action == "close":  # only when pushed or while computing
+            return len(self.app.screen_stack) > 1 or self._computing is not None
         return True
 
     # ------------------------------------------------------------------ computing
@@ -480,7 +489,7 @@ class CalculatorScreen(Screen):
     def _mark_computing(self) -> None:
         """Say so when a worker result is slow to come (not for the quick ones)."""
         if self._computing is not None:
-            self.query_one("#calc-results").border_title = "Results (computing...)"
+            self.query_one("#calc-results").border_title = "Results (computing... Esc cancels)"
 
     def _safe_compute(self, values: dict[str, Any]) -> CalcResult:
         try:

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import functools
+
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import VerticalScroll
 from textual.screen import Screen
-from textual.widgets import Header, Markdown
+from textual.widgets import Header, Markdown, Static
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
@@ -47,8 +49,49 @@ def results_markdown() -> str:
     return "\n".join(lines)
 
 
+def _table(title: str, header: tuple[str, ...], rows: list[tuple[str, ...]]):
+    from rich.table import Table
+
+    table = Table(title=title, title_justify="left", title_style="bold", expand=True,
+                  show_lines=False, header_style="bold", pad_edge=False)
+    for name in header:
+        table.add_column(name, overflow="fold", ratio=3 if name in ("meaning",) else None)
+    for row in rows:
+        table.add_row(*row)
+    return table
+
+
+@functools.cache
+def tables_renderable():
+    """The results and inputs as Rich tables, built once (the same content as
+    :func:`results_markdown` and :func:`inputs_markdown`; a Markdown table is a widget per
+    cell, far too slow to build for ~60 rows)."""
+    from rich.console import Group
+
+    table = bridge.quantities()
+    results = []
+    for variation, key in [("trajectory", k) for k in bridge.trajectory_keys(table)] + \
+            [("A", k) for k in bridge.variation_keys(table)]:
+        symbol, label, unit, _ = bridge.quantity(variation, key, table)
+        results.append((symbol, f"{label} ({key})", unit, bridge.RESULT_HELP.get(key, "")))
+    parts = [_table("Results", ("symbol", "quantity", "unit", "meaning"), results),
+             "Variations: " + "; ".join(bridge.VARIATION_TITLES.values()) + ".\n"
+             "Infeasible cases show their reason in place of the numbers.\n"]
+    for section in schema.SECTIONS:
+        rows = []
+        for f in schema.section_fields(section):
+            need = " (required)" if f.required else "" if f.default is not None else \
+                " (optional)"
+            rows.append((f.symbol, f.label + need, f.unit, f.range_text(), f.help,
+                         f.reference))
+        parts.append(_table(f"Inputs: {schema.SECTION_TITLES.get(section, section)}",
+                            ("symbol", "name", "unit", "allowed", "meaning", "ref."), rows))
+        parts.append("")
+    return Group(*parts)
+
+
 class HelpScreen(Screen):
-    """Help for the screen it was opened from, then the inputs and results."""
+    """Help for the screen it was opened from, then the results and inputs."""
 
     BINDINGS = [Binding("escape,f1,q", "close", "Close help", id="help-close")]
 
@@ -59,9 +102,9 @@ class HelpScreen(Screen):
     def compose(self) -> ComposeResult:
         yield Header()
         with VerticalScroll(id="help-body"):
-            yield Markdown("\n\n".join(
-                part for part in (self.screen_help, results_markdown(), inputs_markdown())
-                if part))
+            if self.screen_help:
+                yield Markdown(self.screen_help)
+            yield Static(tables_renderable(), id="help-tables")
         yield QuietFooter()
 
     def action_close(self) -> None:

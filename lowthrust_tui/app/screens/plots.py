@@ -9,15 +9,18 @@ when this view is first shown.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
 from textual import work
 from textual.app import ComposeResult
+from textual.binding import Binding
 from textual.containers import Grid
 from textual.message import Message
 from textual.screen import Screen
 from textual.widgets import Header, Static
+from textual.worker import get_current_worker
 from textual_plotext import PlotextPlot
 
 from lowthrust_tui import schema
@@ -45,6 +48,14 @@ POINTS = 48
 
 
 @dataclass
+class SweepProgress(Message):
+    """Request ``seq`` has done ``fraction`` of its points."""
+
+    seq: int
+    fraction: float
+
+
+@dataclass
 class SweepDone(Message):
     """Curves for request ``seq``: {path: (x, {quantity: y})}."""
 
@@ -67,16 +78,27 @@ def duration_values(duration: float) -> np.ndarray:
     return np.geomspace(max(duration / 2.5, 1.0), min(duration * 2.5, field.maximum), POINTS)
 
 
+#: a sweep taking longer than this (seconds) shows its progress and can be cancelled
+SHOW_PROGRESS_S = 0.3
+#: points solved between progress reports (and cancellation checks)
+CHUNK = 6
+
+
 class PlotsScreen(Screen):
     """Four plots in a grid and a status line."""
 
     HELP = HELP
+    BINDINGS = [Binding("escape", "cancel_sweep", "Cancel", id="cancel-sweep",
+                        tooltip="Stop computing the curves")]
 
     def __init__(self) -> None:
         super().__init__()
         self._seq = 0
         self._drawn_for = None
         self._curves: dict | None = None
+        self._progress: float | None = None  # fraction done while a sweep runs
+        self._started = 0.0
+        self._stale_text = ""
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -106,7 +128,11 @@ class PlotsScreen(Screen):
             self._status(stale)
             return
         self._drawn_for = report
-        self._status(" — computing…" + stale)
+        self._progress = 0.0
+        self._started = time.monotonic()
+        self._stale_text = stale
+        self._status(stale)
+        self.set_timer(SHOW_PROGRESS_S, self._show_progress)
         self._seq += 1
         mission = app.session.shown_mission()  # what the results panel shows
         alpha_w = float(mission["powerplant"][ALPHA.split(".")[1]])
@@ -118,19 +144,61 @@ class PlotsScreen(Screen):
         name = self.app.report.get("mission", {}).get("name", "") if self.app.report else ""
         self.query_one("#plots-status", Static).update(f"Variation A for {name}{extra}")
 
+    def _show_progress(self) -> None:
+        """Past :data:`SHOW_PROGRESS_S`: say how far the sweep is and how to stop it."""
+        if self._progress is not None and self.is_attached:
+            self._status(f" — computing the curves… {100 * self._progress:.0f} % "
+                         f"(Esc cancels){self._stale_text}")
+
+    def on_sweep_progress(self, message: SweepProgress) -> None:
+        if message.seq == self._seq and self._progress is not None:
+            self._progress = message.fraction
+            if time.monotonic() - self._started >= SHOW_PROGRESS_S:
+                self._show_progress()
+
+    def check_action(self, action: str, parameters) -> bool | None:
+        if action == "cancel_sweep":
+            return self._progress is not None
+        return True
+
+    def action_cancel_sweep(self) -> None:
+        """Esc: stop the sweep; the old curves stay; returning to the view starts again."""
+        self.workers.cancel_group(self, "sweep")
+        self._progress = None
+        self._seq += 1  # a result still on its way is dropped
+        self._drawn_for = None
+        self._status(" — curves cancelled (shown again from F5 and back, or on an edit)")
+
     @work(thread=True, exclusive=True, group="sweep")
     def _sweep(self, seq: int, mission: dict, alphas, durations) -> None:
+        worker = get_current_worker()
         curves = {}
+        total, done = len(alphas) + len(durations), 0
         for path, values in ((ALPHA, alphas), (DURATION, durations)):
-            try:
-                curves[path] = (values, bridge.sweep(mission, path, values))
-            except bridge.MissionProblem:
-                curves[path] = (values, {})
-        self.post_message(SweepDone(seq, curves))
+            # the αw sweep is one vectorised call; the duration sweep re-splits per point:
+            # in chunks, so it reports progress and stops when cancelled
+            chunks = [values] if path == ALPHA else \
+                [values[i:i + CHUNK] for i in range(0, len(values), CHUNK)]
+            parts: list[dict] = []
+            for chunk in chunks:
+                if worker.is_cancelled:
+                    return
+                try:
+                    parts.append(bridge.sweep(mission, path, chunk))
+                except bridge.MissionProblem:
+                    parts = []
+                    break
+                done += len(chunk)
+                self.post_message(SweepProgress(seq, done / total))
+            curves[path] = (values, {k: np.concatenate([p[k] for p in parts])
+                                     for k in parts[0]} if parts else {})
+        if not worker.is_cancelled:
+            self.post_message(SweepDone(seq, curves))
 
     def on_sweep_done(self, message: SweepDone) -> None:
         if message.seq != self._seq:
             return
+        self._progress = None
         self._curves = message.curves
         self._draw()
         self._status(f" — STALE: {self.app.stale_why()}" if self.app.stale else "")

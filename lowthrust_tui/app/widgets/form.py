@@ -16,6 +16,7 @@ from textual.binding import Binding
 from textual.containers import Horizontal, VerticalScroll
 from textual.geometry import Size
 from textual.message import Message
+from textual.reactive import Reactive
 from textual.widgets import Input, Label, Select
 from textual.widgets.input import Selection
 
@@ -66,11 +67,9 @@ class CellInput(OrderedInput):
     def on_mount(self) -> None:
         self.call_after_refresh(self._show_start)
 
-    def validate_virtual_size(self, size: Size) -> Size:
-        # Input sets virtual_size (the text's width) on every change, which asks for a
-        # layout of the whole screen. A cell has a fixed size: keep its virtual size the
-        # cell's own, so a keystroke needs no layout (a reactive validator: public API).
-        return Size(self.content_width, 1)
+    #: Input sets its virtual size on every change, and Widget's reactive asks for a layout
+    #: of the whole screen when it changes. A cell has a fixed size: no layout needed.
+    virtual_size: Reactive[Size] = Reactive(Size(0, 0), layout=False)
 
     def _show_start(self) -> None:
         if not self.has_focus:

@@ -69,10 +69,20 @@ class ResultsPanel(VerticalScroll, can_focus=False):
 
     def _put(self, widget_id: str, text: str, layout: bool = True) -> Static:
         widget = self._by_id[widget_id]
-        if self._text.get(widget_id) != text:
+        old = self._text.get(widget_id)
+        if old != text:
             self._text[widget_id] = text
-            widget.update(text, layout=layout)
+            # a layout (of the whole screen) only when the note's height can change
+            widget.update(text, layout=layout and self._height_may_change(widget, old, text))
         return widget
+
+    @staticmethod
+    def _height_may_change(widget, old: str | None, new: str) -> bool:
+        if old is None or not old or not new:
+            return True
+        width = widget.content_size.width
+        fits = all(len(line) < width for line in (old + "\n" + new).split("\n"))
+        return not fits or old.count("\n") != new.count("\n")
 
     @staticmethod
     def _display(widget, shown: bool) -> None:
@@ -84,9 +94,10 @@ class ResultsPanel(VerticalScroll, can_focus=False):
         self.set_class(stale, "-stale")
         if stale:
             self._put("results-status",
-                      "Results [b]STALE[/]: " + escape(why or "an input is invalid"))
+                      "Results [b]STALE[/]: " + escape(why or "an input is invalid"),
+                      layout=False)  # a fixed two-line title
         else:
-            self._put("results-status", "Results")
+            self._put("results-status", "Results", layout=False)
         if report is None:
             return
         trajectory = report.get("trajectory", {})
