@@ -34,10 +34,6 @@ from lowthrust_tui.app.widgets.editing import page
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 from lowthrust_tui.session import MissionSession, check
 
-#: Solves faster than this (seconds) run on every keystroke; slower ones are debounced.
-FAST_SOLVE_S = 0.03
-DEBOUNCE_S = 0.06
-
 
 @dataclass(eq=False)
 class Solved(Message):
@@ -105,7 +101,8 @@ class LowThrustApp(App):
         self.preset_name: str | None = bridge.PRESET_NAME
         self.last_solve_seconds = 0.0
         self._solves = 0
-        self._debounce = None
+        self._in_flight = 0  # solves asked for and not answered yet
+        self._pending = False  # an input changed while a solve ran
         self._split_cache: dict = {}
         self._frozen: set[str] = set()
         self._startup_notes: list[tuple[str, str]] = []
@@ -246,14 +243,14 @@ class LowThrustApp(App):
         self._update_title()
         if changed or self.problem is not None or self.report is None:
             self._changed()
-            self.solve_now()
+            self._schedule()
 
     def revert(self, path: str) -> None:
         """Esc: forget the cell's edits, put its committed value back, solve."""
         self.session.revert(path)
         self.cell_updates = (path,)
         self._changed()
-        self.solve_now()
+        self._schedule()
 
     def action_undo(self) -> None:
         """Undo: a cell being typed in first goes back; then the last committed edit."""
@@ -274,7 +271,7 @@ class LowThrustApp(App):
         self._update_title()
         self.cell_updates = tuple(paths)
         self._changed()
-        self.solve_now()
+        self._schedule()
         self.notify(", ".join(f"{schema.FIELDS_BY_PATH[p].label} = "
                               f"{bridge.format_input(schema.FIELDS_BY_PATH[p], self.values.get(p))}"
                               for p in paths), timeout=3)
@@ -288,8 +285,8 @@ class LowThrustApp(App):
 
     @property
     def solving(self) -> bool:
-        """A solve is waiting (debounce) or running."""
-        return self._debounce is not None or any(
+        """A solve is waiting or running."""
+        return self._pending or bool(self._in_flight) or any(
             w.group == "solve" and not w.is_finished for w in self.workers)
 
     def _changed(self) -> None:
@@ -298,23 +295,26 @@ class LowThrustApp(App):
     # --- solving -----------------------------------------------------------------------
 
     def _schedule(self) -> None:
-        if self._debounce is not None:
-            self._debounce.stop()
-            self._debounce = None
-        if self.last_solve_seconds < FAST_SOLVE_S:
-            self.solve_now()
+        """Solve now, or, while a solve runs, once it ends: keystrokes faster than the
+        solver coalesce into one solve of the latest input, without a fixed delay."""
+        if self._in_flight:
+            self._pending = True
         else:
-            self._debounce = self.set_timer(DEBOUNCE_S, self.solve_now)
+            self.solve_now()
 
     def solve_now(self) -> None:
         """Solve the committed mission (plus the cell being typed in) off the UI thread."""
-        if self._debounce is not None:
-            self._debounce.stop()
-            self._debounce = None
+        self._pending = False
+        self._in_flight += 1
         self._solves += 1
         self._solve(self.session.request())
 
-    @work(thread=True, exclusive=True, group="solve")
+    def _solve_ended(self) -> None:
+        self._in_flight = max(0, self._in_flight - 1)
+        if self._pending and not self._in_flight:
+            self.solve_now()
+
+    @work(thread=True, group="solve")  # one at a time: see _schedule
     def _solve(self, request) -> None:
         start = time.perf_counter()
         try:
@@ -330,11 +330,13 @@ class LowThrustApp(App):
 
     def on_solved(self, message: Solved) -> None:
         self.last_solve_seconds = message.seconds
+        self._solve_ended()
         if self.session.accept(message.generation, message.report):
             self._changed()
             self.freeze_heap("first-results")
 
     def on_unsolvable(self, message: Unsolvable) -> None:
+        self._solve_ended()
         if self.session.reject(message.generation, message.path, message.message):
             self._changed()
 
@@ -344,7 +346,7 @@ class LowThrustApp(App):
         self._update_title()
         self.cell_updates = tuple(applied)
         self._changed()
-        self.solve_now()
+        self._schedule()
         return refused
 
     def on_use_table_row(self, message) -> None:
@@ -490,7 +492,7 @@ class LowThrustApp(App):
         self._update_title()
         self.loaded += 1
         self._changed()
-        self.solve_now()
+        self._schedule()
         return True
 
     # --- output ------------------------------------------------------------------------

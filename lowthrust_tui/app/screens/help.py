@@ -49,15 +49,21 @@ def results_markdown() -> str:
     return "\n".join(lines)
 
 
+#: column widths of the help tables (characters); "meaning" takes what is left
+WIDTHS = {"symbol": 7, "name": 26, "quantity": 30, "unit": 10, "allowed": 18, "ref.": 12}
+
+
 def _table(title: str, header: tuple[str, ...], rows: list[tuple[str, ...]]):
     from rich.table import Table
+    from rich.text import Text
 
     table = Table(title=title, title_justify="left", title_style="bold", expand=True,
                   show_lines=False, header_style="bold", pad_edge=False)
-    for name in header:
-        table.add_column(name, overflow="fold", ratio=3 if name in ("meaning",) else None)
+    for name in header:  # fixed widths, the meaning takes the rest
+        width = WIDTHS.get(name)
+        table.add_column(name, overflow="fold", width=width, ratio=None if width else 1)
     for row in rows:
-        table.add_row(*row)
+        table.add_row(*(Text(str(cell)) for cell in row))  # text, not markup
     return table
 
 
@@ -67,6 +73,7 @@ def tables_renderable():
     :func:`results_markdown` and :func:`inputs_markdown`; a Markdown table is a widget per
     cell, far too slow to build for ~60 rows)."""
     from rich.console import Group
+    from rich.text import Text
 
     table = bridge.quantities()
     results = []
@@ -75,8 +82,8 @@ def tables_renderable():
         symbol, label, unit, _ = bridge.quantity(variation, key, table)
         results.append((symbol, f"{label} ({key})", unit, bridge.RESULT_HELP.get(key, "")))
     parts = [_table("Results", ("symbol", "quantity", "unit", "meaning"), results),
-             "Variations: " + "; ".join(bridge.VARIATION_TITLES.values()) + ".\n"
-             "Infeasible cases show their reason in place of the numbers.\n"]
+             Text("Variations: " + "; ".join(bridge.VARIATION_TITLES.values()) + ".\n"
+                  "Infeasible cases show their reason in place of the numbers.\n")]
     for section in schema.SECTIONS:
         rows = []
         for f in schema.section_fields(section):

@@ -168,6 +168,7 @@ class PlotsScreen(Screen):
         self._seq += 1  # a result still on its way is dropped
         self._drawn_for = None
         self._status(" — curves cancelled (shown again from F5 and back, or on an edit)")
+        self.refresh_bindings()
 
     @work(thread=True, exclusive=True, group="sweep")
     def _sweep(self, seq: int, mission: dict, alphas, durations) -> None:
@@ -199,6 +200,7 @@ class PlotsScreen(Screen):
         if message.seq != self._seq:
             return
         self._progress = None
+        self.refresh_bindings()
         self._curves = message.curves
         self._draw()
         self._status(f" — STALE: {self.app.stale_why()}" if self.app.stale else "")
