@@ -200,9 +200,9 @@ async def _keystrokes(path: str, mean: str, texts: list[str], result: str) -> tu
             before = str(shown.render())
             start = time.perf_counter()
             app.post_message(_key(text[-1]))
-            await _until(lambda: cell.value == text)
+            await _until(lambda t=text: cell.value == t)
             chars.append(await _painted(app) - start)
-            await _until(lambda: str(shown.render()) != before)
+            await _until(lambda b=before: str(shown.render()) != b)
             results.append(await _painted(app) - start)
     return chars, results
 
@@ -228,7 +228,7 @@ async def _bare_input_chars(texts: list[str]) -> list[float]:
             await asyncio.sleep(0.05)
             start = time.perf_counter()
             app.post_message(_key(text[-1]))
-            await _until(lambda: cell.value == text)
+            await _until(lambda t=text: cell.value == t)
             out.append(await _painted(app) - start)
     return out
 
@@ -241,7 +241,7 @@ async def _screens(visits: int) -> dict:
     out: dict[str, list[float]] = {}
     async with app.run_test(size=(120, 40)) as pilot:
         await _quiet(app, pilot)
-        for visit in range(visits):
+        for _visit in range(visits):
             for key, name in (("f1", "help"), ("f6", "plots"), ("f7", "tables"),
                               ("f8", "calculators")):
                 start = time.perf_counter()

@@ -32,6 +32,7 @@ from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
 from textual.widgets import Header, Input, Label, Select, Static
 
+from lowthrust_tui.app.widgets.editing import OrderedInput
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.schema import NumberRange
 
@@ -362,7 +363,7 @@ class CalculatorScreen(Screen):
             else:
                 text = "" if value is None else f"{value:.12g}" if isinstance(
                     value, int | float) else str(value)
-                widget = Input(
+                widget = OrderedInput(  # keys in the order typed (issue 10)
                     text, id=self.input_id(param.key), validators=[RangeValidator(param)],
                     placeholder="blank" if param.optional else "", compact=True,
                 )

@@ -8,6 +8,8 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen
 from textual.widgets import Button, Input, Label
 
+from lowthrust_tui.app.widgets.editing import OrderedInput
+
 
 class PathDialog(ModalScreen[str | None]):
     """Ask for a file path; dismisses with the path, or None on cancel."""
@@ -23,7 +25,7 @@ class PathDialog(ModalScreen[str | None]):
     def compose(self) -> ComposeResult:
         with Vertical(classes="dialog"):
             yield Label(self.title_text, classes="dialog-title")
-            yield Input(self.value, id="path-input", placeholder="path/to/mission.toml")
+            yield OrderedInput(self.value, id="path-input", placeholder="path/to/mission.toml")
             with Horizontal(classes="dialog-buttons"):
                 yield Button(self.action_label, variant="primary", id="path-ok")
                 yield Button("Cancel", id="path-cancel")
