@@ -188,3 +188,23 @@ async def test_a_theme_change_with_a_calculator_plot_open_does_not_crash(calcula
             await settle(pilot)
             assert app.return_code is None
         assert "Nothing to plot" not in str(app.screen.query_one(PlotextPlot).render())
+
+
+@pilot_test
+async def test_undo_and_redo_put_committed_values_back_in_the_cells():
+    from .harness import type_into
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "mission-duration_days", "950")
+        cell = app.screen.query_one("#mission-duration_days")
+        assert app.values["mission.duration_days"] == 950.0
+        await pilot.press("ctrl+z")
+        await settle(pilot)
+        assert (cell.value, app.values["mission.duration_days"]) == ("1000", 1000.0)
+        assert app.report["mission"]["mission.duration_days"] == 1000.0
+        await pilot.press("f9")
+        await settle(pilot)
+        assert (cell.value, app.values["mission.duration_days"]) == ("950", 950.0)
+        assert app.report["mission"]["mission.duration_days"] == 950.0
