@@ -4,16 +4,36 @@
 :class:`Line` without its NaN points (and without the non-positive ones on a log axis), each
 :class:`Mark`, the title and axis labels. textual-plotext is imported by the caller's
 module, so only the views that plot pay for it.
+
+:class:`StablePlot` is the PlotextPlot they all draw on: plotext's ``build`` rewrites the
+figure's own data as it goes (it takes the log of log-scaled data, drops the signals of an
+unused axis), so a second build of the same figure fails (``math domain error``, IndexError:
+issue 11 defect 2, a theme change with a calculator's plot open). It builds a copy each time
+and keeps the figure as drawn.
 """
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from textual_plotext import PlotextPlot
 
-__all__ = ["Line", "Mark", "draw"]
+__all__ = ["Line", "Mark", "StablePlot", "draw"]
+
+
+class StablePlot(PlotextPlot):
+    """PlotextPlot whose every render builds from the data as plotted."""
+
+    def render(self):
+        figure = self._plot
+        self._plot = copy.deepcopy(figure)
+        try:
+            return super().render()
+        finally:
+            self._plot = figure
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
 from textual.widgets import Header, Input, Label, Select, Static
 
+from lowthrust_tui.app.widgets.editing import OrderedInput
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.plot import Line, Mark, draw
 from lowthrust_tui.calculators import CalcResult, Heading, Param, Quantity
@@ -225,9 +226,9 @@ class CalculatorScreen(Screen):
                     results.border_title = "Results"
                     yield Grid(*self._result_cells(), id="calc-grid")
                 if self.PLOT:
-                    from textual_plotext import PlotextPlot
+                    from lowthrust_tui.app.widgets.plot import StablePlot
 
-                    yield PlotextPlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
+                    yield StablePlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
                 yield from self.compose_extra()
         yield QuietFooter()
 
@@ -246,7 +247,7 @@ class CalculatorScreen(Screen):
             else:
                 text = "" if value is None else f"{value:.12g}" if isinstance(
                     value, int | float) else str(value)
-                widget = Input(
+                widget = OrderedInput(  # keys in the order typed (issue 10)
                     text, id=self.input_id(param.key), validators=[RangeValidator(param)],
                     placeholder="blank" if param.optional else "", compact=True,
                 )
@@ -325,13 +326,22 @@ class CalculatorScreen(Screen):
             self.query_one(f"#calc-{self.NAME}-help", Static).update(text)
 
     def action_close(self) -> None:
-        """Back to where the calculator was opened from."""
+        """Esc: cancel a computation under way; else back to where it was opened from."""
+        if self._computing is not None:
+            self.cancel_computing()
+            return
         if self.is_current and len(self.app.screen_stack) > 1:
             self.dismiss()
 
+    def cancel_computing(self) -> None:
+        """Stop waiting for the slow computation; its result, if it comes, is dropped."""
+        self.workers.cancel_group(self, "calc")
+        self._computing = None
+        self.query_one("#calc-results").border_title = "Results (cancelled: edit to recompute)"
+
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action == "close":  # only when pushed (not as an app mode's base screen)
-            return len(self.app.screen_stack) > 1
+        if action == "close":  # only when pushed or while computing
+            return len(self.app.screen_stack) > 1 or self._computing is not None
         return True
 
     # ------------------------------------------------------------------ computing
@@ -364,7 +374,7 @@ class CalculatorScreen(Screen):
     def _mark_computing(self) -> None:
         """Say so when a worker result is slow to come (not for the quick ones)."""
         if self._computing is not None:
-            self.query_one("#calc-results").border_title = "Results (computing...)"
+            self.query_one("#calc-results").border_title = "Results (computing... Esc cancels)"
 
     def _safe_compute(self, values: dict[str, Any]) -> CalcResult:
         try:
