@@ -10,9 +10,9 @@ finish within :data:`WORKER_SECONDS`.
 Sizes: one sequence per screen in CI; ``LOWTHRUST_FUZZ_EXAMPLES=N`` plays N per screen
 (``benchmarks/fuzz.py --count N``). A failure names its seed: ``FUZZ_APP_SEED=S`` replays it.
 
-Crashes from defects 1 and 2 of issue 11 (an OptionList paged before layout; a theme change
-on a calculator with a plot), which are being fixed in the app, are reported as xfail with
-the defect named; anything else fails.
+Every crash fails the test, with its seed. Defects 1 and 2 of issue 11 (an OptionList paged
+before layout; a theme change on a calculator with a plot) are fixed; their two cases stay
+pinned below as plain regression tests.
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ import asyncio
 import os
 import random
 import shutil
-import traceback
 from pathlib import Path
 
 import pytest
@@ -87,17 +86,6 @@ def _send_burst(app, keys: list[str]) -> None:
         app._driver.send_message(event)
 
 
-def known_defect(exc: BaseException, steps) -> str | None:
-    """Defect 1 or 2 of issue 11 (fixed in the app branch), from the traceback."""
-    text = "".join(traceback.format_exception(exc))
-    if isinstance(exc, KeyError) and "_move_page" in text:
-        return "issue 11 defect 1: PageUp/PageDown on an OptionList before layout"
-    if isinstance(exc, IndexError | ValueError) and "plotext" in text \
-            and any(kind == "theme" for kind, _ in steps):
-        return "issue 11 defect 2: theme change on a calculator with a plot"
-    return None
-
-
 async def play(tmp_path: Path, start: list[str], steps) -> None:
     """Run one sequence; raise what the app raised, or AssertionError for a stuck worker."""
     from lowthrust_tui.app import LowThrustApp
@@ -151,31 +139,21 @@ def seeds(name: str) -> list[int]:
 @pytest.mark.parametrize("name, start", START_SCREENS, ids=[n for n, _ in START_SCREENS])
 def test_random_keys_do_not_crash_the_app(tmp_path, monkeypatch, name, start):
     monkeypatch.chdir(tmp_path)
-    known = []
     for seed in seeds(name):
         steps = sequence(seed, LENGTH)
         tally("app-sequences")
         tally("app-keys", sum(len(keys) for _, keys in steps))
-        outcome = "ok"
         try:
             asyncio.run(play(tmp_path, start, steps))
         except Exception as exc:  # noqa: BLE001 - that is the finding
-            reason = known_defect(exc, steps)
-            outcome = reason or f"CRASH {type(exc).__name__}: {exc}"
-            _log(name, seed, steps, outcome)
-            if reason is None:
-                raise AssertionError(f"seed {seed} on {name}: {type(exc).__name__}: {exc}\n"
-                                     f"steps: {steps}") from exc
-            known.append(f"seed {seed}: {reason}")
-            continue
-        _log(name, seed, steps, outcome)
-    if known:
-        pytest.xfail("; ".join(known))
+            _log(name, seed, steps, f"CRASH {type(exc).__name__}: {exc}")
+            raise AssertionError(f"seed {seed} on {name}: {type(exc).__name__}: {exc}\n"
+                                 f"steps: {steps}") from exc
+        _log(name, seed, steps, "ok")
 
 
-# --- the two known crashes, pinned (being fixed by the app engineer) -----------------------
+# --- the two crashes issue 11 named, pinned (defects 1 and 2, fixed) ----------------------
 
-@pytest.mark.xfail(strict=True, reason="issue 11 defect 1, fixed in the app branch")
 @pilot_test
 async def test_defect_1_palette_then_pagedown():
     from lowthrust_tui.app import LowThrustApp
@@ -188,7 +166,6 @@ async def test_defect_1_palette_then_pagedown():
         await pilot.pause()
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 defect 2, fixed in the app branch")
 @pilot_test
 async def test_defect_2_theme_change_on_the_spirals_calculator():
     from lowthrust_tui.app import LowThrustApp
