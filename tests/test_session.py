@@ -45,7 +45,7 @@ def test_a_valid_keystroke_previews_without_committing(session):
 
 def test_a_refused_keystroke_marks_the_cell_and_the_results_stale(session):
     ok, _value, why = session.edit(ALPHA, "-5")
-    assert not ok and "allowed 0 < value <= 1000" in why
+    assert not ok and "allowed 0.1 <= value <= 1000" in why
     assert session.invalid == {ALPHA: why}
     assert session.stale and session.stale_why().startswith("Powerplant specific mass: ")
     # the same refusal again changes nothing
