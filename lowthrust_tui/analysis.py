@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 
 from . import engine
-from .engine.mission import PowerLaw
-from .schema import cross_check, defaults
+from .engine.mission import PowerLaw, _infeasible_split
+from .schema import cross_check, defaults, heliocentric_source
 
 #: (section, quantity) -> (symbol, label, unit, format) for result cells and exports.
 QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
@@ -30,6 +30,7 @@ QUANTITIES: dict[tuple[str, str], tuple[str, str, str, str]] = {
     ("trajectory", "J_H"): ("J_H", "heliocentric J", "m²/s³", ".4f"),
     ("trajectory", "J_C"): ("J_C", "capture J", "m²/s³", ".4f"),
     ("trajectory", "J"): ("J", "total J", "m²/s³", ".4f"),
+    ("trajectory", "v_inf_km_s"): ("V∞", "arrival hyperbolic excess speed", "km/s", ".3f"),
 }
 _SYSTEM_QUANTITIES = {
     "C_km_s": ("C", "optimum exhaust velocity", "km/s", ".3f"),
@@ -98,16 +99,44 @@ def _fit(section: dict) -> PowerLaw | None:
     return PowerLaw(section["J_ref"], section["T_ref_days"], section["m"])
 
 
+#: Shortest heliocentric time the split searches, as fractions of the mission time: the
+#: computed curve covers [f T, T]; the wider range is tried if the optimum sits at the edge.
+_COMPUTED_RANGES = (0.25, 0.08)
+
+
+def _origin_target(m: dict):
+    """(origin, target) of the heliocentric transfer: planet names or a radius [AU]."""
+    radius = m["mission"].get("target_radius_au")
+    target = radius if radius is not None else m["mission"]["target"]
+    return m["departure"]["planet"], target
+
+
+def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool):
+    """The computed (cached) curve over the range the split needs, and its T_H bounds."""
+    from .computed import computed_curve
+
+    T = m["mission"]["duration_days"]
+    origin, target = _origin_target(m)
+    lo = lo_fraction * T if planetocentric else T
+    curve = computed_curve(origin, target, m["mission"]["heliocentric"], lo, T,
+                           thrust=m["heliocentric"]["thrust"])
+    return curve, (max(lo, curve.T_min_days), min(T, curve.T_max_days))
+
+
 def _phase_curves(m: dict, warnings: list[str]):
-    """J(T) callables for each phase: the file's own fit constants or the built-in tables."""
+    """J(T) callables for each phase: the file's own fit constants, the built-in tables or
+    (heliocentric) the computed transfers; plus what each came from."""
     target = m["mission"]["target"]
     kind = m["mission"]["heliocentric"]
     helio = m.get("heliocentric", {})
-    if helio.get("J_ref") is not None:
+    source = heliocentric_source(m)
+    sources = {}
+    if source == "fit":
         J_H = PowerLaw(helio["J_ref"], helio["T_ref_days"], helio["m"])
         T_HP = PowerLaw(helio["Tp_ref_days"], helio["T_ref_days"], helio["m_p"])
         helio_check = None
-    else:
+        sources["J_H"] = "own fit constants ([heliocentric] J_ref ...)"
+    elif source == "table":
         def J_H(t):
             return engine.heliocentric_requirement(target, kind, t).J_H
 
@@ -116,12 +145,18 @@ def _phase_curves(m: dict, warnings: list[str]):
 
         def helio_check(t):
             return engine.heliocentric_requirement(target, kind, t)
+        sources["J_H"] = f"Table IV-1 ({target.capitalize()} {kind})"
+    else:
+        J_H = T_HP = helio_check = None  # filled per range by _interplanetary
 
     def spiral(section: str, planet: str):
         own = _fit(m[section])
-        if own is not None:
-            return own, None
         r_p = m[section]["parking_radius"]
+        name = "J_D" if section == "departure" else "J_C"
+        if own is not None:
+            sources[name] = "own fit constants"
+            return own, None
+        sources[name] = f"Table IV-3 ({planet.capitalize()}, r_p = {r_p:g})"
         return (lambda t: engine.spiral_requirement(planet, r_p, t).J,
                 lambda t: engine.spiral_requirement(planet, r_p, t))
 
@@ -130,7 +165,7 @@ def _phase_curves(m: dict, warnings: list[str]):
         J_D, check_D = spiral("departure", m["departure"]["planet"])
     if m["arrival"]["mode"] == "spiral":
         J_C, check_C = spiral("arrival", target)
-    return J_H, T_HP, J_D, J_C, (helio_check, check_D, check_C)
+    return J_H, T_HP, J_D, J_C, (helio_check, check_D, check_C), sources
 
 
 def _range_warnings(split, checks, warnings: list[str]) -> None:
@@ -152,11 +187,56 @@ def _range_warnings(split, checks, warnings: list[str]) -> None:
                             "fitted time range (Table IV-3)")
 
 
+def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[str],
+                    extra: dict):
+    """The time split with the computed J_H(T_H), T_HP(T_H) (issue 9): the curve covers
+    [0.25 T, T] (planetocentric phases) or T alone, widened once if the optimum is at its
+    edge; an unsolvable transfer is an infeasible split with the solver's reason."""
+    from .computed import CurveUnavailable, describe
+
+    planetocentric = J_D is not None or J_C is not None
+    origin, target = _origin_target(m)
+    kind, thrust = m["mission"]["heliocentric"], m["heliocentric"]["thrust"]
+    sized = " sized at αw = 5 kg/kW, d = 20 km/s" if thrust == "constant" else ""
+    sources["J_H"] = f"computed: {describe(origin, target, kind, thrust)}{sized}, free phase"
+    for fraction in _COMPUTED_RANGES:
+        try:
+            curve, bounds = _computed_curve(m, fraction, planetocentric)
+        except CurveUnavailable as exc:
+            return _infeasible_split(str(exc))
+        split = engine.optimum_time_split(T, curve.J_H, curve.T_HP, J_D, J_C,
+                                          T_H_bounds=bounds)
+        at_edge = planetocentric and split.feasible and (
+            split.T_H_days <= bounds[0] * (1 + 1e-6))
+        # widen only when the edge is the range's, not where the solver stopped converging
+        if not at_edge or bounds[0] > fraction * T * (1 + 1e-9):
+            break
+    if not split.feasible:
+        return split
+    if not math.isfinite(float(curve.J_H(split.T_H_days))):
+        return _infeasible_split(f"no converged computed transfer at T_H = "
+                                 f"{split.T_H_days:.1f} d")
+    if at_edge:
+        warnings.append(f"the optimum T_H = {split.T_H_days:.1f} d is at the shortest "
+                        "converged computed trip time")
+    if curve.failed:
+        warnings.append(f"computed transfer: {len(curve.failed)} trip times did not converge "
+                        f"(used {curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
+    if kind == "flyby":
+        extra["v_inf_km_s"] = float(curve.v_inf(split.T_H_days))
+    return split
+
+
 def _interplanetary(m: dict, warnings: list[str]) -> dict:
-    J_H, T_HP, J_D, J_C, checks = _phase_curves(m, warnings)
-    split = engine.optimum_time_split(m["mission"]["duration_days"], J_H, T_HP, J_D, J_C)
-    if split.feasible:
-        _range_warnings(split, checks, warnings)
+    J_H, T_HP, J_D, J_C, checks, sources = _phase_curves(m, warnings)
+    T = m["mission"]["duration_days"]
+    extra = {}
+    if J_H is None:  # computed heliocentric curve
+        split = _computed_split(m, T, J_D, J_C, sources, warnings, extra)
+    else:
+        split = engine.optimum_time_split(T, J_H, T_HP, J_D, J_C)
+        if split.feasible:
+            _range_warnings(split, checks, warnings)
     profile = {
         ("spiral", "none"): "spiral departure + flyby" if m["mission"]["heliocentric"] ==
         "flyby" else "spiral departure + rendezvous",
@@ -166,10 +246,14 @@ def _interplanetary(m: dict, warnings: list[str]) -> dict:
         ("escape", "none"): "high-thrust escape + " + m["mission"]["heliocentric"],
         ("escape", "escape"): "high-thrust escape + rendezvous + high-thrust capture",
     }[(m["departure"]["mode"], m["arrival"]["mode"])]
+    if sources["J_H"].startswith("computed"):
+        profile += " · J_H computed"
     out = split.as_dict()
     out.pop("feasible")
     reason = out.pop("reason")
+    out.update(extra)
     out["profile"] = profile
+    out["sources"] = sources
     if not split.feasible:
         warnings.append(reason)
     return out

@@ -14,11 +14,15 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .engine import THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
+from .engine import PLANETS, THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
 
 # choices come from the engine's tables: one source for what the engine can compute
 HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
     target for kind in heliocentric_fits().values() for target in kind))  # Table IV-1
+#: mission targets: every body of the planet table but the Sun, or "orbit" (a circular
+#: heliocentric orbit of radius mission.target_radius_au)
+TARGETS = tuple(name.casefold() for name in PLANETS if name != "Sun") + ("orbit",)
+HELIOCENTRIC_SOURCES = ("auto", "table", "computed")
 SPIRAL_PLANETS = tuple(spiral_fits())  # Table IV-3
 THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
 
@@ -193,10 +197,16 @@ FIELDS: tuple[Field, ...] = (
           default=1000.0, required=True, minimum=0.0, maximum=20000.0, min_exclusive=True,
           help="Total duration T = T_D + T_H + T_C (orbit transfer: the thrusting time).",
           reference="Sec. V Eq. 1"),
-    Field("mission", "target", "Target planet", kind="choice", default="saturn",
-          choices=HELIOCENTRIC_TARGETS,
-          help="Destination of the heliocentric transfer (Table IV-1 data).",
-          reference="Table IV-1"),
+    Field("mission", "target", "Target", kind="choice", default="saturn",
+          choices=TARGETS,
+          help="Destination of the heliocentric transfer: a planet, or 'orbit' (a circular "
+               "orbit of radius target_radius_au). Table IV-1 covers Mercury, Jupiter, "
+               "Saturn and Uranus (flyby); other targets are computed.",
+          reference="Table IV-1, issue 9"),
+    Field("mission", "target_radius_au", "Target orbit radius", symbol="r_T", unit="AU",
+          minimum=0.05, maximum=100.0,
+          help="Radius of the circular heliocentric orbit to reach (target = 'orbit'), e.g. "
+               "2.8 for the middle of the asteroid belt.", reference="issue 9"),
     Field("mission", "heliocentric", "Heliocentric mode", kind="choice", default="flyby",
           choices=("flyby", "rendezvous"),
           help="Flyby: pass the target; rendezvous: arrive at its position and velocity.",
@@ -237,7 +247,18 @@ FIELDS: tuple[Field, ...] = (
           minimum=0.0, min_exclusive=True, help=_FIT_HELP + ".", reference="Table IV-3"),
     Field("arrival", "m", "Capture fit exponent", symbol="m_C", minimum=-10.0, maximum=0.0,
           max_exclusive=True, help=_FIT_HELP + " (negative).", reference="Table IV-3"),
-    # --- heliocentric fit override ------------------------------------------------------
+    # --- heliocentric transfer ----------------------------------------------------------
+    Field("heliocentric", "source", "Heliocentric J source", kind="choice", default="auto",
+          choices=HELIOCENTRIC_SOURCES,
+          help="table: Table IV-1's fit; computed: minimum-J transfers solved for this case "
+               "(circular coplanar orbits, free phase; cached); auto: the table where it has "
+               "the target and mode (from Earth, constant thrust), computed otherwise. Own fit "
+               "constants below replace both.", reference="Table IV-1, issue 9"),
+    Field("heliocentric", "thrust", "Heliocentric thrust program", kind="choice",
+          default="constant", choices=("constant", "variable"),
+          help="constant: thrust on/off with optimum coast (Table IV-1's kind; sized at "
+               "αw = 5 kg/kW, d = 20 km/s as the table); variable: power-limited, "
+               "acceleration unbounded, T_HP = T_H.", reference="Sec. IV, issue 9"),
     Field("heliocentric", "J_ref", "Heliocentric reference J", symbol="Ĵ_H", unit="m²/s³",
           minimum=0.0, min_exclusive=True,
           help=_FIT_HELP + ": J_H = Ĵ_H (T_H/T̂_H)^m_H.", reference="Table IV-1"),
@@ -312,7 +333,7 @@ SECTION_TITLES = {
     "mission": "Mission",
     "departure": "Departure",
     "arrival": "Arrival",
-    "heliocentric": "Heliocentric fit (optional)",
+    "heliocentric": "Heliocentric transfer",
     "powerplant": "Power plant",
     "thruster": "Thruster",
     "vehicle": "Vehicle",
@@ -380,9 +401,71 @@ def cross_check(mission: dict[str, dict[str, Any]]) -> list[tuple[str, str]]:
         problems.append(("arrival.mode",
                          f"arrival mode {arrival!r} needs heliocentric = 'rendezvous' "
                          "(a flyby does not stop at the planet)"))
-    if (helio == "rendezvous" and get("mission", "target") == "uranus"
-            and get("heliocentric", "J_ref") is None):
-        problems.append(("mission.target",
-                         "Table IV-1 has no Uranus rendezvous data: give [heliocentric] "
-                         "J_ref, T_ref_days, m, Tp_ref_days, m_p"))
+    problems += _target_problems(mission)
+    return problems
+
+
+def table_has(target: str, kind: str) -> bool:
+    """True when Table IV-1 has a fit for this target and heliocentric mode."""
+    return str(target).casefold() in heliocentric_fits().get(str(kind), {})
+
+
+def heliocentric_source(mission: dict[str, dict[str, Any]]) -> str:
+    """Where the heliocentric J_H(T_H) comes from: ``"fit"`` (the file's own constants),
+    ``"table"`` (Table IV-1) or ``"computed"`` (issue 9); ``source = "auto"`` resolves to the
+    table when it has the target and mode, from Earth at constant thrust."""
+    helio = mission.get("heliocentric", {})
+    if helio.get("J_ref") is not None:
+        return "fit"
+    source = helio.get("source") or "auto"
+    if source != "auto":
+        return source
+    return "table" if not _table_refusal(mission) else "computed"
+
+
+def _table_refusal(mission) -> str:
+    """Why Table IV-1 cannot serve this mission ('' when it can)."""
+    get = lambda s, k: mission.get(s, {}).get(k)  # noqa: E731
+    target = get("mission", "target") or "saturn"
+    kind = get("mission", "heliocentric") or "flyby"
+    if get("mission", "target_radius_au") is not None or target == "orbit":
+        return "Table IV-1 has no circular-orbit targets"
+    if not table_has(target, kind):
+        return f"Table IV-1 has no {target.capitalize()} {kind} data"
+    if (get("departure", "planet") or "earth") != "earth":
+        return "Table IV-1's transfers start at Earth"
+    if (get("heliocentric", "thrust") or "constant") != "constant":
+        return "Table IV-1 is for constant thrust"
+    return ""
+
+
+def _target_problems(mission) -> list[tuple[str, str]]:
+    get = lambda s, k: mission.get(s, {}).get(k)  # noqa: E731
+    problems = []
+    target, radius = get("mission", "target"), get("mission", "target_radius_au")
+    if target == "orbit" and radius is None:
+        problems.append(("mission.target_radius_au",
+                         "target = 'orbit' needs target_radius_au (AU)"))
+    if radius is not None and target not in (None, "orbit"):
+        problems.append(("mission.target", f"target_radius_au is given: set target = "
+                         f"'orbit' (or remove target_radius_au to go to {target!r})"))
+    if (target == "orbit" or radius is not None) and get("arrival", "mode") in ("spiral",
+                                                                                "escape"):
+        problems.append(("arrival.mode", "a circular-orbit target has no planet to capture "
+                         "at: arrival mode must be 'none'"))
+    origin = get("departure", "planet") or "earth"
+    if radius is None and (target or "saturn") == origin:
+        problems.append(("mission.target", f"the target is the departure planet "
+                         f"({origin.capitalize()})"))
+    helio = mission.get("heliocentric", {})
+    source = helio.get("source")
+    if helio.get("J_ref") is not None and source in ("table", "computed"):
+        problems.append(("heliocentric.source", f"source = {source!r} and own fit constants "
+                         "(J_ref ...) are both given: remove one"))
+    elif source == "table":
+        why = _table_refusal(mission)
+        if why:
+            problems.append(("heliocentric.source", f"{why}: use source = 'computed' or "
+                             "'auto', or give [heliocentric] J_ref, T_ref_days, m, "
+                             "Tp_ref_days, m_p"))
     return problems

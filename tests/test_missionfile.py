@@ -113,7 +113,7 @@ def test_key_outside_any_section():
     ("duration_days = [1000]", "must be a number, not an array"),
     ("duration_days = 1979-05-27", "must be a number, not a date/time"),
     ("name = 5", "mission.name = 5: must be text (a quoted string), not a number"),
-    ("target = 3", "must be one of 'mercury', 'jupiter', 'saturn', 'uranus'"),
+    ("target = 3", "must be one of 'mercury', 'venus', 'earth', 'mars', 'jupiter'"),
 ])
 def test_wrong_types_are_errors(line, expected):
     text = MINIMAL.replace("duration_days = 1000", line) if "duration" in line else \
@@ -145,13 +145,23 @@ def test_missing_required_field():
      "need all of J_ref, T_ref_days, m"),
     ("[heliocentric]\nJ_ref = 30.23\nT_ref_days = 600\nm = -2.0647\nTp_ref_days = 321\n",
      "heliocentric.m_p", "missing m_p"),
-    ('[vehicle]\n', "mission.target", "no Uranus rendezvous data"),
+    ('[mission]\ntarget = "orbit"\n', "mission.target_radius_au", "needs target_radius_au"),
+    ('[heliocentric]\nsource = "table"\n', "heliocentric.source",
+     "Table IV-1 has no Mars rendezvous data"),
+    ('[heliocentric]\nsource = "table"\nthrust = "variable"\n', "heliocentric.source",
+     "Table IV-1 is for constant thrust"),
+    ('[arrival]\nmode = "spiral"\n', "arrival.mode", "no planet to capture at"),
 ])
 def test_cross_check_failures_are_errors(extra, key, words):
     text = MINIMAL + extra
-    if key == "mission.target":
-        text = text.replace("[mission]\n", '[mission]\ntarget = "uranus"\n'
-                                           'heliocentric = "rendezvous"\n')
+    if "Mars" in words:
+        text = text.replace("[mission]\n", '[mission]\ntarget = "mars"\n'
+                                           'heliocentric = "rendezvous"\n', 1)
+    if "capture at" in words:
+        text = text.replace("[mission]\n", '[mission]\ntarget_radius_au = 2.8\n'
+                                           'target = "orbit"\nheliocentric = "rendezvous"\n', 1)
+    if "orbit" in extra:  # a second [mission] table is not TOML: merge it into the first
+        text = MINIMAL.replace("[mission]\n", '[mission]\ntarget = "orbit"\n')
     error = error_of(text)
     assert error.key == key
     assert words in str(error)
@@ -223,6 +233,9 @@ def given_missions(draw):
     if schema.cross_check(complete):  # make it consistent the way a user would
         mission.setdefault("mission", {})["heliocentric"] = "rendezvous"
         mission["mission"]["target"] = "saturn"
+        mission["mission"].pop("target_radius_au", None)
+        mission.get("departure", {}).pop("planet", None)
+        mission.get("heliocentric", {}).pop("source", None)
         if complete["mission"]["kind"] == "orbit-transfer":
             rho_0 = complete["departure"]["parking_radius"]
             mission.setdefault("arrival", {})["parking_radius"] = min(100.0, rho_0 + 1.0)

@@ -1,0 +1,310 @@
+"""Computed heliocentric curves J_H(T_H), T_HP(T_H) for the mission time split (issue 9).
+
+A mission with ``[heliocentric] source = "computed"`` (or a target Table IV-1 does not cover)
+has its heliocentric J and powered time solved by
+:func:`lowthrust_tui.engine.transfers.heliocentric_table` instead of read from the handbook's
+fit. The split (:func:`lowthrust_tui.engine.optimum_time_split`) evaluates J_H(T_H) many times,
+so the transfer is solved once per case on a fixed logarithmic grid of trip times
+(:data:`NODES_PER_DECADE` nodes per decade, the same nodes for every mission so that a sweep
+over the duration reuses them) over the range the split needs, and interpolated between the
+converged nodes (PCHIP in log J - log T_H, which is exact for a power law). Every node is cached
+in memory and on disk, in ``$XDG_CACHE_HOME/lowthrust`` (default ``~/.cache/lowthrust``), one
+JSON file per case keyed by the inputs, the program version and a fingerprint of the solver's
+source, so a second run is instant and a changed solver never reuses stale numbers.
+
+Not part of the engine: this module reads and writes files. Units: days, AU, J in m²/s³,
+V∞ in km/s, αw in kg/kW, d in km/s.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import inspect
+import json
+import math
+import os
+import tempfile
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from lowthrust_tui import __version__
+
+__all__ = [
+    "NODES_PER_DECADE",
+    "ComputedCurve",
+    "CurveUnavailable",
+    "cache_dir",
+    "computed_curve",
+    "clear_memory_cache",
+    "grid_nodes",
+    "describe",
+]
+
+#: Trip-time grid density (nodes per decade of T_H); 16 gives a 15.5 % step.
+NODES_PER_DECADE = 16
+#: Extra nodes solved beyond each end of the needed range (for the interpolant's slope there).
+MARGIN_NODES = 2
+
+_LOCK = threading.Lock()
+_MEMORY: dict[str, dict[int, tuple]] = {}
+
+
+class CurveUnavailable(RuntimeError):
+    """The computed curve cannot be had (no solver in this build, or no converged point)."""
+
+
+def cache_dir() -> Path:
+    """The user's cache directory for lowthrust: ``$XDG_CACHE_HOME/lowthrust`` or
+    ``~/.cache/lowthrust``."""
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "lowthrust"
+
+
+def clear_memory_cache() -> None:
+    """Forget the in-memory nodes (the disk cache stays)."""
+    with _LOCK:
+        _MEMORY.clear()
+
+
+def grid_nodes(T_lo_days: float, T_hi_days: float, margin: int = MARGIN_NODES) -> np.ndarray:
+    """Grid indices k (T_k = 10^(k/N) days, N = :data:`NODES_PER_DECADE`) covering
+    [T_lo, T_hi] with ``margin`` more nodes beyond each end.
+
+    >>> k = grid_nodes(500.0, 600.0)
+    >>> bool(10 ** (k[0] / NODES_PER_DECADE) < 500 < 600 < 10 ** (k[-1] / NODES_PER_DECADE))
+    True
+    """
+    n = NODES_PER_DECADE
+    lo = math.floor(n * math.log10(T_lo_days) + 1e-9) - margin
+    hi = math.ceil(n * math.log10(T_hi_days) - 1e-9) + margin
+    return np.arange(lo, hi + 1)
+
+
+def _node_days(k) -> np.ndarray:
+    return 10.0 ** (np.asarray(k, dtype=float) / NODES_PER_DECADE)
+
+
+def _solver() -> Callable:
+    from lowthrust_tui.engine import transfers
+
+    table = getattr(transfers, "heliocentric_table", None)
+    if table is None:
+        raise CurveUnavailable("computed transfers are not available in this build "
+                               "(engine.transfers.heliocentric_table is missing)")
+    return table
+
+
+def _fingerprint() -> str:
+    """Program version + a hash of the transfer solvers' source (invalidates the disk cache)."""
+    digest = hashlib.sha256(__version__.encode())
+    engine = Path(__file__).resolve().parent / "engine"
+    for path in sorted(engine.glob("transfers*.py")):
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return f"{__version__}+{digest.hexdigest()[:12]}"
+
+
+@dataclass(frozen=True)
+class _Case:
+    origin: str | float
+    target: str | float
+    kind: str
+    thrust: str
+    alpha_w: float
+    d: float
+
+    def key(self) -> dict:
+        out = {"origin": self.origin, "target": self.target, "kind": self.kind,
+               "thrust": self.thrust, "nodes_per_decade": NODES_PER_DECADE}
+        if self.thrust == "constant":
+            out.update(alpha_w_kg_per_kw=self.alpha_w, d_km_s=self.d)
+        return out
+
+    def digest(self, fingerprint: str) -> str:
+        text = json.dumps({"case": self.key(), "program": fingerprint}, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:24]
+
+
+@dataclass(frozen=True)
+class ComputedCurve:
+    """J_H(T_H) and T_HP(T_H) from computed transfers, interpolated between grid nodes.
+
+    Attributes
+    ----------
+    T_days, J, T_powered_days, v_inf_km_s : numpy arrays
+        The converged nodes: trip time [days], J_H [m²/s³], powered time T_HP [days],
+        arrival V∞ [km/s].
+    T_min_days, T_max_days : float
+        The converged span; outside it the curve is NaN.
+    failed : tuple of (T_days, reason)
+        Nodes in the requested range that did not converge.
+    solved, cached : int
+        How many nodes were solved now and how many came from the cache.
+    """
+
+    T_days: np.ndarray
+    J: np.ndarray
+    T_powered_days: np.ndarray
+    v_inf_km_s: np.ndarray
+    failed: tuple = ()
+    solved: int = 0
+    cached: int = 0
+    case: dict = field(default_factory=dict)
+
+    @property
+    def T_min_days(self) -> float:
+        return float(self.T_days[0])
+
+    @property
+    def T_max_days(self) -> float:
+        return float(self.T_days[-1])
+
+    def _interp(self, values: np.ndarray, T_days) -> np.ndarray:
+        from scipy.interpolate import PchipInterpolator
+
+        x = np.log(self.T_days)
+        spline = PchipInterpolator(x, np.log(values), extrapolate=False)
+        t = np.asarray(T_days, dtype=float)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out = np.exp(spline(np.log(np.where(t > 0, t, np.nan))))
+        return out if out.ndim else float(out)
+
+    def J_H(self, T_days):
+        """Heliocentric J_H [m²/s³] at trip time T_H [days] (NaN outside the span)."""
+        return self._interp(self.J, T_days)
+
+    def T_HP(self, T_days):
+        """Heliocentric powered time T_HP [days] at trip time T_H [days]."""
+        return self._interp(self.T_powered_days, T_days)
+
+    def v_inf(self, T_days):
+        """Arrival V∞ [km/s] at T_H [days] (linear; 0 for a rendezvous)."""
+        t = np.asarray(T_days, dtype=float)
+        out = np.interp(np.log(t), np.log(self.T_days), self.v_inf_km_s,
+                        left=np.nan, right=np.nan)
+        return out if out.ndim else float(out)
+
+
+def _disk_path(case: _Case, fingerprint: str) -> Path:
+    return cache_dir() / f"heliocentric-{case.digest(fingerprint)}.json"
+
+
+def _read_disk(path: Path) -> dict[int, tuple]:
+    try:
+        data = json.loads(path.read_text("utf-8"))
+        return {int(k): tuple(v) for k, v in data["nodes"].items()}
+    except (OSError, ValueError, KeyError, TypeError):
+        return {}
+
+
+def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tuple]) -> None:
+    """Atomic write; a cache that cannot be written is simply not kept."""
+    body = {"case": case.key(), "program": fingerprint,
+            "nodes": {str(k): list(v) for k, v in sorted(nodes.items())}}
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            json.dump(body, handle, allow_nan=True)
+        os.replace(tmp, path)
+    except OSError:
+        try:
+            os.unlink(tmp)  # type: ignore[possibly-undefined]
+        except (OSError, NameError):
+            pass
+
+
+def _solve_nodes(case: _Case, ks: list[int]) -> dict[int, tuple]:
+    table = _solver()
+    kwargs = {"thrust": case.thrust}
+    params = inspect.signature(table).parameters
+    takes_any = any(p.kind is p.VAR_KEYWORD for p in params.values())
+    if case.thrust == "constant":
+        for name, value in (("alpha_w", case.alpha_w), ("d", case.d)):
+            if takes_any or name in params:
+                kwargs[name] = value
+    T = _node_days(ks)
+    res = table(case.origin, case.target, case.kind, T, **kwargs)
+    J = np.asarray(res.J, dtype=float).ravel()
+    Tp = np.asarray(res.T_powered_days, dtype=float).ravel()
+    vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()
+    conv = np.asarray(res.converged, dtype=bool).ravel()
+    reasons = list(np.broadcast_to(np.asarray(res.reason, dtype=object), J.shape))
+    out = {}
+    for i, k in enumerate(ks):
+        ok = bool(conv[i]) and math.isfinite(J[i]) and J[i] > 0 and math.isfinite(Tp[i])
+        out[int(k)] = (float(J[i]), float(Tp[i]), float(vinf[i]), ok,
+                       "" if ok else str(reasons[i] or "did not converge"))
+    return out
+
+
+def _norm_body(body) -> str | float:
+    if isinstance(body, str):
+        return body.strip().casefold()
+    return float(body)
+
+
+def computed_curve(origin, target, kind: str, T_lo_days: float, T_hi_days: float, *,
+                   thrust: str = "variable", alpha_w: float = 5.0, d: float = 20.0,
+                   use_disk: bool = True) -> ComputedCurve:
+    """The computed J_H(T_H), T_HP(T_H) curve covering [T_lo, T_hi] days (cached).
+
+    Parameters
+    ----------
+    origin, target : str or float
+        Planet names of the planet table, or circular-orbit radii [AU].
+    kind : "rendezvous" or "flyby"
+    T_lo_days, T_hi_days : float
+        Trip-time range the caller needs [days].
+    thrust : "variable" or "constant"
+    alpha_w, d : float
+        Constant thrust only: the specific mass [kg/kW] and efficiency parameter [km/s] the
+        transfer is sized at (Table IV-1's were 5 kg/kW and 20 km/s).
+
+    Raises :class:`CurveUnavailable` when no solver is installed or fewer than two nodes in
+    the range converge.
+    """
+    case = _Case(_norm_body(origin), _norm_body(target), str(kind), str(thrust),
+                 float(alpha_w), float(d))
+    fingerprint = _fingerprint()
+    digest = case.digest(fingerprint)
+    wanted = [int(k) for k in grid_nodes(T_lo_days, T_hi_days)]
+    path = _disk_path(case, fingerprint)
+    with _LOCK:
+        nodes = dict(_MEMORY.get(digest, {}))
+    if use_disk and any(k not in nodes for k in wanted):
+        nodes.update({k: v for k, v in _read_disk(path).items() if k not in nodes})
+    missing = [k for k in wanted if k not in nodes]
+    cached = len(wanted) - len(missing)
+    if missing:
+        nodes.update(_solve_nodes(case, missing))
+        if use_disk:
+            _write_disk(path, case, fingerprint, nodes)
+    with _LOCK:
+        _MEMORY.setdefault(digest, {}).update(nodes)
+    rows = [(k, *nodes[k]) for k in wanted]
+    good = [r for r in rows if r[4]]
+    failed = tuple((float(_node_days(r[0])), r[5]) for r in rows if not r[4])
+    if len(good) < 2:
+        why = failed[0][1] if failed else "no trip times"
+        raise CurveUnavailable(
+            f"the computed transfer did not converge over T_H = {T_lo_days:.0f}-"
+            f"{T_hi_days:.0f} d ({len(good)} of {len(rows)} trip times): {why}")
+    ks = np.array([r[0] for r in good])
+    return ComputedCurve(
+        T_days=_node_days(ks), J=np.array([r[1] for r in good]),
+        T_powered_days=np.array([r[2] for r in good]),
+        v_inf_km_s=np.array([r[3] for r in good]), failed=failed,
+        solved=len(missing), cached=cached, case=case.key())
+
+
+def describe(origin, target, kind: str, thrust: str) -> str:
+    """One line naming a computed case, e.g. ``Earth → Mars rendezvous, variable thrust``."""
+    def name(body):
+        return body.capitalize() if isinstance(body, str) else f"{float(body):g} AU orbit"
+
+    return f"{name(origin)} → {name(target)} {kind}, {thrust} thrust"
