@@ -163,14 +163,16 @@ class ComputedCurve:
     def T_max_days(self) -> float:
         return float(self.T_days[-1])
 
-    def _interp(self, values: np.ndarray, T_days) -> np.ndarray:
+    def _interp(self, values: np.ndarray, T_days, log: bool = True) -> np.ndarray:
         from scipy.interpolate import PchipInterpolator
 
         x = np.log(self.T_days)
-        spline = PchipInterpolator(x, np.log(values), extrapolate=False)
+        y = np.log(values) if log else values
+        spline = PchipInterpolator(x, y, extrapolate=False)
         t = np.asarray(T_days, dtype=float)
         with np.errstate(invalid="ignore", divide="ignore"):
-            out = np.exp(spline(np.log(np.where(t > 0, t, np.nan))))
+            out = spline(np.log(np.where(t > 0, t, np.nan)))
+        out = np.exp(out) if log else out
         return out if out.ndim else float(out)
 
     def J_H(self, T_days):
@@ -182,11 +184,8 @@ class ComputedCurve:
         return self._interp(self.T_powered_days, T_days)
 
     def v_inf(self, T_days):
-        """Arrival V∞ [km/s] at T_H [days] (linear; 0 for a rendezvous)."""
-        t = np.asarray(T_days, dtype=float)
-        out = np.interp(np.log(t), np.log(self.T_days), self.v_inf_km_s,
-                        left=np.nan, right=np.nan)
-        return out if out.ndim else float(out)
+        """Arrival V∞ [km/s] at T_H [days] (0 for a rendezvous)."""
+        return self._interp(self.v_inf_km_s, T_days, log=False)
 
 
 def _disk_path(case: _Case, fingerprint: str) -> Path:

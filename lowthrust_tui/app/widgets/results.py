@@ -79,6 +79,23 @@ class ResultsPanel(VerticalScroll, can_focus=False):
         if widget.display != shown:
             widget.display = shown
 
+    def _mark_sources(self, sources: dict) -> None:
+        """Say where J_H came from: a computed J_H is marked "computed" (issue 9)."""
+        if "J_H" not in self._trajectory_rows:
+            return
+        source = str(sources.get("J_H", ""))
+        label = self._trajectory_rows["J_H"].query_one(".result-label", Label)
+        text = bridge.quantity("trajectory", "J_H", self.table)[1]
+        computed = source.startswith("computed")
+        text = f"{text}, computed" if computed else text
+        if str(label.content) != text:
+            label.update(text)
+        cell = self._by_id["result-trajectory-J_H"]
+        cell.set_class(computed, "-computed")
+        tip = source or None
+        if cell.tooltip != tip:
+            cell.tooltip = tip
+
     def show(self, report: dict[str, Any] | None, stale: bool, why: str = "") -> None:
         """Display ``report`` (None: nothing yet); ``stale`` greys it and says why."""
         self.set_class(stale, "-stale")
@@ -95,6 +112,7 @@ class ResultsPanel(VerticalScroll, can_focus=False):
             self._put(f"result-trajectory-{key}", bridge.format_number(trajectory.get(key), fmt),
                       layout=False)
             self._display(self._trajectory_rows[key], key in trajectory)
+        self._mark_sources(trajectory.get("sources") or {})
         profile = trajectory.get("profile", "")
         self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
         shown = [v for v in bridge.VARIATIONS if report.get(v)]
