@@ -227,7 +227,10 @@ def _solve_nodes(case: _Case, ks: list[int]) -> dict[int, tuple]:
             if takes_any or name in params:
                 kwargs[name] = value
     T = _node_days(ks)
-    res = table(case.origin, case.target, case.kind, T, **kwargs)
+    try:
+        res = table(case.origin, case.target, case.kind, T, **kwargs)
+    except (NotImplementedError, ValueError) as exc:  # no such solver / case: say so
+        raise CurveUnavailable(str(exc)) from None
     J = np.asarray(res.J, dtype=float).ravel()
     Tp = np.asarray(res.T_powered_days, dtype=float).ravel()
     vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()
