@@ -56,6 +56,7 @@ CALCULATOR_MODULES = (
     "lowthrust_tui.app.screens.approach",
     "lowthrust_tui.app.screens.escape",
     "lowthrust_tui.app.screens.capture",
+    "lowthrust_tui.app.screens.transfers",
 )
 
 DASH = "—"
@@ -586,9 +587,10 @@ def _calculator_entries() -> list[tuple[dict, type[CalculatorScreen]]]:
     entries = []
     for module_name in CALCULATOR_MODULES:
         module = importlib.import_module(module_name)
-        screen = next(v for v in vars(module).values() if isinstance(v, type)
-                      and issubclass(v, CalculatorScreen) and v is not CalculatorScreen
-                      and v.__module__ == module_name)
+        screen = getattr(module, "SCREEN_CLASS", None) or next(
+            v for v in vars(module).values() if isinstance(v, type)
+            and issubclass(v, CalculatorScreen) and v is not CalculatorScreen
+            and v.__module__ == module_name)
         entries.append((module.SCREEN_INFO, screen))
     return entries
 

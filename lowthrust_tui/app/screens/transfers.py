@@ -1,0 +1,505 @@
+"""Transfers: computed minimum-J heliocentric transfers, a Table IV-1 column for any target.
+
+Origin, target (a planet or a circular orbit in AU), kind, thrust and a range of trip times
+in; a sweep of :func:`lowthrust_tui.engine.transfers.heliocentric_table` runs in a thread
+worker (progress bar, cancellable between points, the app stays responsive) and shows
+J against T (log-log) with Table IV-1's fit overlaid where it has one, the power-law fit of
+the sweep with its largest error, one row per trip time, and the trajectory of the chosen
+point in the ecliptic plane with both orbits (equal scale). "Use fit" / "Use computed" put
+the result into the sizing form (the fit constants, or ``source = "computed"``).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+from dataclasses import dataclass
+
+import numpy as np
+from textual import on, work
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.markup import escape
+from textual.message import Message
+from textual.screen import Screen
+from textual.widgets import Button, Header, Input, Label, ProgressBar, Select, Static
+
+from lowthrust_tui import schema
+from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.engine import PLANETS, heliocentric_fits, heliocentric_requirement
+
+__all__ = ["SCREEN_INFO", "TransfersScreen", "SweepRequest", "parse_request"]
+
+SCREEN_INFO = {
+    "name": "transfers",
+    "title": "Transfers",
+    "key": "",
+    "help": "Computed minimum-J heliocentric transfers between circular orbits for any "
+            "target: J against T beside Table IV-1's fit, the power-law fit for a mission "
+            "file, the trajectory drawn; 'use in mission' sends it to the sizing form.",
+}
+
+HELP = """\
+## Transfers
+
+A sweep over trip times T_H of minimum-J heliocentric transfers between coplanar circular
+orbits (free phase, the optimum central angle, as Table IV-1 assumes).
+
+* **variable thrust**: power-limited, acceleration unbounded, J = ∫a² dt, T_HP = T_H.
+* **constant thrust**: thrust on/off with optimum coast, sized at αw = 5 kg/kW, d = 20 km/s
+  as Table IV-1 was (when the constant-thrust solver is installed).
+
+The left plot is J_H [m²/s³] against T_H [days] on log-log axes, with Table IV-1's fit
+(dashed range) where the handbook has the target and mode. The right plot is the chosen
+point's path (●) in the ecliptic plane with the departure and target orbits, equal scale;
+**[** and **]** step through the points. **ctrl+t** (or Sweep) runs, **ctrl+x** cancels.
+**Use fit** puts Ĵ_H, T̂_H, m_H, T̂_HP, m_HP into the mission's [heliocentric] section;
+**Use computed** sets source = "computed" with this target (the split then solves and caches
+the curve itself).
+"""
+
+_PLANETS = tuple(name.casefold() for name in PLANETS if name != "Sun")
+_ORIGINS = tuple((name.capitalize(), name) for name in _PLANETS)
+_TARGETS = _ORIGINS + (("Circular orbit (AU)", "orbit"),)
+_DAYS = schema.NumberRange(10.0, 20000.0)
+_POINTS = schema.NumberRange(2, 60)
+_RADIUS = schema.NumberRange(0.05, 100.0)
+_FIT_PATHS = tuple(f"heliocentric.{k}" for k in schema.FIT_GROUPS["heliocentric"])
+
+
+@dataclass(frozen=True)
+class SweepRequest:
+    """One sweep: origin planet, target (planet name or radius [AU]), kind, thrust and the
+    trip times [days] (log-spaced)."""
+
+    origin: str
+    target: str | float
+    kind: str
+    thrust: str
+    T_days: tuple[float, ...]
+
+    @property
+    def target_name(self) -> str:
+        return (self.target.capitalize() if isinstance(self.target, str)
+                else f"{self.target:g} AU orbit")
+
+
+def parse_request(origin, target, radius_text, kind, thrust, lo_text, hi_text, n_text):
+    """A :class:`SweepRequest` from the form's values, or ValueError with a one-line reason."""
+    def number(text, rng, name):
+        try:
+            return rng.parse(text)
+        except ValueError as exc:
+            raise ValueError(f"{name}: {exc}") from None
+
+    lo = number(lo_text, _DAYS, "from (days)")
+    hi = number(hi_text, _DAYS, "to (days)")
+    n = number(n_text, _POINTS, "points")
+    if n != int(n):
+        raise ValueError("points: must be a whole number")
+    if hi <= lo:
+        raise ValueError("to (days) must be above from (days)")
+    if target == "orbit":
+        target = number(radius_text, _RADIUS, "target radius (AU)")
+    elif target == origin:
+        raise ValueError("the target is the origin")
+    T = tuple(float(t) for t in np.geomspace(lo, hi, int(n)))
+    return SweepRequest(origin, target, kind, thrust, T)
+
+
+@dataclass
+class SweepProgress(Message):
+    seq: int
+    done: int
+    total: int
+
+
+@dataclass
+class SweepFinished(Message):
+    """``table`` is the TransferTable (None when cancelled or refused, with ``why``)."""
+
+    seq: int
+    request: SweepRequest
+    table: object
+    why: str = ""
+
+
+class _Cancelled(Exception):
+    pass
+
+
+class TransfersScreen(Screen):
+    """Form and sweep on the left, J(T) and the trajectory on the right."""
+
+    HELP = HELP
+    BINDINGS = [
+        Binding("ctrl+t", "run", "Sweep", tooltip="Run the sweep", id="transfers-run"),
+        # priority over the inputs' cut, only while a sweep runs (check_action)
+        Binding("ctrl+x", "cancel", "Cancel", tooltip="Cancel the sweep", priority=True,
+                id="transfers-cancel"),
+        Binding("left_square_bracket", "step(-1)", "Prev point", show=False),
+        Binding("right_square_bracket", "step(1)", "Next point", show=False),
+    ]
+    DEFAULT_CSS = """
+    TransfersScreen #transfers-body { height: 1fr; }
+    TransfersScreen #transfers-left { width: 48; min-width: 38; }
+    TransfersScreen .transfers-row { height: 1; margin: 0 0 1 0; }
+    TransfersScreen .transfers-row Label { width: 12; padding: 0 1 0 1; }
+    TransfersScreen .transfers-row Input, TransfersScreen .transfers-row Select { width: 1fr; }
+    TransfersScreen .transfers-buttons { height: 1; margin: 0 0 1 1; }
+    TransfersScreen .transfers-buttons Button { min-width: 8; width: 1fr; margin: 0 1 0 0; }
+    TransfersScreen #transfers-progress { height: 1; margin: 0 1; }
+    TransfersScreen #transfers-status { height: auto; padding: 0 1; }
+    TransfersScreen #transfers-table { height: auto; padding: 0 1; }
+    TransfersScreen #transfers-plots { width: 1fr; }
+    TransfersScreen #transfers-plot-J { height: 1fr; min-height: 8; }
+    TransfersScreen #transfers-plot-path { height: 1fr; min-height: 8; }
+    TransfersScreen.-narrow #transfers-left { width: 40; }
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._seq = 0
+        self._cancel = threading.Event()
+        self._table = None
+        self._request: SweepRequest | None = None
+        self._point = 0
+
+    # --- layout --------------------------------------------------------------------------
+
+    def compose(self) -> ComposeResult:
+        from textual_plotext import PlotextPlot
+
+        mission = getattr(self.app, "values", {}) or {}
+        origin = mission.get("departure.planet", "earth")
+        target = mission.get("mission.target", "mars")
+        if target == origin:
+            target = "mars" if origin != "mars" else "earth"
+        yield Header()
+        with Horizontal(id="transfers-body"):
+            with VerticalScroll(id="transfers-left"):
+                yield from self._row("Origin", Select(_ORIGINS, value=origin, allow_blank=False,
+                                                      compact=True, id="transfers-origin"))
+                yield from self._row("Target", Select(_TARGETS, value=target, allow_blank=False,
+                                                      compact=True, id="transfers-target"))
+                yield from self._row("r_T  AU", Input(str(mission.get(
+                    "mission.target_radius_au") or 2.8), compact=True, id="transfers-radius"))
+                yield from self._row("Kind", Select(
+                    (("Rendezvous", "rendezvous"), ("Flyby", "flyby")), allow_blank=False,
+                    value=mission.get("mission.heliocentric", "rendezvous"),
+                    compact=True, id="transfers-kind"))
+                yield from self._row("Thrust", Select(
+                    (("Variable", "variable"), ("Constant", "constant")), value="variable",
+                    allow_blank=False, compact=True, id="transfers-thrust"))
+                lo, hi = self._default_days(target)
+                yield from self._row("T from  d", Input(f"{lo:g}", compact=True,
+                                                         id="transfers-from"))
+                yield from self._row("T to  d", Input(f"{hi:g}", compact=True, id="transfers-to"))
+                yield from self._row("Points", Input("12", compact=True, id="transfers-points"))
+                with Horizontal(classes="transfers-buttons"):
+                    yield Button("Sweep", id="transfers-go", variant="primary", compact=True)
+                    yield Button("Cancel", id="transfers-stop", disabled=True, compact=True)
+                with Horizontal(classes="transfers-buttons"):
+                    yield Button("Use fit", id="transfers-use-fit", disabled=True, compact=True)
+                    yield Button("Use computed", id="transfers-use-computed", compact=True)
+                yield ProgressBar(total=1, show_eta=False, id="transfers-progress")
+                yield Static("Set the case and press Sweep (ctrl+t).", id="transfers-status")
+                yield Static("", id="transfers-table")
+            with Vertical(id="transfers-plots"):
+                yield PlotextPlot(id="transfers-plot-J")
+                yield PlotextPlot(id="transfers-plot-path")
+        yield QuietFooter()
+
+    @staticmethod
+    def _row(text: str, widget) -> ComposeResult:
+        with Horizontal(classes="transfers-row"):
+            yield Label(text)
+            yield widget
+
+    @staticmethod
+    def _default_days(target: str) -> tuple[float, float]:
+        """Table IV-1's range where it has the target, else 0.3-1.5 Hohmann times."""
+        for kind in ("rendezvous", "flyby"):
+            fit = heliocentric_fits()[kind].get(target)
+            if fit:
+                return fit["T_min"], fit["T_max"]
+        r = PLANETS[target].distance_au if target in PLANETS else 2.8
+        hohmann = 365.25 * 0.5 * ((1.0 + r) / 2.0) ** 1.5
+        return round(0.6 * hohmann, -1), round(2.0 * hohmann, -1)
+
+    def on_mount(self) -> None:
+        self.sub_title = "Transfers"
+        self._radius_shown()
+        self._draw()
+
+    def on_resize(self, event) -> None:
+        self.set_class(event.size.width < 100, "-narrow")
+        self._draw()
+
+    # --- the form ------------------------------------------------------------------------
+
+    def _value(self, wid: str):
+        widget = self.query_one(f"#transfers-{wid}")
+        return widget.value
+
+    def _radius_shown(self) -> None:
+        self.query_one("#transfers-radius").parent.display = self._value("target") == "orbit"
+
+    @on(Select.Changed, "#transfers-target")
+    def _target_changed(self, event: Select.Changed) -> None:
+        self._radius_shown()
+        if isinstance(event.value, str) and event.value != "orbit":
+            lo, hi = self._default_days(event.value)
+            self.query_one("#transfers-from", Input).value = f"{lo:g}"
+            self.query_one("#transfers-to", Input).value = f"{hi:g}"
+
+    def request(self) -> SweepRequest:
+        """The form as a :class:`SweepRequest` (ValueError says why not)."""
+        return parse_request(*(self._value(k) for k in (
+            "origin", "target", "radius", "kind", "thrust", "from", "to", "points")))
+
+    def say(self, text: str) -> None:
+        self.query_one("#transfers-status", Static).update(text)
+
+    # --- the sweep -----------------------------------------------------------------------
+
+    @on(Button.Pressed, "#transfers-go")
+    def action_run(self) -> None:
+        try:
+            request = self.request()
+        except ValueError as exc:
+            self.say(f"[b]Refused[/]: {escape(str(exc))}")
+            return
+        self._cancel.set()  # a running sweep stops at its next point
+        self._cancel = threading.Event()
+        self._seq += 1
+        bar = self.query_one("#transfers-progress", ProgressBar)
+        bar.update(total=len(request.T_days), progress=0)
+        self.query_one("#transfers-stop", Button).disabled = False
+        self.say(f"Sweeping {len(request.T_days)} trip times: {escape(request.origin.capitalize())}"
+                 f" → {escape(request.target_name)} {request.kind}, {request.thrust} thrust…")
+        self._sweep(self._seq, request, self._cancel)
+        self.call_after_refresh(self.refresh_bindings)
+
+    @on(Button.Pressed, "#transfers-stop")
+    def action_cancel(self) -> None:
+        self._cancel.set()
+        self.say("Cancelling after the current point…")
+
+    def sweeping(self) -> bool:
+        return any(w.group == "transfers" and not w.is_finished for w in self.workers)
+
+    def check_action(self, action: str, parameters) -> bool | None:
+        if action == "cancel":
+            return self.sweeping()
+        return True
+
+    @work(thread=True, exclusive=True, group="transfers")
+    def _sweep(self, seq: int, request: SweepRequest, cancel: threading.Event) -> None:
+        from lowthrust_tui.engine.transfers import heliocentric_table
+
+        def progress(done: int, total: int) -> None:
+            self.post_message(SweepProgress(seq, done, total))
+            if cancel.is_set():
+                raise _Cancelled
+
+        try:
+            table = heliocentric_table(request.origin, request.target, request.kind,
+                                       np.asarray(request.T_days), thrust=request.thrust,
+                                       progress=progress)
+        except _Cancelled:
+            self.post_message(SweepFinished(seq, request, None, "cancelled"))
+            return
+        except (ValueError, NotImplementedError) as exc:
+            self.post_message(SweepFinished(seq, request, None, str(exc)))
+            return
+        self.post_message(SweepFinished(seq, request, table))
+
+    def on_sweep_progress(self, message: SweepProgress) -> None:
+        if message.seq == self._seq:
+            self.query_one("#transfers-progress", ProgressBar).update(
+                total=message.total, progress=message.done)
+
+    def on_sweep_finished(self, message: SweepFinished) -> None:
+        if message.seq != self._seq:
+            return
+        self.query_one("#transfers-stop", Button).disabled = True
+        self.call_after_refresh(self.refresh_bindings)
+        if message.table is None:
+            self.say(f"[b]Sweep {escape(message.why)}[/]"
+                     + ("; the last results stay." if self._table is not None else "."))
+            return
+        self._table, self._request = message.table, message.request
+        good = np.flatnonzero(np.asarray(self._table.converged))
+        self._point = int(good[len(good) // 2]) if good.size else 0
+        fit = self._table.fit
+        self.query_one("#transfers-use-fit", Button).disabled = not _fit_ok(fit)
+        self._show()
+
+    def on_unmount(self) -> None:
+        self._cancel.set()
+
+    def action_step(self, step: int) -> None:
+        if self._table is not None:
+            self._point = (self._point + step) % len(self._table.T_days)
+            self._show()
+
+    # --- results -------------------------------------------------------------------------
+
+    def _show(self) -> None:
+        t, req = self._table, self._request
+        fit = t.fit
+        n_ok = int(np.count_nonzero(t.converged))
+        lines = [f"[b]{escape(req.origin.capitalize())} → {escape(req.target_name)}[/] "
+                 f"{req.kind}, {req.thrust} thrust: {n_ok} of {len(t.T_days)} converged"]
+        if _fit_ok(fit):
+            lines.append(f"fit Ĵ_H = {fit.J_ref:.5g} m²/s³, T̂_H = {fit.T_ref_days:.5g} d, "
+                         f"m_H = {fit.m:.5f}; T̂_HP = {fit.Tp_ref_days:.5g} d, "
+                         f"m_HP = {fit.m_p:.5f}; max error J {100 * fit.max_err_J:.2f} %, "
+                         f"T_HP {100 * fit.max_err_Tp:.2f} %")
+        else:
+            lines.append(f"no fit: {escape(getattr(fit, 'reason', '') or 'too few points')}")
+        self.say("\n".join(lines))
+        rows = ["[b]  T_H d  J m²/s³  T_HP d  V∞ km/s  φ°     θ°[/]"]
+        for i, T in enumerate(t.T_days):
+            mark = "●" if i == self._point else " "
+            if t.converged[i]:
+                rows.append(f"{mark}{T:6.0f} {t.J[i]:8.4g} {t.T_powered_days[i]:7.0f} "
+                            f"{t.v_inf_km_s[i]:7.3f} {t.phase_deg[i]:5.0f} "
+                            f"{t.transfer_angle_deg[i]:6.0f}")
+            else:
+                rows.append(f"{mark}{T:6.0f}  — {escape(str(t.reason[i]))[:36]}")
+        rows.append("[dim]φ departure phase, θ transfer angle; [ ] step ●[/]")
+        self.query_one("#transfers-table", Static).update("\n".join(rows))
+        self._draw()
+
+    def _draw(self) -> None:
+        from textual_plotext import PlotextPlot
+
+        plot = self.query_one("#transfers-plot-J", PlotextPlot)
+        plt = plot.plt
+        plt.clear_data()
+        plt.clear_figure()
+        plt.title("J_H [m²/s³] against T_H [days] (log-log)")
+        t, req = self._table, self._request
+        self.series: list[str] = []  # what the J plot shows (for tests and help)
+        if t is not None:
+            plt.xscale("log")  # plotext's log axes need data
+            plt.yscale("log")
+            ok = np.asarray(t.converged) & np.isfinite(t.J) & (np.asarray(t.J) > 0)
+            if ok.any():
+                plt.plot(t.T_days[ok].tolist(), t.J[ok].tolist(), label="computed",
+                         marker="braille")
+                self.series.append("computed")
+                i = self._point
+                if ok[i]:
+                    plt.scatter([float(t.T_days[i])], [float(t.J[i])], marker="●")
+            table = _table_iv1(req)
+            if table is not None:
+                T = np.geomspace(table.T_min, table.T_max, 24)
+                J = heliocentric_requirement(req.target, req.kind, T).J_H
+                plt.plot(T.tolist(), np.asarray(J).tolist(), label="Table IV-1 fit",
+                         marker="dot")
+                self.series.append("Table IV-1 fit")
+        plot.refresh()
+        self._draw_path()
+
+    def _draw_path(self) -> None:
+        from textual_plotext import PlotextPlot
+
+        plot = self.query_one("#transfers-plot-path", PlotextPlot)
+        plt = plot.plt
+        plt.clear_data()
+        plt.clear_figure()
+        t = self._table
+        plt.title("path in the ecliptic plane [AU] (equal scale)")
+        if t is None:
+            plot.refresh()
+            return
+        phi = np.linspace(0.0, 2.0 * np.pi, 181)
+        for r, label in ((t.r0_au, "origin orbit"), (t.r1_au, "target orbit")):
+            plt.plot((r * np.cos(phi)).tolist(), (r * np.sin(phi)).tolist(), label=label,
+                     marker="dot")
+        res = t.results[self._point]
+        if res.converged and np.size(res.r_au):
+            x = res.r_au * np.cos(res.theta_rad)
+            y = res.r_au * np.sin(res.theta_rad)
+            plt.plot(x.tolist(), y.tolist(), label=f"T_H = {t.T_days[self._point]:.0f} d",
+                     marker="braille")
+            plt.scatter([float(x[-1])], [float(y[-1])], marker="●")
+        plt.scatter([0.0], [0.0], marker="☉")
+        # equal scale: braille dots are about square, a cell is 2 dots wide and 4 tall
+        r = 1.1 * max(t.r0_au, t.r1_au)
+        w, h = max(plot.size.width - 8, 10), max(plot.size.height - 4, 4)
+        aspect = (2.0 * w) / (4.0 * h)
+        plt.xlim(-r * max(aspect, 1.0), r * max(aspect, 1.0))
+        plt.ylim(-r * max(1.0 / aspect, 1.0), r * max(1.0 / aspect, 1.0))
+        plot.refresh()
+
+    # --- into the mission ----------------------------------------------------------------
+
+    def _target_values(self, req: SweepRequest) -> dict:
+        values = {"departure.planet": req.origin, "mission.heliocentric": req.kind}
+        if isinstance(req.target, str):
+            values["mission.target"] = req.target
+        else:
+            values.update({"mission.target": "orbit", "mission.target_radius_au": req.target})
+        return values
+
+    def _send(self, values: dict, clear: tuple[str, ...]) -> None:
+        from lowthrust_tui.app.screens.tables import UseTableRow
+
+        mission = getattr(self.app, "values", None)
+        if isinstance(mission, dict):  # fields the new source replaces: absent, not stale
+            for path in clear:
+                mission.pop(path, None)
+        self.app.post_message(UseTableRow(values))
+        if clear and hasattr(self.app, "cell_updates"):  # after the row: show them blank
+            self.app.call_later(setattr, self.app, "cell_updates", tuple(clear))
+
+    @on(Button.Pressed, "#transfers-use-fit")
+    def use_fit(self) -> None:
+        if self._table is None or not _fit_ok(self._table.fit):
+            self.say("No fit to use yet: run a sweep with at least two converged points.")
+            return
+        fit = self._table.fit
+        values = self._target_values(self._request)
+        values.update({"heliocentric.J_ref": fit.J_ref, "heliocentric.T_ref_days": fit.T_ref_days,
+                       "heliocentric.m": fit.m, "heliocentric.Tp_ref_days": fit.Tp_ref_days,
+                       "heliocentric.m_p": fit.m_p, "heliocentric.source": "auto",
+                       "heliocentric.thrust": self._request.thrust})
+        clear = () if isinstance(self._request.target, float) else ("mission.target_radius_au",)
+        self._send(values, clear)
+
+    @on(Button.Pressed, "#transfers-use-computed")
+    def use_computed(self) -> None:
+        try:
+            req = self._request or self.request()
+        except ValueError as exc:
+            self.say(f"[b]Refused[/]: {escape(str(exc))}")
+            return
+        values = self._target_values(req)
+        values.update({"heliocentric.source": "computed", "heliocentric.thrust": req.thrust})
+        clear = _FIT_PATHS + (() if isinstance(req.target, float)
+                              else ("mission.target_radius_au",))
+        self._send(values, clear)
+
+
+def _fit_ok(fit) -> bool:
+    return fit is not None and all(
+        math.isfinite(getattr(fit, k, math.nan)) for k in ("J_ref", "T_ref_days", "m",
+                                                           "Tp_ref_days", "m_p"))
+
+
+def _table_iv1(req: SweepRequest | None):
+    """Table IV-1's fit parameters for this case (from Earth), or None."""
+    if req is None or req.origin != "earth" or not isinstance(req.target, str):
+        return None
+    if not schema.table_has(req.target, req.kind):
+        return None
+    return heliocentric_requirement(req.target, req.kind, 1.0)
+
+
+#: the calculators hub's registry takes this screen class (it is not a CalculatorScreen)
+SCREEN_CLASS = TransfersScreen

@@ -1,0 +1,230 @@
+"""The Transfers screen (issue 9 item 9): sweep, progress, cancel, plots, use in mission."""
+
+from __future__ import annotations
+
+import threading
+import time
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from textual.widgets import Input, ProgressBar, Static
+
+from lowthrust_tui import computed
+from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.screens.transfers import TransfersScreen, parse_request
+from lowthrust_tui.engine import transfers
+
+from .conftest import SATURN, SIZE, pilot_test, settle
+
+
+def fake_table(delay=0.0, started: threading.Event | None = None):
+    """A deterministic stand-in for heliocentric_table (J ∝ T^-2, a half-turn path)."""
+    def table(origin, target, kind, T_days, thrust="variable", *, progress=None, **_):
+        T = np.asarray(T_days, dtype=float)
+        r0, r1 = transfers.resolve_radius_au(origin), transfers.resolve_radius_au(target)
+        results = []
+        for i in range(T.size):
+            if started is not None:
+                started.set()
+            time.sleep(delay)
+            s = np.linspace(0.0, 1.0, 50)
+            results.append(SimpleNamespace(converged=True, r_au=r0 + (r1 - r0) * s,
+                                           theta_rad=np.pi * s))
+            if progress is not None:
+                progress(i + 1, T.size)
+        J = 10.0 * (T / 300.0) ** -2.0
+        fit = transfers.fit_power_law(T, J, T.copy())
+        return SimpleNamespace(T_days=T, J=J, T_powered_days=T.copy(),
+                               v_inf_km_s=np.zeros_like(T), phase_deg=np.full_like(T, 40.0),
+                               transfer_angle_deg=np.full_like(T, 180.0),
+                               miss_km=np.ones_like(T), miss_m_s=np.zeros_like(T),
+                               converged=np.ones(T.shape, dtype=bool),
+                               reason=("",) * T.size, results=tuple(results), fit=fit,
+                               r0_au=r0, r1_au=r1)
+    return table
+
+
+@pytest.fixture
+def cache(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    computed.clear_memory_cache()
+    yield
+    computed.clear_memory_cache()
+
+
+async def open_transfers(pilot):
+    await settle(pilot)
+    await pilot.press("f8")
+    await pilot.pause()
+    await pilot.press("7")
+    await pilot.pause()
+    assert isinstance(pilot.app.screen, TransfersScreen)
+    return pilot.app.screen
+
+
+async def set_inputs(pilot, **values):
+    screen = pilot.app.screen
+    for key, value in values.items():
+        widget = screen.query_one(f"#transfers-{key}")
+        widget.value = value
+    await pilot.pause()
+
+
+async def wait_sweep(pilot, timeout=120.0):
+    screen = pilot.app.screen
+    start = time.monotonic()
+    while time.monotonic() - start < timeout:
+        await pilot.pause(0.05)
+        if not any(w.group == "transfers" and not w.is_finished for w in pilot.app.workers):
+            break
+    await pilot.pause()
+    return str(screen.query_one("#transfers-status", Static).render())
+
+
+def test_parse_request_refuses_with_one_line():
+    for args, words in ((("earth", "mars", "", "rendezvous", "variable", "300", "200", "5"),
+                         "above from"),
+                        (("earth", "earth", "", "rendezvous", "variable", "200", "300", "5"),
+                         "the target is the origin"),
+                        (("earth", "orbit", "0", "flyby", "variable", "200", "300", "5"),
+                         "target radius"),
+                        (("earth", "mars", "", "flyby", "variable", "200", "300", "2.5"),
+                         "whole number")):
+        with pytest.raises(ValueError, match=words):
+            parse_request(*args)
+    r = parse_request("earth", "orbit", "2.8", "flyby", "variable", "200", "800", "3")
+    assert r.target == 2.8 and r.T_days == pytest.approx((200.0, 400.0, 800.0))
+
+
+@pilot_test
+async def test_real_sweep_shows_fit_rows_and_both_plots(cache):
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, target="mars", kind="rendezvous", **{"from": "200"},
+                         to="400", points="4")
+        await pilot.press("ctrl+t")
+        status = await wait_sweep(pilot)
+        assert "Earth → Mars" in status and "4 of 4 converged" in status
+        assert "Ĵ_H" in status and "max error" in status
+        table = screen._table
+        direct = transfers.min_J_transfer("earth", "mars", float(table.T_days[1]))
+        assert table.J[1] == pytest.approx(direct.J, rel=1e-3)
+        rows = str(screen.query_one("#transfers-table", Static).render())
+        assert f"{table.J[0]:8.4g}".strip() in rows
+        bar = screen.query_one("#transfers-progress", ProgressBar)
+        assert bar.progress == bar.total == 4
+        assert not screen.query_one("#transfers-use-fit").disabled
+        await pilot.press("right_square_bracket")
+        assert "●" in rows
+
+
+@pilot_test
+async def test_table_iv1_fit_is_overlaid_where_it_has_the_target(cache, monkeypatch):
+    monkeypatch.setattr(transfers, "heliocentric_table", fake_table())
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)  # Saturn flyby from the mission
+        await pilot.press("ctrl+t")
+        await wait_sweep(pilot)
+        assert screen.series == ["computed", "Table IV-1 fit"]
+        await set_inputs(pilot, target="mars")
+        await pilot.press("ctrl+t")
+        await wait_sweep(pilot)
+        assert screen.series == ["computed"]
+
+
+@pilot_test
+async def test_sweep_cancels_between_points_and_the_app_stays_responsive(cache, monkeypatch):
+    started = threading.Event()
+    monkeypatch.setattr(transfers, "heliocentric_table", fake_table(0.3, started))
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, points="40")
+        await pilot.press("ctrl+t")
+        for _ in range(100):
+            await pilot.pause(0.02)
+            if started.is_set():
+                break
+        # responsive while it runs: typing into the form works
+        cell = screen.query_one("#transfers-points", Input)
+        cell.focus()
+        await pilot.press("end", "backspace", "3")
+        assert cell.value == "43"
+        assert not screen.query_one("#transfers-stop").disabled
+        await pilot.press("ctrl+x")
+        status = await wait_sweep(pilot, timeout=10.0)
+        assert "cancelled" in status
+        bar = screen.query_one("#transfers-progress", ProgressBar)
+        assert bar.progress < 40
+
+
+@pilot_test
+async def test_refused_inputs_say_why(cache):
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, points="abc")
+        await pilot.press("ctrl+t")
+        await pilot.pause()
+        assert "points: must be a number" in str(
+            screen.query_one("#transfers-status", Static).render())
+
+
+@pilot_test
+async def test_use_computed_sets_the_source_and_sizing_marks_J_H(cache, monkeypatch):
+    monkeypatch.setattr(transfers, "heliocentric_table", fake_table())
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await open_transfers(pilot)
+        await set_inputs(pilot, target="mars", kind="rendezvous")
+        await pilot.click("#transfers-use-computed")
+        await settle(pilot)
+        assert app.values["heliocentric.source"] == "computed"
+        assert app.values["mission.target"] == "mars"
+        assert app.values["mission.heliocentric"] == "rendezvous"
+        assert app.problem is None
+        await pilot.press("f5")
+        await settle(pilot)
+        label = app.screen.query_one(".row-trajectory-J_H .result-label")
+        assert "computed" in str(label.render())
+        assert app.report["trajectory"]["sources"]["J_H"].startswith("computed: Earth → Mars")
+
+
+@pilot_test
+async def test_use_fit_puts_the_constants_into_the_form(cache, monkeypatch):
+    monkeypatch.setattr(transfers, "heliocentric_table", fake_table())
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, target="mars", kind="flyby", **{"from": "150"}, to="600",
+                         points="5")
+        await pilot.press("ctrl+t")
+        await wait_sweep(pilot)
+        fit = screen._table.fit
+        await pilot.click("#transfers-use-fit")
+        await settle(pilot)
+        assert app.values["heliocentric.J_ref"] == pytest.approx(fit.J_ref)
+        assert app.values["heliocentric.m"] == pytest.approx(-2.0, abs=1e-9)
+        assert app.values["heliocentric.m_p"] == pytest.approx(1.0, abs=1e-9)
+        assert app.values["mission.target"] == "mars"
+        assert app.report["trajectory"]["sources"]["J_H"].startswith("own fit")
+
+
+def test_transfers_screen_snapshot(snap_compare, monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setattr(transfers, "heliocentric_table", fake_table())
+
+    async def run_before(pilot):
+        await open_transfers(pilot)
+        await set_inputs(pilot, points="6")
+        for widget in pilot.app.screen.query(Input):
+            widget.cursor_blink = False
+        await pilot.press("ctrl+t")
+        await wait_sweep(pilot)
+        pilot.app.screen.query_one("#transfers-go").focus()
+        await pilot.pause()
+
+    assert snap_compare(LowThrustApp(SATURN), terminal_size=SIZE, run_before=run_before)
