@@ -18,6 +18,7 @@ V∞ in km/s, αw in kg/kW, d in km/s.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import inspect
 import json
@@ -98,6 +99,7 @@ def _solver() -> Callable:
     return table
 
 
+@functools.cache
 def _fingerprint() -> str:
     """Program version + a hash of the transfer solvers' source (invalidates the disk cache)."""
     digest = hashlib.sha256(__version__.encode())
@@ -163,12 +165,17 @@ class ComputedCurve:
     def T_max_days(self) -> float:
         return float(self.T_days[-1])
 
-    def _interp(self, values: np.ndarray, T_days, log: bool = True) -> np.ndarray:
+    def __post_init__(self) -> None:
         from scipy.interpolate import PchipInterpolator
 
         x = np.log(self.T_days)
-        y = np.log(values) if log else values
-        spline = PchipInterpolator(x, y, extrapolate=False)
+        splines = {name: PchipInterpolator(x, np.log(getattr(self, name)), extrapolate=False)
+                   for name in ("J", "T_powered_days")}
+        splines["v_inf_km_s"] = PchipInterpolator(x, self.v_inf_km_s, extrapolate=False)
+        object.__setattr__(self, "_splines", splines)  # built once: the split calls often
+
+    def _interp(self, name: str, T_days, log: bool = True) -> np.ndarray:
+        spline = self._splines[name]
         t = np.asarray(T_days, dtype=float)
         with np.errstate(invalid="ignore", divide="ignore"):
             out = spline(np.log(np.where(t > 0, t, np.nan)))
@@ -177,15 +184,15 @@ class ComputedCurve:
 
     def J_H(self, T_days):
         """Heliocentric J_H [m²/s³] at trip time T_H [days] (NaN outside the span)."""
-        return self._interp(self.J, T_days)
+        return self._interp("J", T_days)
 
     def T_HP(self, T_days):
         """Heliocentric powered time T_HP [days] at trip time T_H [days]."""
-        return self._interp(self.T_powered_days, T_days)
+        return self._interp("T_powered_days", T_days)
 
     def v_inf(self, T_days):
         """Arrival V∞ [km/s] at T_H [days] (0 for a rendezvous)."""
-        return self._interp(self.v_inf_km_s, T_days, log=False)
+        return self._interp("v_inf_km_s", T_days, log=False)
 
 
 def _disk_path(case: _Case, fingerprint: str) -> Path:
