@@ -228,3 +228,41 @@ def test_transfers_screen_snapshot(snap_compare, monkeypatch, tmp_path):
         await pilot.pause()
 
     assert snap_compare(LowThrustApp(SATURN), terminal_size=SIZE, run_before=run_before)
+
+
+@pilot_test
+async def test_coast_linked_transfer_is_shown_with_its_path(cache, monkeypatch):
+    import importlib.util
+    import sys
+
+    calls = []
+    if importlib.util.find_spec("lowthrust_tui.engine.coast_linked") is None:
+        def fake(rho2, alpha, steering="tangential"):
+            calls.append((rho2, alpha, steering))
+            s = np.linspace(0.0, 1.0, 30)
+            return SimpleNamespace(
+                feasible=True, reason="", rho2=rho2, char_velocity=0.18, hohmann=0.1816,
+                tau_a=1.0, tau_b=2.0, tau_2=3.0, theta_a_deg=10.0, theta_b_deg=150.0,
+                theta_2_deg=180.0, E_ab=0.8, h_ab=1.1, rho_a=1.05, rho_b=1.45,
+                rho=1.0 + (rho2 - 1.0) * s, theta_rad=np.pi * s,
+                segment=np.where(s < 0.2, 1, np.where(s > 0.8, 2, 0)))
+        monkeypatch.setitem(sys.modules, "lowthrust_tui.engine.coast_linked",
+                            SimpleNamespace(coast_linked_transfer=fake))
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, target="mars", alpha="0.1")
+        screen.coast_linked()
+        await pilot.pause()
+        text = str(screen.query_one("#transfers-al", Static).render())
+        from lowthrust_tui.engine import PLANETS
+
+        rho2 = PLANETS["mars"].distance_au / PLANETS["earth"].distance_au
+        assert f"ρ₂ = {rho2:.4f}" in text and "ατ_p" in text and "Hohmann" in text
+        if calls:
+            assert calls == [(pytest.approx(rho2), 0.1, "tangential")]
+        else:  # the real one: the screen shows its numbers
+            from lowthrust_tui.engine.coast_linked import coast_linked_transfer
+
+            assert f"{coast_linked_transfer(rho2, 0.1).char_velocity:.5f}" in text
+        assert screen._al is not None

@@ -65,6 +65,7 @@ _TARGETS = _ORIGINS + (("Circular orbit (AU)", "orbit"),)
 _DAYS = schema.NumberRange(10.0, 20000.0)
 _POINTS = schema.NumberRange(2, 60)
 _RADIUS = schema.NumberRange(0.05, 100.0)
+_ALPHA = schema.NumberRange(0.0, 10.0, min_exclusive=True)
 _FIT_PATHS = tuple(f"heliocentric.{k}" for k in schema.FIT_GROUPS["heliocentric"])
 
 
@@ -165,6 +166,7 @@ class TransfersScreen(Screen):
         self._table = None
         self._request: SweepRequest | None = None
         self._point = 0
+        self._al = None  # the last Auelmann-Lane transfer shown (drawn instead of a point)
 
     # --- layout --------------------------------------------------------------------------
 
@@ -203,9 +205,14 @@ class TransfersScreen(Screen):
                 with Horizontal(classes="transfers-buttons"):
                     yield Button("Use fit", id="transfers-use-fit", disabled=True, compact=True)
                     yield Button("Use computed", id="transfers-use-computed", compact=True)
+                yield from self._row("A-L α", Input("0.1", compact=True, id="transfers-alpha"))
+                with Horizontal(classes="transfers-buttons"):
+                    yield Button("Coast-linked (Auelmann-Lane)", id="transfers-al-go",
+                                 compact=True)
                 yield ProgressBar(total=1, show_eta=False, id="transfers-progress")
                 yield Static("Set the case and press Sweep (ctrl+t).", id="transfers-status")
                 yield Static("", id="transfers-table")
+                yield Static("", id="transfers-al")
             with Vertical(id="transfers-plots"):
                 yield PlotextPlot(id="transfers-plot-J")
                 yield PlotextPlot(id="transfers-plot-path")
@@ -331,6 +338,7 @@ class TransfersScreen(Screen):
                      + ("; the last results stay." if self._table is not None else "."))
             return
         self._table, self._request = message.table, message.request
+        self._al = None
         good = np.flatnonzero(np.asarray(self._table.converged))
         self._point = int(good[len(good) // 2]) if good.size else 0
         fit = self._table.fit
@@ -343,6 +351,7 @@ class TransfersScreen(Screen):
     def action_step(self, step: int) -> None:
         if self._table is not None:
             self._point = (self._point + step) % len(self._table.T_days)
+            self._al = None
             self._show()
 
     # --- results -------------------------------------------------------------------------
@@ -414,6 +423,9 @@ class TransfersScreen(Screen):
         plt.clear_figure()
         t = self._table
         plt.title("path in the ecliptic plane [AU] (equal scale)")
+        if self._al is not None:
+            self._draw_coast_linked(plt, plot)
+            return
         if t is None:
             plot.refresh()
             return
@@ -428,14 +440,75 @@ class TransfersScreen(Screen):
             plt.plot(x.tolist(), y.tolist(), label=f"T_H = {t.T_days[self._point]:.0f} d",
                      marker="braille")
             plt.scatter([float(x[-1])], [float(y[-1])], marker="●")
+        self._finish_path(plt, plot, max(t.r0_au, t.r1_au))
+
+    def _draw_coast_linked(self, plt, plot) -> None:
+        res, r0 = self._al
+        phi = np.linspace(0.0, 2.0 * np.pi, 181)
+        for r, label in ((r0, "origin orbit"), (r0 * res.rho2, "target orbit")):
+            plt.plot((r * np.cos(phi)).tolist(), (r * np.sin(phi)).tolist(), label=label,
+                     marker="dot")
+        seg = np.asarray(res.segment)
+        x = r0 * np.asarray(res.rho) * np.cos(res.theta_rad)
+        y = r0 * np.asarray(res.rho) * np.sin(res.theta_rad)
+        for code, label in ((1, "burn 1"), (0, "coast"), (2, "burn 2")):
+            part = seg == code
+            if part.any():
+                plt.plot(x[part].tolist(), y[part].tolist(), label=label, marker="braille")
+        self._finish_path(plt, plot, r0 * max(1.0, res.rho2))
+
+    def _finish_path(self, plt, plot, r_max: float) -> None:
         plt.scatter([0.0], [0.0], marker="☉")
         # equal scale: braille dots are about square, a cell is 2 dots wide and 4 tall
-        r = 1.1 * max(t.r0_au, t.r1_au)
+        r = 1.1 * r_max
         w, h = max(plot.size.width - 8, 10), max(plot.size.height - 4, 4)
         aspect = (2.0 * w) / (4.0 * h)
         plt.xlim(-r * max(aspect, 1.0), r * max(aspect, 1.0))
         plt.ylim(-r * max(1.0 / aspect, 1.0), r * max(1.0 / aspect, 1.0))
         plot.refresh()
+
+    # --- Auelmann-Lane coast-linked transfer (companion report, Section 2) ------------------
+
+    @on(Button.Pressed, "#transfers-al-go")
+    def coast_linked(self) -> None:
+        """Two tangential constant-acceleration burns linked by a coast between the origin's
+        and the target's circular orbits (ρ₂ = r_T/r_0), α = f r_0²/μ_Sun."""
+        import importlib
+
+        from lowthrust_tui.engine.transfers import resolve_radius_au
+
+        out = self.query_one("#transfers-al", Static)
+        try:
+            module = importlib.import_module("lowthrust_tui.engine.coast_linked")
+            solve = module.coast_linked_transfer
+        except (ImportError, AttributeError):
+            out.update("Coast-linked transfers (Auelmann-Lane) are not available in this "
+                       "build.")
+            return
+        try:
+            req = self.request()
+            alpha = _ALPHA.parse(self._value("alpha"))
+        except ValueError as exc:
+            out.update(f"[b]Refused[/]: {escape(str(exc))}")
+            return
+        r0 = resolve_radius_au(req.origin)
+        rho2 = resolve_radius_au(req.target) / r0
+        res = solve(rho2, alpha, "tangential")
+        if not res.feasible:
+            out.update(f"[b]Coast-linked[/] ρ₂ = {rho2:.4f}, α = {alpha:g}: "
+                       f"{escape(res.reason)}")
+            self._al = None
+        else:
+            out.update(
+                f"[b]Coast-linked[/] (tangential) ρ₂ = {rho2:.4f}, α = {alpha:g}\n"
+                f"ατ_p = {res.char_velocity:.5f} (Hohmann {res.hohmann:.5f})\n"
+                f"τ_a {res.tau_a:.4f}  τ_b {res.tau_b:.4f}  τ₂ {res.tau_2:.4f}\n"
+                f"θ_a {res.theta_a_deg:.2f}°  θ_b {res.theta_b_deg:.2f}°  "
+                f"θ₂ {res.theta_2_deg:.2f}°\n"
+                f"E_ab {res.E_ab:.5f}  h_ab {res.h_ab:.5f}  ρ_a {res.rho_a:.4f}  "
+                f"ρ_b {res.rho_b:.4f}\n[dim]units of the origin orbit: r_0, 1/n_0, μ/r_0[/]")
+            self._al = (res, r0)
+        self._draw_path()
 
     # --- into the mission ----------------------------------------------------------------
 
