@@ -14,6 +14,7 @@ from lowthrust_tui.app.screens import escape as escape_screen
 from lowthrust_tui.app.screens import offsets as offsets_screen
 from lowthrust_tui.app.screens import orbit_transfer as transfer_screen
 from lowthrust_tui.app.screens import spirals as spirals_screen
+from lowthrust_tui.app.screens import transfers as transfers_screen
 from lowthrust_tui.app.screens.approach import ApproachScreen
 from lowthrust_tui.app.screens.calculators import (
     CALCULATOR_MODULES,
@@ -81,7 +82,7 @@ def test_screen_infos():
 
     assert calculators.SCREEN_INFO["name"] == "calculators"
     modules = (spirals_screen, transfer_screen, offsets_screen, approach_screen,
-               escape_screen, capture_screen)
+               escape_screen, capture_screen, transfers_screen)
     assert [m.__name__ for m in modules] == list(CALCULATOR_MODULES)
     names = set()
     for module in modules:

@@ -34,7 +34,7 @@ __all__ = ["SCREEN_INFO", "TransfersScreen", "SweepRequest", "parse_request"]
 SCREEN_INFO = {
     "name": "transfers",
     "title": "Transfers",
-    "key": "",
+    "key": "7",  # its digit on the calculators hub (F8)
     "help": "Computed minimum-J heliocentric transfers between circular orbits for any "
             "target: J against T beside Table IV-1's fit, the power-law fit for a mission "
             "file, the trajectory drawn; 'use in mission' sends it to the sizing form.",
