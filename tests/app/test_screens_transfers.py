@@ -253,6 +253,10 @@ async def test_coast_linked_transfer_is_shown_with_its_path(cache, monkeypatch):
         screen = await open_transfers(pilot)
         await set_inputs(pilot, target="mars", alpha="0.1")
         screen.coast_linked()
+        for _ in range(400):
+            await pilot.pause(0.05)
+            if not any(w.group == "coast-linked" and not w.is_finished for w in app.workers):
+                break
         await pilot.pause()
         text = str(screen.query_one("#transfers-al", Static).render())
         from lowthrust_tui.engine import PLANETS

@@ -493,7 +493,21 @@ class TransfersScreen(Screen):
             return
         r0 = resolve_radius_au(req.origin)
         rho2 = resolve_radius_au(req.target) / r0
-        res = solve(rho2, alpha, "tangential")
+        out.update(f"Coast-linked ρ₂ = {rho2:.4f}, α = {alpha:g}: computing…")
+        self._coast_linked(solve, rho2, alpha, r0)
+
+    @work(thread=True, exclusive=True, group="coast-linked")
+    def _coast_linked(self, solve, rho2: float, alpha: float, r0: float) -> None:
+        try:
+            res = solve(rho2, alpha, "tangential")  # 0.05-1 s: off the UI thread
+        except (ValueError, ArithmeticError) as exc:  # an answer, not a traceback
+            from types import SimpleNamespace
+
+            res = SimpleNamespace(feasible=False, reason=str(exc))
+        self.app.call_from_thread(self._show_coast_linked, res, rho2, alpha, r0)
+
+    def _show_coast_linked(self, res, rho2: float, alpha: float, r0: float) -> None:
+        out = self.query_one("#transfers-al", Static)
         if not res.feasible:
             out.update(f"[b]Coast-linked[/] ρ₂ = {rho2:.4f}, α = {alpha:g}: "
                        f"{escape(res.reason)}")
