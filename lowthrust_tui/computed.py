@@ -238,6 +238,9 @@ def _solve_nodes(case: _Case, ks: list[int]) -> dict[int, tuple]:
         res = table(case.origin, case.target, case.kind, T, **kwargs)
     except (NotImplementedError, ValueError) as exc:  # no such solver / case: say so
         raise CurveUnavailable(str(exc)) from None
+    except ImportError as exc:  # a solver dependency missing from this installation
+        raise CurveUnavailable(f"{case.thrust}-thrust transfers need the Python package "
+                               f"{exc.name or exc}, which is not installed") from None
     J = np.asarray(res.J, dtype=float).ravel()
     Tp = np.asarray(res.T_powered_days, dtype=float).ravel()
     vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()

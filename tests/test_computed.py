@@ -207,3 +207,13 @@ def test_schema_targets_cover_the_planet_table():
         {"heliocentric": {"source": "computed", "J_ref": 1.0}},
     ):
         assert schema.cross_check(problem), problem
+
+
+def test_a_missing_solver_dependency_is_a_reason(fake, monkeypatch):
+    def table(*args, **kwargs):
+        raise ModuleNotFoundError("No module named 'casadi'", name="casadi")
+
+    monkeypatch.setattr(transfers, "heliocentric_table", table)
+    r = solve(SATURN + '[heliocentric]\nsource = "computed"\n')
+    assert not r.variations["A"]["feasible"]
+    assert any("need the Python package casadi" in w for w in r.warnings)

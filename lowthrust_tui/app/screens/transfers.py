@@ -319,7 +319,12 @@ class TransfersScreen(Screen):
             self.post_message(SweepFinished(seq, request, None, "cancelled"))
             return
         except (ValueError, NotImplementedError) as exc:
-            self.post_message(SweepFinished(seq, request, None, str(exc)))
+            self.post_message(SweepFinished(seq, request, None, f"refused: {exc}"))
+            return
+        except ImportError as exc:  # a solver dependency missing from this installation
+            self.post_message(SweepFinished(seq, request, None, f"refused: {request.thrust}-"
+                                            f"thrust transfers need {exc.name or exc}, which "
+                                            "is not installed"))
             return
         self.post_message(SweepFinished(seq, request, table))
 
