@@ -242,3 +242,46 @@ def test_constant_thrust_without_its_solver_is_an_error_not_a_number():
             min_J_transfer("earth", "mars", 300.0, thrust="constant")
     else:
         pytest.skip("the constant-thrust solver is present")
+
+
+def test_transfers_module_is_pure_and_lazy():
+    """engine.transfers imports neither Textual/Rich nor scipy at import time."""
+    import subprocess
+    import sys
+
+    code = ("import sys, lowthrust_tui.engine.transfers; "
+            "print(','.join(m for m in ('textual', 'rich', 'scipy.integrate') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == ""
+
+
+@pytest.mark.parametrize("r1,T_days", [(0.72333566, 1460.0), (0.9, 1000.0),
+                                       (0.38709927, 1400.0)])
+def test_many_revolutions_approach_the_quasi_circular_limit(r1, T_days):
+    """Independent limit (Edelbaum's quasi-circular spiral, coplanar): with many
+    revolutions the optimum acceleration is tangential and constant, a = Δv/T with
+    Δv = |√(μ/r0) − √(μ/r1)|, so J → Δv²/T from above."""
+    r = min_J_transfer(1.0, r1, T_days)
+    dv_m_s = tr.VU_KM_S * abs(1.0 - 1.0 / math.sqrt(r1)) * 1e3
+    ratio = r.J / (dv_m_s**2 / (T_days * 86400.0))
+    assert r.transfer_angle_deg > 2.5 * 360.0
+    assert 1.0 < ratio < 1.006
+
+
+def test_quasi_circular_limit_error_shrinks_with_revolutions():
+    dv_m_s = tr.VU_KM_S * abs(1.0 - 1.0 / math.sqrt(1.2)) * 1e3
+    ratios = [min_J_transfer(1.0, 1.2, T).J / (dv_m_s**2 / (T * 86400.0))
+              for T in (365.0, 730.0, 1460.0)]
+    assert ratios[0] > ratios[1] > ratios[2] > 1.0
+
+
+@pytest.mark.parametrize("a,b,T_days", [("mars", "jupiter", 600.0), ("venus", 1.3, 400.0)])
+def test_rendezvous_is_time_reversible(a, b, T_days):
+    """Run backwards, a rendezvous B → A is the mirror of A → B (same J, same angle): a
+    check of the costate equations and the free-phase condition between any two bodies."""
+    ab = min_J_transfer(a, b, T_days)
+    ba = min_J_transfer(b, a, T_days)
+    assert ab.converged and ba.converged
+    assert ba.J == pytest.approx(ab.J, rel=1e-5)
+    assert ba.transfer_angle_deg == pytest.approx(ab.transfer_angle_deg, abs=0.01)
