@@ -85,6 +85,8 @@ TRAJECTORY_QUANTITIES: tuple[Quantity, ...] = (
              "Table IV-3 fit"),
     Quantity("J", "J", "total J", "m²/s³", ".4f",
              "Mission trajectory characteristic J = J_D + J_H + J_C [m²/s³]"),
+    Quantity("v_inf_km_s", "V∞", "arrival hyperbolic excess speed", "km/s", ".3f",
+             "Arrival speed relative to the target of a computed flyby", "Fig. IV-3"),
 )
 
 #: the propulsion-system quantities every variation may report, keyed by name
@@ -130,7 +132,7 @@ SECTION_TITLES: dict[str, str] = {
     "mission": "Mission",
     "departure": "Departure",
     "arrival": "Arrival",
-    "heliocentric": "Heliocentric fit (optional)",
+    "heliocentric": "Heliocentric transfer",
     "powerplant": "Power plant",
     "thruster": "Thruster",
     "vehicle": "Vehicle",

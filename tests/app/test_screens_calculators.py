@@ -6,6 +6,7 @@ import math
 
 import pytest
 from textual.app import App
+from textual.screen import Screen
 from textual.widgets import Input, Select
 
 from lowthrust_tui.app.screens.calculators import CALCULATORS, CalculatorsScreen
@@ -15,6 +16,7 @@ from lowthrust_tui.app.screens.calculators import escape as escape_screen
 from lowthrust_tui.app.screens.calculators import offsets as offsets_screen
 from lowthrust_tui.app.screens.calculators import orbit_transfer as transfer_screen
 from lowthrust_tui.app.screens.calculators import spirals as spirals_screen
+from lowthrust_tui.app.screens.calculators import transfers as transfers_screen
 from lowthrust_tui.app.screens.calculators.approach import ApproachScreen
 from lowthrust_tui.app.screens.calculators.base import CalculatorScreen
 from lowthrust_tui.app.screens.calculators.capture import CaptureScreen
@@ -76,12 +78,15 @@ def assert_cell(app, cell_id: str, expected: float, rel: float = 1e-4) -> None:
 
 def test_the_registry_names_each_calculator_once():
     modules = (spirals_screen, transfer_screen, offsets_screen, approach_screen,
-               escape_screen, capture_screen)
+               escape_screen, capture_screen, transfers_screen)
     assert [e.target.partition(":")[0] for e in CALCULATORS] == [m.__name__ for m in modules]
     assert len({e.name for e in CALCULATORS}) == len(CALCULATORS)
     for entry in CALCULATORS:
         assert entry.title and entry.description and entry.key
         screen = entry.load()
+        if entry.name == "transfers":  # a screen of its own: a sweep, two plots, no form
+            assert issubclass(screen, Screen)
+            continue
         assert issubclass(screen, CalculatorScreen) and screen.NAME == entry.name
 
 

@@ -52,7 +52,8 @@ def test_inside_the_range_the_numbers_pass_through_unchanged():
 
 
 def test_the_dimensional_options_keep_their_rules():
-    with pytest.raises(UsageError, match=r"--mu-km3-s2 must lie in 0\.0001 <= value <= 1e\+12 km³/s², got -5"):
+    rule = r"0\.0001 <= value <= 1e\+12 km³/s²"
+    with pytest.raises(UsageError, match=rf"--mu-km3-s2 must lie in {rule}, got -5"):
         cmd._inputs(_args("--mu-km3-s2", "-5", "--v-inf", "1"))
     with pytest.raises(UsageError, match="--v-inf must not be negative"):
         cmd._inputs(_args("--planet", "mars", "--v-inf", "-1"))

@@ -43,6 +43,11 @@ CALCULATORS: tuple[ScreenEntry, ...] = (
                 "Guided low-thrust capture from zero energy at (ρc, φc) into the circular "
                 "orbit with the steering law 4-14 (gain K1, constraint 4-10), beside pure "
                 "negative-tangential thrust; ατ, time, final eccentricity; the path plotted."),
+    ScreenEntry("transfers", "shift+f10", "Transfers", f"{_HERE}.transfers:TransfersScreen",
+                "Computed minimum-J heliocentric transfers between circular orbits for any "
+                "target: J against T beside Table IV-1's fit, the power-law fit for a mission "
+                "file, the trajectory drawn; 'use in mission' sends it to the sizing form; "
+                "Auelmann-Lane coast-linked transfers."),
 )
 
 
