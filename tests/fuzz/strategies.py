@@ -100,7 +100,10 @@ def make_consistent(mission: dict) -> dict:
         complete[section].update(body)
     if schema.cross_check(complete):
         mission.setdefault("mission", {})["heliocentric"] = "rendezvous"
-        mission["mission"]["target"] = "saturn"
+        departure = str(complete["departure"].get("planet", "earth")).casefold()
+        mission["mission"]["target"] = "jupiter" if departure == "saturn" else "saturn"
+        mission["mission"].pop("target_radius_au", None)  # only with target = "orbit"
+        mission.get("heliocentric", {}).pop("source", None)  # auto: Table IV-1 has it
         if complete["mission"]["kind"] == "orbit-transfer":
             rho_0 = complete["departure"]["parking_radius"]
             mission.setdefault("arrival", {})["parking_radius"] = (

@@ -157,6 +157,8 @@ def test_sweep_over_each_whole_range_answers(field):
     preset = "saturn-flyby-snap50"
     if field.section in schema.FIT_GROUPS:
         pytest.skip("an own fit constant needs its group (refused, tested in the fuzz)")
+    if field.path == "mission.target_radius_au":
+        pytest.skip("a target radius needs target = 'orbit' (refused on the Saturn preset)")
     run = run_in_process(["sweep", preset, "--field", field.path,
                           "--values", ",".join(repr(float(v)) for v in values), "--json"])
     run.check()
