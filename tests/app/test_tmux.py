@@ -115,12 +115,13 @@ def _burst(session: str, *keys: str) -> None:
     _tmux("send-keys", "-t", session, *keys)
 
 
-def _cell(session: str, label: str) -> str:
-    """The text in the value column of the form row labelled ``label``."""
+def _cell(session: str, label: str) -> str | None:
+    """The text in the value column of the form row labelled ``label`` (None while the row is
+    not on screen, e.g. while the form scrolls to the focused row)."""
     for line in _tmux("capture-pane", "-p", "-t", session).splitlines():
         if label[:20] in line[8:35]:
             return line[35:52].strip()
-    raise AssertionError(f"no row {label!r}")
+    return None
 
 
 def _wait_cell(session: str, label: str, text: str, timeout: float = 15.0) -> None:
@@ -131,6 +132,8 @@ def _wait_cell(session: str, label: str, text: str, timeout: float = 15.0) -> No
         if seen == text:
             return
         time.sleep(0.1)
+    if seen is None:
+        raise AssertionError(f"no row {label!r}")
     raise AssertionError(f"{label}: {seen!r}, typed {text!r}")
 
 

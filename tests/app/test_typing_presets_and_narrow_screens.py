@@ -1,4 +1,5 @@
-"""QA regressions found by using the app as a mission analyst would (tmux, then Pilot)."""
+"""Saving and quitting with a value still being typed, shipped presets never saved over, and
+the values on screen at 80 columns."""
 
 from __future__ import annotations
 
