@@ -50,6 +50,11 @@ def specific_impulse_s(C_km_s):
     return C_km_s * 1000.0 / STANDARD_GRAVITY_M_S2
 
 
+def history_field():
+    """A dataclass field for a result's history array: empty by default, left out of repr."""
+    return dataclasses.field(repr=False, default_factory=lambda: np.empty(0))
+
+
 class EngineResult:
     """Mixin for the engine's frozen result dataclasses."""
 

@@ -33,12 +33,12 @@ from __future__ import annotations
 import functools
 import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from importlib import resources
 
 import numpy as np
 
-from ._common import EngineResult
+from ._common import EngineResult, history_field
 
 __all__ = [
     "COAST_LINKED_STEERINGS",
@@ -212,14 +212,14 @@ class CoastLinkedTransfer(EngineResult):
     miss_v: float
     feasible: bool
     reason: str
-    tau: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    rho: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    theta_rad: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    segment: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    E1: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    h1: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    E2: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    h2: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    tau: np.ndarray = history_field()
+    rho: np.ndarray = history_field()
+    theta_rad: np.ndarray = history_field()
+    segment: np.ndarray = history_field()
+    E1: np.ndarray = history_field()
+    h1: np.ndarray = history_field()
+    E2: np.ndarray = history_field()
+    h2: np.ndarray = history_field()
 
 
 def _steering(steering, angles_deg):

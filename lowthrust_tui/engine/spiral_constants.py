@@ -31,12 +31,12 @@ the gravity mu/R_c^2 at the circular orbit, Vc/C the circular speed over the exh
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
-from ._common import EngineResult
+from ._common import EngineResult, history_field
 
 __all__ = [
     "EdelbaumConstants",
@@ -127,9 +127,9 @@ class EdelbaumConstants(EngineResult):
     switch_to_escape: float
     switch_Y: float
     Z: float
-    W: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    X: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    Y: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    W: np.ndarray = history_field()
+    X: np.ndarray = history_field()
+    Y: np.ndarray = history_field()
 
 
 @lru_cache(maxsize=32)
@@ -314,9 +314,9 @@ class MelbourneGammaFit(EngineResult):
     max_printed_error: float
     v_c_over_C: float
     method: str
-    A0: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    Gamma: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    Gamma_printed: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    A0: np.ndarray = history_field()
+    Gamma: np.ndarray = history_field()
+    Gamma_printed: np.ndarray = history_field()
 
 
 def melbourne_gamma_fit(

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._common import EngineResult
+from ._common import EngineResult, history_field
 
 __all__ = [
     "TransferResult", "TransferTable", "PowerLawFit", "min_J_transfer", "heliocentric_table",
@@ -131,11 +131,11 @@ class TransferResult(EngineResult):
     n_coasts: int = 0
     C_km_s: float = float("nan")
     mu_w: float = float("nan")
-    t_days: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
-    r_au: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
-    theta_rad: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
-    a_m_s2: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
-    steer_rad: np.ndarray = field(default_factory=lambda: np.empty(0), repr=False)
+    t_days: np.ndarray = history_field()
+    r_au: np.ndarray = history_field()
+    theta_rad: np.ndarray = history_field()
+    a_m_s2: np.ndarray = history_field()
+    steer_rad: np.ndarray = history_field()
 
 
 # --------------------------------------------------------------------------------------

@@ -36,11 +36,11 @@ The run, as in the report's Fig. 5-1:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
-from ._common import EngineResult
+from ._common import EngineResult, history_field
 from .planets import get_planet
 
 __all__ = ["TransitionArrival", "transition_arrival", "jacobi_energy"]
@@ -141,15 +141,15 @@ class TransitionArrival(EngineResult):
     rho_final_km: float
     converged: bool
     reason: str
-    tau: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    xi: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    eta: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    H: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    phase: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    xi_massless: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    eta_massless: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    locus_xi: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
-    locus_eta: np.ndarray = field(repr=False, default_factory=lambda: np.empty(0))
+    tau: np.ndarray = history_field()
+    xi: np.ndarray = history_field()
+    eta: np.ndarray = history_field()
+    H: np.ndarray = history_field()
+    phase: np.ndarray = history_field()
+    xi_massless: np.ndarray = history_field()
+    eta_massless: np.ndarray = history_field()
+    locus_xi: np.ndarray = history_field()
+    locus_eta: np.ndarray = history_field()
 
 
 def _approach_start(alpha, tau_approach):
