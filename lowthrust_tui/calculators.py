@@ -250,7 +250,8 @@ ESCAPE_PLOTS = {
 }
 
 ESCAPE_PARAMS = (
-    Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
+    # from 1e-5 (the handbook's ion-propulsion values): the secular spiral below 2e-4
+    Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-5, maximum=10.0,
           help="Thrust acceleration over the gravity of the circular orbit."),
     Param("steering", "", "Steering",
           choices=(("tangential", "tangential"), ("circumferential", "circumf."),
@@ -273,6 +274,7 @@ CAPTURE_PLOTS = {
 }
 
 CAPTURE_PARAMS = (
+    # from 1e-4: the guidance is integrated over every revolution (no secular form)
     Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
           help="Thrust acceleration over the gravity of the final circular orbit."),
     Param("rho_c", "ρc", "Capture radius", "r", 8.78, minimum=0.0, min_exclusive=True,

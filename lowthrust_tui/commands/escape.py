@@ -28,15 +28,16 @@ from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.quantities import format_value, json_safe
 
 # alpha = thrust acceleration / gravity of the circular orbit. The handbook expects 1e-5 to
-# 1e-3 of g for advanced electric systems (Sec. IV), but each escape is integrated exactly
-# (DOP853, rtol 1e-10) over ~0.04/alpha revolutions: at 1e-5 (4000 revolutions) one run
-# takes 4-15 s of CPU, at 1e-4 (400) under 1.5 s. The calculator therefore starts at 1e-4,
-# where Perkins' similarity (alpha rho_E^2, alpha^-1/4 v_E, phi_E nearly constant for
-# alpha < 1e-2) already carries the results to smaller alpha. 100 is a high-thrust burn.
-ALPHA_RANGE = (1e-4, 100.0)
-# --sensitivities integrates 11 escape spirals (their cost grows as 1/alpha: 0.2-0.3 s each
-# at 1e-4); below this alpha they follow Perkins' similarity instead (see the error message)
-SENSITIVITY_ALPHA_MIN = 2e-4
+# 1e-3 of g for advanced electric systems (Sec. IV); 100 is a high-thrust burn. Below
+# alpha = 2e-4 (engine SECULAR_ALPHA) the escape runs on the secular spiral and integrates
+# only the last revolutions, so 1e-5 (4000 revolutions) answers in milliseconds, the 11
+# spirals of --sensitivities included.
+ALPHA_RANGE = (1e-5, 100.0)
+# the capture guidance (4-14) is integrated from the capture point to the circular orbit:
+# ~1 s at 1e-4 (400 revolutions), ten times that at 1e-5; it has no secular form here
+CAPTURE_ALPHA_RANGE = (1e-4, 100.0)
+# below SECULAR_ALPHA a coast is followed by the integration of every revolution left
+COAST_MAX_REVOLUTIONS_LEFT = 300.0
 HOHMANN_RHO2_RANGE = (1e-3, 1e4)  # final / initial orbit radius
 
 
@@ -108,12 +109,6 @@ def _escape_payload(args) -> dict:
     from ..engine import escape as esc
 
     alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
-    if args.sensitivities and alpha < SENSITIVITY_ALPHA_MIN:
-        raise UsageError(
-            f"--sensitivities needs --alpha >= {SENSITIVITY_ALPHA_MIN:g} (it integrates 11 "
-            f"spirals); below it Perkins' similarity gives d ln rho = -1/2, d ln v = 1/4, "
-            f"d ln phi = 0, d ln theta ~ -1 per d ln alpha"
-        )
     if args.steering not in esc.STEERINGS:
         raise UsageError(
             f"--steering must be one of {', '.join(esc.STEERINGS)}, got {args.steering!r}"
@@ -135,6 +130,13 @@ def _escape_payload(args) -> dict:
             raise UsageError(
                 f"--coast-at-rev must be below the {result.revolutions:.2f} revolutions to escape"
             )
+        left = result.revolutions - rev if result.feasible else math.inf
+        if alpha < esc.SECULAR_ALPHA and left > COAST_MAX_REVOLUTIONS_LEFT:
+            raise UsageError(
+                f"--coast-at-rev must be within the last {COAST_MAX_REVOLUTIONS_LEFT:g} "
+                f"revolutions (>= {result.revolutions - COAST_MAX_REVOLUTIONS_LEFT:.0f} of "
+                f"{result.revolutions:.1f}) for --alpha below {esc.SECULAR_ALPHA:g}"
+            )
         out["coast"] = esc.coast_corrected_escape(alpha, dtheta, rev, args.steering).as_dict()
     if args.hohmann_rho2 is not None:
         rho2 = _number(args.hohmann_rho2, "--hohmann-rho2", *HOHMANN_RHO2_RANGE)
@@ -145,7 +147,7 @@ def _escape_payload(args) -> dict:
 def _capture_payload(args) -> dict:
     from ..engine import capture as cap
 
-    alpha = _number(args.alpha, "--alpha", *ALPHA_RANGE)
+    alpha = _number(args.alpha, "--alpha with --capture", *CAPTURE_ALPHA_RANGE)
     if args.rho_c is None or args.phi_c_deg is None:
         raise UsageError("--capture needs --rho-c and --phi-c-deg")
     rho_c = _number(args.rho_c, "--rho-c", 0.0, 1e4, open_lo=True)

@@ -13,7 +13,9 @@ direction beta from the velocity and psi = phi - beta from the outward radial
 What is here:
 
 * :func:`escape_spiral` - numerical integration of Eqs. (3-4)-(3-7) from the circular orbit
-  to zero energy (the reference), tangential, circumferential or fixed-angle steering;
+  to zero energy (the reference), tangential, circumferential or fixed-angle steering; below
+  alpha = 2e-4 (thousands of revolutions) the secular spiral of :func:`slow_spiral` carries
+  the orbit to alpha rho^2 = 2e-3 and the integration does only the last revolutions;
 * the analytic approximations beside it: :func:`series_char_velocity` (Anthony/Benney/Lawden,
   Eqs. 3-16 ... 3-18), :func:`johnson_stumpf_char_velocity` (Eq. 3-33), :func:`zee_spiral`
   (Eqs. 3-50 ... 3-54), and :func:`escape_comparison` with their errors;
@@ -30,7 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
 
@@ -42,6 +44,10 @@ __all__ = [
     "STEERINGS",
     "EscapeSpiral",
     "escape_spiral",
+    "SECULAR_ALPHA",
+    "SECULAR_SWITCH",
+    "SlowSpiral",
+    "slow_spiral",
     "EscapeTrajectory",
     "escape_trajectory",
     "series_char_velocity",
@@ -130,11 +136,18 @@ def _asymptote_deg(v, phi, rho, theta) -> float:
 
 
 @lru_cache(maxsize=512)
-def _escape_point(alpha: float, psi: float | None, max_char_velocity: float):
-    """(tau, v, phi, rho, theta, asymptote_deg, code) at zero energy; code 0 = escaped."""
+def _escape_point(alpha: float, psi: float | None, max_char_velocity: float,
+                  method: str = "integration"):
+    """(tau, v, phi, rho, theta, asymptote_deg, code) at zero energy; code 0 = escaped.
+
+    ``method`` "integration" integrates from the circular orbit; "secular" starts the
+    integration at alpha rho^2 = SECULAR_SWITCH on the slow spiral (:func:`_secular_point`).
+    """
     nan = math.nan
     if not (alpha > 0.0 and math.isfinite(alpha)):
         return (nan,) * 6 + (1,)
+    if method == "secular":
+        return _secular_point(alpha, psi, max_char_velocity)
     from scipy.integrate import solve_ivp
 
     tau_max = max_char_velocity / alpha
@@ -161,7 +174,270 @@ _ESCAPE_REASONS = {
     2: "no escape (zero energy not reached within the characteristic-velocity limit)",
     3: f"no escape: the orbit decays (radius below {DECAY_RADIUS:g} of the initial one)",
     4: f"no escape within {MAX_REVOLUTIONS:g} revolutions",
+    5: "no escape: the thrust has no prograde component (psi outside 0 ... 180 deg), so a "
+       "spiral this slow never gains the angular momentum to escape",
 }
+
+
+# --------------------------------------------------------------------------------------------
+# the secular (slow) spiral: small alpha without thousands of integrated revolutions
+# --------------------------------------------------------------------------------------------
+
+#: below this alpha, ``method="auto"`` is "secular": the integration from the start costs
+#: ~0.04/alpha revolutions (4000 at 1e-5, 4-15 s); at and above it, the integration
+SECULAR_ALPHA = 2e-4
+#: alpha rho^2 where the secular spiral hands over to the integration (tangential thrust:
+#: ~20 revolutions before escape, the same integration for every alpha)
+SECULAR_SWITCH = 2e-3
+#: below this sin(psi) (almost radial thrust) the secular spiral is not used
+_SECULAR_SIN_MIN = 0.1
+_ORDER = 10  # terms of the power series in eps = alpha rho^2 (asymptotic; 1e-12 at 2e-3)
+
+
+def _trunc(p) -> np.ndarray:
+    p = np.asarray(p, dtype=float)[: _ORDER + 1]
+    return np.pad(p, (0, _ORDER + 1 - p.size))
+
+
+def _mul(a, b) -> np.ndarray:
+    return _trunc(np.convolve(a, b))
+
+
+def _times_eps(a) -> np.ndarray:
+    return _trunc(np.concatenate([[0.0], a]))
+
+
+def _derivative(a) -> np.ndarray:
+    return _trunc(a[1:] * np.arange(1, a.size))
+
+
+def _sqrt_one_minus(q) -> np.ndarray:
+    """Series of sqrt(1 - q) for a series q without a constant term (binomial series)."""
+    out, term, coef = _trunc([1.0]), _trunc([1.0]), 1.0
+    for k in range(1, _ORDER + 1):
+        coef *= (1.5 - k) / k
+        term = _mul(term, -q)
+        out = out + coef * term
+    return out
+
+
+def _inverse(a) -> np.ndarray:
+    """Series of 1/a (a[0] != 0) by Newton's iteration x <- 2x - a x^2."""
+    out = _trunc([1.0 / a[0]])
+    for _ in range(_ORDER + 1):
+        out = _trunc(2.0 * out - _mul(_mul(out, out), a))
+    return out
+
+
+@lru_cache(maxsize=64)
+def _slow_manifold(psi: float | None):
+    """Power series in eps = alpha rho^2 of the slow spiral (the orbit-averaged spiral with
+    its forced eccentricity, no free oscillation), from Eqs. (3-4)-(3-6).
+
+    With v = rho^-1/2 U(eps) and cos(phi) = X(eps) along the spiral (d eps/d rho = 2 eps/rho),
+    the equations of motion become
+    U X (2 eps U' - U/2) = eps cos(beta) - X and
+    2 eps U^2 X X' = -(1 - X^2)(1 - U^2) + eps sqrt(1 - X^2) sin(beta),
+    solved order by order (tangential: U = 1 + 4 eps^2 + ..., X = 2 eps - 48 eps^3 + ...;
+    X = 2 eps is Zee's mean spiral, Eq. 3-47). Returns the coefficient arrays
+    (U, X, A, B, K): d theta/d eps = A/eps^2, d tau/d eps = alpha^-3/4 eps^-5/4 B,
+    angular momentum k = (eps/alpha)^1/4 K.
+    """
+    c, s = (0.0, 1.0) if psi is None else (math.cos(psi), math.sin(psi))
+    U, X = _trunc([1.0]), _trunc([0.0])
+    for _ in range(2 * _ORDER + 2):  # each pass fixes at least one more order
+        root = _sqrt_one_minus(_mul(X, X))  # sin(phi)
+        if psi is None:
+            cos_b, sin_b = _trunc([1.0]), _trunc([0.0])
+        else:  # beta = phi - psi
+            cos_b, sin_b = c * X + s * root, c * root - s * X
+        bracket = _mul(U, 2.0 * _times_eps(_derivative(U)) - 0.5 * U) + _trunc([0.5])
+        X_new = 2.0 * (_times_eps(cos_b) - _mul(X, bracket))
+        rhs = _times_eps(_mul(root, sin_b) - 2.0 * _mul(_mul(U, U), _mul(X, _derivative(X))))
+        U = _sqrt_one_minus(_mul(rhs, _inverse(_trunc([1.0]) - _mul(X, X))))
+        X = X_new
+    x_over_eps = _trunc(X[1:])
+    root = _sqrt_one_minus(_mul(X, X))
+    A = _mul(root, _inverse(2.0 * x_over_eps))
+    B = _inverse(2.0 * _mul(U, x_over_eps))
+    return U, X, A, B, _mul(U, root)
+
+
+def _polyval(coef, x):
+    return np.polynomial.polynomial.polyval(x, coef)
+
+
+def _theta_antiderivative(A, eps):
+    k = np.arange(2, A.size)
+    powers = np.asarray(eps)[..., None] ** (k - 1.0)
+    return -A[0] / eps + A[1] * np.log(eps) + (powers * (A[2:] / (k - 1.0))).sum(axis=-1)
+
+
+def _tau_antiderivative(B, eps):
+    k = np.arange(B.size) - 0.25
+    return (np.asarray(eps)[..., None] ** k * (B / k)).sum(axis=-1)
+
+
+def _slow_start(alpha: float, psi: float | None) -> float:
+    """eps0 of the slow spiral with the angular momentum k = 1 of the circular start."""
+    K = _slow_manifold(psi)[4]
+    eps0 = alpha
+    for _ in range(30):
+        eps0 = alpha / _polyval(K, eps0) ** 4
+    return eps0
+
+
+def _slow_state(alpha: float, psi: float | None, eps):
+    """(tau, v, phi, rho, theta) on the slow spiral at eps = alpha rho^2 (arrays allowed),
+    timed from the circular start (matched on its angular momentum)."""
+    U, X, A, B, _K = _slow_manifold(psi)
+    eps0 = _slow_start(alpha, psi)
+    eps = np.asarray(eps, dtype=float)
+    rho = np.sqrt(eps / alpha)
+    tau = alpha**-0.75 * (_tau_antiderivative(B, eps) - _tau_antiderivative(B, eps0))
+    theta = _theta_antiderivative(A, eps) - _theta_antiderivative(A, eps0)
+    v = _polyval(U, eps) / np.sqrt(rho)
+    phi = np.arccos(np.clip(_polyval(X, eps), -1.0, 1.0))
+    return tau, v, phi, rho, theta
+
+
+@lru_cache(maxsize=64)
+def _final_segment(psi: float | None):
+    """The integration from the slow spiral at eps = SECULAR_SWITCH to zero energy, in
+    units of that radius (local alpha = SECULAR_SWITCH, rho = 1, theta = 0): the same for
+    every alpha. Returns (solution, tau_E, state_E) or (None, code, None)."""
+    from scipy.integrate import solve_ivp
+
+    U, X = _slow_manifold(psi)[:2]
+    y0 = [_polyval(U, SECULAR_SWITCH), math.acos(_polyval(X, SECULAR_SWITCH)), 1.0, 0.0]
+    sol = solve_ivp(
+        _polar_rhs(SECULAR_SWITCH, psi),
+        (0.0, 5.0 / SECULAR_SWITCH),
+        y0,
+        method="DOP853",
+        rtol=RTOL,
+        atol=ATOL,
+        events=(_escape_event, _decay_event, _revolutions_event),
+        dense_output=True,
+    )
+    tau, y = first_event(sol)
+    if tau is None:
+        return None, 3 if first_event(sol, 1)[0] is not None else 2, None
+    return sol, tau, y
+
+
+def _secular_usable(alpha: float, psi: float | None) -> bool:
+    """True when the slow spiral applies: prograde enough thrust, alpha below the switch."""
+    s = 1.0 if psi is None else math.sin(psi)
+    return s >= _SECULAR_SIN_MIN and alpha < 0.75 * SECULAR_SWITCH
+
+
+def _secular_point(alpha: float, psi: float | None, max_char_velocity: float):
+    """:func:`_escape_point` by the slow spiral to eps = SECULAR_SWITCH, then integration."""
+    nan = math.nan
+    s = 1.0 if psi is None else math.sin(psi)
+    if s <= 0.0:
+        return (nan,) * 6 + (5,)
+    if s < _SECULAR_SIN_MIN and 8.0 * math.pi * alpha * s * MAX_REVOLUTIONS < 0.5:
+        return (nan,) * 6 + (4,)  # theta_E ~ 1/(4 alpha sin psi): twice the limit
+    if not _secular_usable(alpha, psi):
+        return _escape_point(alpha, psi, max_char_velocity, "integration")
+    sol, t_seg, y = _final_segment(psi)
+    if sol is None:
+        return (nan,) * 6 + (t_seg,)
+    tau_s, _v, _phi, rho_s, theta_s = (float(x) for x in _slow_state(alpha, psi, SECULAR_SWITCH))
+    tau = tau_s + rho_s**1.5 * t_seg
+    if alpha * tau > max_char_velocity:
+        return (nan,) * 6 + (2,)
+    v, phi, rho, theta = y
+    asym = (_asymptote_deg(v, phi, rho, theta) + math.degrees(theta_s)) % 360.0
+    return (tau, v / math.sqrt(rho_s), phi, rho * rho_s, theta_s + theta, asym, 0)
+
+
+def _resolve_method(method, alpha: float, psi: float | None) -> str:
+    if method == "auto":
+        return "secular" if alpha < SECULAR_ALPHA else "integration"
+    if method not in ("integration", "secular"):
+        raise ValueError(f"unknown method {method!r}; expected auto, integration or secular")
+    return method
+
+
+def _method_text(method: str, alpha: float, psi: float | None) -> str:
+    if method == "secular" and _secular_usable(alpha, psi):
+        return (f"secular spiral (orbit-averaged, series in alpha rho^2) to alpha rho^2 = "
+                f"{SECULAR_SWITCH:g}, then integration (DOP853)")
+    return "integration (DOP853) from the circular orbit"
+
+
+@dataclass(frozen=True)
+class SlowSpiral(EngineResult):
+    """The slow (secular) escape spiral at a radius: orbit-averaged, forced eccentricity."""
+
+    tau: float | np.ndarray  #: time from the circular start [1/n0]
+    theta_deg: float | np.ndarray  #: polar angle from the start [deg]
+    v: float | np.ndarray  #: speed [circular speed of r0]
+    phi_deg: float | np.ndarray  #: heading from the outward radial [deg]
+    local_accel: float | np.ndarray  #: alpha rho^2 [-]
+
+
+def slow_spiral(alpha, rho, steering: str = "tangential", psi_deg=90.0):
+    """The slow spiral of constant-thrust escape at radius rho (series in alpha rho^2).
+
+    The orbit-averaged motion with its forced eccentricity (no free oscillation), from
+    Eqs. (3-4)-(3-6) solved as power series in eps = alpha rho^2 (the tangential
+    d theta/d eps = 1/(4 eps^2) + 11/2 + ... extends Zee's 1 - 4 alpha theta = 1/rho^2,
+    Eq. 3-52), started with the circular orbit's angular momentum. Valid for
+    alpha rho^2 << 1 (the escape spiral hands over to the integration at 2e-3); the
+    circular start's free oscillation (amplitude ~2 alpha) is left out.
+
+    alpha : thrust acceleration [-]; rho : radius [r0]; steering as :func:`escape_spiral`.
+
+    >>> s = slow_spiral(1e-5, 3.0)
+    >>> round(s.theta_deg / 360.0, 1), round(s.local_accel, 6)   # revolutions to 3 r0
+    (3536.8, 9e-05)
+    """
+    _check_steering(steering)
+    (alpha, rho, psi_deg), scalar = as_arrays(alpha, rho, psi_deg)
+    names = list(SlowSpiral.__dataclass_fields__)
+    out = {name: np.full(alpha.shape, np.nan) for name in names}
+    for idx in np.ndindex(alpha.shape):
+        a, r = float(alpha[idx]), float(rho[idx])
+        psi = _psi_of(steering, float(psi_deg[idx]))
+        if not (0.0 < a < 0.5 * SECULAR_SWITCH and r >= 1.0 and a * r * r < 0.1):
+            continue
+        if (1.0 if psi is None else math.sin(psi)) < _SECULAR_SIN_MIN:
+            continue
+        tau, v, phi, _rho, theta = _slow_state(a, psi, a * r * r)
+        row = dict(tau=tau, theta_deg=math.degrees(theta), v=v, phi_deg=math.degrees(phi),
+                   local_accel=a * r * r)
+        for name in names:
+            out[name][idx] = row[name]
+    return SlowSpiral(**finish(scalar, out))
+
+
+def _secular_trajectory(alpha: float, psi: float | None, n_points: int):
+    """Samples (as :func:`trajectory_fields`) of the slow spiral then the final segment."""
+    sol, t_seg, _y = _final_segment(psi)
+    if sol is None:
+        return None
+    eps0 = _slow_start(alpha, psi)
+    eps = 1.0 / np.linspace(1.0 / eps0, 1.0 / SECULAR_SWITCH, 20000)  # ~uniform in theta
+    tau1, v1, phi1, rho1, theta1 = _slow_state(alpha, psi, eps)
+    rho_s = float(rho1[-1])
+    t2 = np.linspace(0.0, t_seg, 4000)[1:]
+    v2, phi2, rho2, theta2 = sol.sol(t2)
+    tau = np.concatenate([tau1, tau1[-1] + rho_s**1.5 * t2])
+    v = np.concatenate([v1, v2 / math.sqrt(rho_s)])
+    phi = np.concatenate([phi1, phi2])
+    rho = np.concatenate([rho1, rho2 * rho_s])
+    theta = np.concatenate([theta1, theta1[-1] + theta2])
+    t = np.linspace(0.0, float(tau[-1]), int(n_points))
+    v, phi, rho, theta = (np.interp(t, tau, f) for f in (v, phi, rho, theta))
+    return dict(
+        tau=t, rho=rho, theta_deg=np.degrees(theta), v=v, phi_deg=np.degrees(phi),
+        energy=0.5 * v * v - 1.0 / rho, momentum=rho * v * np.sin(phi),
+        x=rho * np.cos(theta), y=rho * np.sin(theta),
+    )
 
 
 @dataclass(frozen=True)
@@ -182,13 +458,24 @@ class EscapeSpiral(EngineResult):
     asymptote_deg: float | np.ndarray
     feasible: bool | np.ndarray
     reason: str
+    #: how it was computed: the integration from the circular orbit, or the secular spiral
+    #: to alpha rho^2 = SECULAR_SWITCH and the integration from there
+    method: str = ""
 
 
-def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_velocity=5.0):
+def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_velocity=5.0,
+                  method="auto"):
     """Escape from a circular orbit under constant thrust acceleration (Eqs. 3-4 ... 3-7).
 
     Integrates the planar equations of motion (DOP853, rtol 1e-10) from the circular orbit
-    (rho = 1, v = 1, phi = 90 deg) to zero energy E = v^2/2 - 1/rho = 0.
+    (rho = 1, v = 1, phi = 90 deg) to zero energy E = v^2/2 - 1/rho = 0. With
+    ``method="secular"`` (``"auto"``: for alpha < SECULAR_ALPHA = 2e-4) the orbit is carried
+    by the slow spiral (:func:`slow_spiral`) to alpha rho^2 = SECULAR_SWITCH = 2e-3 and
+    integrated from there (about 20 revolutions for tangential thrust, the same integration
+    for every alpha): 1e-5 in milliseconds instead of 4000 integrated revolutions. Its
+    error against the full integration grows like alpha (docs/escape.md): at 1e-4 below
+    2e-5 relative in tau, rho, v, 1e-3 deg in phi, 2e-4 revolutions, 0.05 deg in the
+    asymptote. The 3000-revolution limit applies to the full integration only.
 
     Parameters
     ----------
@@ -197,12 +484,14 @@ def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_ve
         (psi = psi_deg from the outward radial)
     psi_deg : thrust angle from the outward radial for "fixed-angle" [deg]
     max_char_velocity : give up (infeasible) when alpha tau exceeds this [-]
+    method : "auto", "integration" or "secular" (an array of them broadcasts with alpha)
 
     Returns
     -------
     EscapeSpiral with tau, rho, v, phi_deg, flight_path_deg (90 - phi), revolutions,
     char_velocity (alpha tau),
-    local_accel (alpha rho^2), v_scaled (alpha^-1/4 v), asymptote_deg, feasible, reason.
+    local_accel (alpha rho^2), v_scaled (alpha^-1/4 v), asymptote_deg, feasible, reason,
+    method (the text of the method used).
 
     >>> r = escape_spiral(1e-3)
     >>> round(r.rho, 1), round(180 - r.phi_deg, 1)   # the printed nominal capture point
@@ -212,13 +501,21 @@ def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_ve
     """
     _check_steering(steering)
     (alpha, psi_deg), scalar = as_arrays(alpha, psi_deg)
-    names = [f for f in EscapeSpiral.__dataclass_fields__ if f not in ("feasible", "reason")]
+    names = [f for f in EscapeSpiral.__dataclass_fields__
+             if f not in ("feasible", "reason", "method")]
     out = {name: np.full(alpha.shape, np.nan) for name in names}
     codes = np.zeros(alpha.shape, dtype=int)
+    methods = np.broadcast_to(np.asarray(method, dtype=object), alpha.shape)
+    texts = []
     for idx in np.ndindex(alpha.shape):
         a = float(alpha[idx])
         psi = _psi_of(steering, float(psi_deg[idx]))
-        tau, v, phi, rho, theta, asym, code = _escape_point(a, psi, float(max_char_velocity))
+        how = _resolve_method(methods[idx], a, psi)
+        text = _method_text(how, a, psi)
+        if text not in texts:
+            texts.append(text)
+        tau, v, phi, rho, theta, asym, code = _escape_point(a, psi, float(max_char_velocity),
+                                                            how)
         codes[idx] = code
         if code:
             continue
@@ -238,7 +535,8 @@ def escape_spiral(alpha, steering: str = "tangential", psi_deg=90.0, max_char_ve
             out[name][idx] = row[name]
     feasible = codes == 0
     reason = describe_infeasible(feasible, codes, _ESCAPE_REASONS, scalar)
-    return EscapeSpiral(**finish(scalar, {**out, "feasible": feasible}), reason=reason)
+    return EscapeSpiral(**finish(scalar, {**out, "feasible": feasible}), reason=reason,
+                        method="; ".join(texts))
 
 
 @dataclass(frozen=True)
@@ -262,8 +560,12 @@ def escape_trajectory(
     psi_deg: float = 90.0,
     n_points: int = 2000,
     max_char_velocity: float = 5.0,
+    method: str = "auto",
 ):
     """Samples of the escape spiral of :func:`escape_spiral` (scalar alpha), to zero energy.
+
+    ``method`` as :func:`escape_spiral`; "secular" samples the slow spiral, then the
+    integration of the last revolutions.
 
     alpha : thrust acceleration / circular-orbit gravity [-]; returns ``n_points`` samples
     equally spaced in tau (arrays of an :class:`EscapeTrajectory`), or None when the
@@ -278,8 +580,14 @@ def escape_trajectory(
     _check_steering(steering)
     alpha = float(alpha)
     psi = _psi_of(steering, float(psi_deg))
-    if not alpha > 0:
+    if not (alpha > 0 and math.isfinite(alpha)):
         return None
+    how = _resolve_method(method, alpha, psi)
+    if how == "secular" and _secular_usable(alpha, psi):
+        if _escape_point(alpha, psi, float(max_char_velocity), how)[-1]:
+            return None
+        fields = _secular_trajectory(alpha, psi, n_points)
+        return None if fields is None else EscapeTrajectory(**fields)
     sol = solve_ivp(
         _polar_rhs(alpha, psi),
         (0.0, max_char_velocity / alpha),
@@ -504,7 +812,8 @@ class EscapeSensitivity(EngineResult):
     asymptote_shift_deg_per_percent: float | np.ndarray
 
 
-def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9):
+def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9,
+                         method="auto"):
     """Escape-condition sensitivities to a thrust-acceleration error (Eqs. 4-1 ... 4-5).
 
     The escape point moves round the last revolution as alpha changes, so rho_E, v_E, phi_E
@@ -515,7 +824,9 @@ def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9
     for alpha < 1e-2) gives d ln rho = -1/2, d ln v = 1/4, d ln phi = 0, and Eq. (3-53)
     gives d ln theta ~ -1. The printed coefficients read -4/3, -2, 4, 0, -4 (fraction bars
     lost in the scan; see docs/escape.md). The asymptote shift for a +1 % alpha error is
-    integrated directly.
+    integrated directly. Every sample uses the method of the nominal alpha (``method`` as
+    :func:`escape_spiral`; "auto" is the secular spiral below SECULAR_ALPHA, where the
+    ripple vanishes: d ln rho = -1/2, d ln v = 1/4, d ln phi = 0 exactly).
 
     alpha : thrust acceleration [-].
 
@@ -525,14 +836,20 @@ def escape_sensitivities(alpha, steering: str = "tangential", n_samples: int = 9
     """
     _check_steering(steering)
     (alpha,), scalar = as_arrays(alpha)
-    mid = escape_spiral(alpha, steering)
-    one = escape_spiral(alpha * 1.01, steering)
+    psi = _psi_of(steering, 90.0)
+    nominal = np.broadcast_to(np.asarray(method, dtype=object), alpha.shape)
+    how = np.empty(alpha.shape, dtype=object)
+    for idx in np.ndindex(alpha.shape):
+        how[idx] = _resolve_method(nominal[idx], float(alpha[idx]), psi)
+    run = partial(escape_spiral, steering=steering, method=how)
+    mid = run(alpha)
+    one = run(alpha * 1.01)
     revolutions = np.asarray(mid.revolutions, dtype=float)
     half_width = np.where(
         revolutions > 1.0, 1.0 / np.where(revolutions > 1.0, revolutions, 1.0), 0.01
     )
     offsets = np.linspace(-1.0, 1.0, int(n_samples))
-    samples = [escape_spiral(alpha * np.exp(o * half_width), steering) for o in offsets]
+    samples = [run(alpha * np.exp(o * half_width)) for o in offsets]
     x = offsets[:, None] * np.ravel(half_width)[None, :]
 
     def slope(name):
@@ -589,16 +906,56 @@ class CoastCorrection(EngineResult):
     delay_fraction: float | np.ndarray  #: escape_delay / nominal escape time [-]
 
 
+def _secular_state_at_angle(alpha, psi, theta):
+    """(tau, state) at the polar angle theta [rad] of the secular escape (slow spiral, then
+    the final segment), or None past escape."""
+    from scipy.optimize import brentq
+
+    sol, t_seg, _y = _final_segment(psi)
+    tau_s, v_s, phi_s, rho_s, theta_s = (float(x) for x in
+                                         _slow_state(alpha, psi, SECULAR_SWITCH))
+    if theta < theta_s:
+        eps0 = _slow_start(alpha, psi)
+        eps = brentq(lambda e: float(_slow_state(alpha, psi, e)[4]) - theta, eps0,
+                     SECULAR_SWITCH, xtol=1e-16, rtol=1e-14)
+        tau, v, phi, rho, _th = (float(x) for x in _slow_state(alpha, psi, eps))
+        return tau, np.array([v, phi, rho, theta])
+    t = brentq(lambda x: float(sol.sol(x)[3]) + theta_s - theta, 0.0, t_seg) \
+        if theta < theta_s + float(sol.sol(t_seg)[3]) else None
+    if t is None:
+        return None
+    v, phi, rho, th = sol.sol(t)
+    return tau_s + rho_s**1.5 * t, np.array([v / math.sqrt(rho_s), phi, rho * rho_s,
+                                             theta_s + th])
+
+
 @lru_cache(maxsize=64)
-def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
+def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg, method="integration"):
     from scipy.integrate import solve_ivp
 
     if not all(math.isfinite(x) for x in (alpha, coast_at_rev, delta_theta_deg)):
         return (math.nan,) * 8  # a NaN coast length would never end the integration
-    nominal = _escape_point(alpha, psi, 5.0)
+    if method == "secular" and not _secular_usable(alpha, psi):
+        method = "integration"
+    nominal = _escape_point(alpha, psi, 5.0, method)
     if nominal[-1]:
         return (math.nan,) * 8
     target = 2.0 * math.pi * coast_at_rev
+    opts = dict(method="DOP853", rtol=RTOL, atol=ATOL)
+    if method == "secular":
+        # the slow spiral to the coast point; the nominal continues from there too, so the
+        # rotation compares two integrations from the same state
+        start = _secular_state_at_angle(alpha, psi, target)
+        if start is None:
+            return (math.nan,) * 8
+        t1, y1 = start
+        rest = solve_ivp(_polar_rhs(alpha, psi), (t1, t1 + 5.0 / alpha), y1,
+                         events=_escape_event, **opts)
+        t_nom, y_nom = first_event(rest)
+        if t_nom is None:
+            return (math.nan,) * 8
+        nominal = (t_nom, *y_nom, _asymptote_deg(*y_nom), 0)
+        return _coast_from(alpha, psi, t1, y1, nominal, delta_theta_deg)
 
     def at_angle(_t, y):
         return y[3] - target
@@ -616,6 +973,14 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
     t1, y1 = first_event(first, 1)
     if t1 is None:
         return (math.nan,) * 8
+    return _coast_from(alpha, psi, t1, y1, nominal, delta_theta_deg)
+
+
+def _coast_from(alpha, psi, t1, y1, nominal, delta_theta_deg):
+    """Coast from the state y1 at t1 by Eq. (4-6), thrust to escape, compare with nominal."""
+    from scipy.integrate import solve_ivp
+
+    opts = dict(method="DOP853", rtol=RTOL, atol=ATOL)
     energy = _energy(y1)
     a = -0.5 / energy
     k = y1[2] * y1[0] * math.sin(y1[1])
@@ -647,7 +1012,8 @@ def _coast_point(alpha, psi, coast_at_rev, delta_theta_deg):
     )
 
 
-def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str = "tangential"):
+def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str = "tangential",
+                           method="auto"):
     """Simulate the asymptote correction by a coast (Section 4.1, Eq. 4-6).
 
     Thrust to the polar angle coast_at_rev x 360 deg, coast for Delta tau = a^3/2 Delta theta
@@ -655,7 +1021,9 @@ def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str =
     zero energy; compare the asymptote with the uncorrected escape.
 
     alpha : thrust acceleration [-]; delta_theta_deg : wanted rotation [deg];
-    coast_at_rev : where the coast starts [revolutions from the start].
+    coast_at_rev : where the coast starts [revolutions from the start]; method as
+    :func:`escape_spiral` ("secular": the slow spiral to the coast point, the integration
+    from there, for the nominal escape as well; its cost grows with the revolutions left).
 
     >>> c = coast_corrected_escape(1e-3, 216.0, 30)
     >>> abs(c.rotation_error_deg) < 2.0
@@ -667,8 +1035,10 @@ def coast_corrected_escape(alpha, delta_theta_deg, coast_at_rev, steering: str =
     names = list(CoastCorrection.__dataclass_fields__)
     out = {name: np.full(alpha.shape, np.nan) for name in names}
     for idx in np.ndindex(alpha.shape):
+        a = float(alpha[idx])
         row = _coast_point(
-            float(alpha[idx]), psi, float(coast_at_rev[idx]), float(delta_theta_deg[idx])
+            a, psi, float(coast_at_rev[idx]), float(delta_theta_deg[idx]),
+            _resolve_method(method, a, psi),
         )
         for name, value in zip(names, row):
             out[name][idx] = value

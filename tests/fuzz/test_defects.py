@@ -18,6 +18,8 @@ import pytest
 from lowthrust_tui import analysis, missionfile
 from lowthrust_tui.cli import main
 
+from .rule import run_in_process
+
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "staging-example.toml"
 SATURN = missionfile.preset_path("saturn-flyby-snap50")
@@ -140,24 +142,51 @@ def test_staging_values_outside_their_ranges(tmp_path, capsys, old, new, words):
 
 
 # --- 7. escape sensitivities at the smallest alpha ---------------------------------------
+# The first fix refused alpha < 1e-4 (sensitivities < 2e-4); 1e-5 is a realistic ion-propulsion
+# value, so the escape now runs on the secular spiral below 2e-4 (tests/engine/
+# test_escape_secular.py checks it against the full integration).
 
-@pytest.mark.parametrize("alpha, words", [("1e-5", "--alpha must be >= 0.0001"),
-                                          ("1.5e-4", "--alpha >= 0.0002")])
-def test_escape_sensitivities_below_their_alpha_are_refused_at_once(capsys, alpha, words):
-    start = time.process_time()
-    assert main(["escape", "--alpha", alpha, "--sensitivities"]) == 2
-    assert time.process_time() - start < 1.0  # 1e-5 took 21-24 s
-    assert words in one_line_error(capsys)
+@pytest.mark.parametrize("alpha", ["1e-5", "1.5e-4", "3e-5"])
+def test_escape_sensitivities_at_small_alpha_answer_within_the_rule(alpha):
+    run = run_in_process(["escape", "--alpha", alpha, "--sensitivities", "--json"]).check()
+    out = json.loads(run.out)
+    assert out["escape"]["feasible"] and out["escape"]["method"].startswith("secular")
+    s = out["sensitivities"]  # Perkins' similarity, exact on the secular spiral
+    assert s["d_rho"] == pytest.approx(-0.5, abs=1e-6)
+    assert s["d_v"] == pytest.approx(0.25, abs=1e-6)
+    assert s["d_phi"] == pytest.approx(0.0, abs=1e-6)
+    assert s["d_theta"] == pytest.approx(-1.0, abs=0.01)
 
 
-def test_escape_sensitivities_at_their_smallest_alpha_follow_perkins_similarity(capsys):
-    # alpha rho_E^2, alpha^-1/4 v_E and phi_E nearly independent of alpha (alpha < 1e-2)
+def test_escape_sensitivities_at_2e_4_follow_perkins_similarity(capsys):
+    # the full integration's trend, ripple and all (alpha rho_E^2 ... nearly constant)
     assert main(["escape", "--alpha", "2e-4", "--sensitivities", "--json"]) == 0
-    s = json.loads(capsys.readouterr().out)["sensitivities"]
+    out = json.loads(capsys.readouterr().out)
+    assert out["escape"]["method"].startswith("integration")
+    s = out["sensitivities"]
     assert s["d_rho"] == pytest.approx(-0.5, abs=0.02)
     assert s["d_v"] == pytest.approx(0.25, abs=0.01)
     assert s["d_phi"] == pytest.approx(0.0, abs=0.02)
     assert s["d_theta"] == pytest.approx(-1.0, abs=0.05)
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["escape", "--alpha", "1e-6"], "--alpha must be >= 1e-05"),
+    (["escape", "--alpha", "1e-5", "--coast-deg", "216", "--coast-at-rev", "30"],
+     "within the last 300 revolutions"),
+    (["escape", "--capture", "--alpha", "1e-5", "--rho-c", "27.8", "--phi-c-deg", "129.2"],
+     "--alpha with --capture must be >= 0.0001"),
+])
+def test_small_alpha_refusals_name_their_range(capsys, argv, words):
+    assert main(argv) == 2
+    assert words in one_line_error(capsys)
+
+
+def test_late_coast_at_1e_5_answers_within_the_rule():
+    run = run_in_process(["escape", "--alpha", "1e-5", "--coast-deg", "216", "--coast-at-rev",
+                          "3900", "--json"]).check()
+    coast = json.loads(run.out)["coast"]
+    assert abs(coast["rotation_error_deg"]) < 1.0  # a near-circular coast (e ~ 1e-3)
 
 
 # --- 8. numpy warnings on stderr ------------------------------------------------------------

@@ -71,6 +71,8 @@ class EscapeScreen(CalculatorScreen):
             "tau", "char_velocity", "rho", "v", "phi_deg", "revolutions", "local_accel",
             "asymptote_deg")}
         notes = [] if esc.feasible else [esc.reason]
+        if esc.method.startswith("secular"):
+            notes.append(f"Small α: {esc.method}.")
         if steering in ("tangential", "circumferential") and esc.feasible:
             cmp = escape_comparison(alpha, steering)
             cells.update({
