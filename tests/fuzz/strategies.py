@@ -125,8 +125,11 @@ def toml_value(value) -> str:
         return repr(value)
     if isinstance(value, int):
         return str(value)
-    if isinstance(value, str):
-        return '"' + value.encode("unicode_escape").decode("ascii").replace('"', '\\"') + '"'
+    if isinstance(value, str):  # TOML's escapes: \\, \", \uXXXX for control characters
+        return '"' + "".join(
+            "\\\\" if c == "\\" else '\\"' if c == '"'
+            else f"\\u{ord(c):04x}" if ord(c) < 0x20 or ord(c) == 0x7F else c
+            for c in value) + '"'
     if isinstance(value, list):
         return "[" + ", ".join(toml_value(v) for v in value) + "]"
     if isinstance(value, dict):

@@ -346,3 +346,16 @@ def test_escape_that_never_comes_is_an_answer_within_the_time(capsys, alpha, psi
     assert code == 0 and out.err == ""
     escape = json.loads(out.out)["escape"]
     assert escape["feasible"] is False and words in escape["reason"]
+
+
+# --- found by the second fuzz round ---------------------------------------------------------
+
+@pytest.mark.parametrize("name", ["Voyage é", "C:\\missions\\a", 'say "hi"', "tab\there", "\x7f"])
+def test_fuzz_toml_text_of_a_valid_name_loads_back(name):
+    """The harness wrote names with unicode_escape (\\xe9, not TOML): 13 of 60 valid missions
+    were refused as broken TOML and never reached the solver."""
+    from .strategies import to_toml
+
+    text = to_toml({"mission": {"name": name, "duration_days": 1000.0},
+                    "powerplant": {"specific_mass_kg_per_kw": 20.0}})
+    assert missionfile.loads(text, "x.toml")["mission"]["name"] == name

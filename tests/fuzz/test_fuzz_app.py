@@ -9,6 +9,11 @@ finish within :data:`WORKER_SECONDS`.
 
 Sizes: one sequence per screen in CI; ``LOWTHRUST_FUZZ_EXAMPLES=N`` plays N per screen
 (``benchmarks/fuzz.py --count N``). A failure names its seed: ``FUZZ_APP_SEED=S`` replays it.
+``LOWTHRUST_FUZZ_APP_BATCH=B`` (``benchmarks/fuzz.py --app-batch B``) plays up to B sequences
+in one app, reset between them (screens popped, the mission file copied again and reopened,
+the theme back to the default), instead of starting the app for each: the start-up is most
+of a short sequence's cost. A failure in a batch names the seeds played before it in that
+app; ``FUZZ_APP_SEED=S1,S2,...`` replays them in one app.
 
 Every crash fails the test, with its seed. Defects 1 and 2 of issue 11 (an OptionList paged
 before layout; a theme change on a calculator with a plot) are fixed; their two cases stay
@@ -29,6 +34,7 @@ pytest.importorskip("textual")
 
 from textual import events  # noqa: E402
 
+from lowthrust_tui.app.screens.calculators import CALCULATORS  # noqa: E402
 from tests.app.conftest import SATURN, pilot_test  # noqa: E402
 
 from .rule import EXAMPLES, tally  # noqa: E402
@@ -41,8 +47,10 @@ LENGTH = 40 if EXAMPLES else 16  # keys per sequence: short in CI, as reported f
 START_SCREENS = [
     ("sizing", []), ("plots", ["f6"]), ("tables", ["f7"]), ("calculators", ["f8"]),
     ("help", ["f1"]),
-    *[(f"calculator-{i}", ["f8", str(i)]) for i in range(1, 7)],
+    *[(f"calculator-{i}", ["f8", str(i)]) for i in range(1, len(CALCULATORS) + 1)],
 ]
+#: sequences played in one app between resets (1: a fresh app for each, as in CI)
+BATCH = max(1, int(os.environ.get("LOWTHRUST_FUZZ_APP_BATCH", "1")))
 
 TEXT_KEYS = list("0123456789.-eE+x ,") + ["a", "z", "n", "i", "f"]
 MOVE_KEYS = ["tab", "shift+tab", "enter", "escape", "up", "down", "left", "right",
@@ -86,38 +94,85 @@ def _send_burst(app, keys: list[str]) -> None:
         app._driver.send_message(event)
 
 
-async def play(tmp_path: Path, start: list[str], steps) -> None:
-    """Run one sequence; raise what the app raised, or AssertionError for a stuck worker."""
+class SequenceFailed(Exception):
+    """A sequence of a batch crashed the app or left a worker running."""
+
+    def __init__(self, index: int, error: BaseException):
+        super().__init__(f"{type(error).__name__}: {error}")
+        self.index, self.error = index, error
+
+
+async def _reset(app, pilot, mission: Path) -> None:
+    """Back to the state of a fresh app: the sizing screen, the mission as shipped."""
+    while len(app.screen_stack) > 1:
+        app.pop_screen()
+        await pilot.pause()
+    shutil.copy(SATURN, mission)
+    app.open_path(mission)
+    app.theme = THEMES[0]
+    await pilot.pause()
+
+
+async def _settle(app, pilot) -> None:
+    """Wait for every worker; AssertionError if one is still running after WORKER_SECONDS."""
+    try:
+        await asyncio.wait_for(app.workers.wait_for_complete(), WORKER_SECONDS)
+    except TimeoutError:
+        running = [w.name for w in app.workers if w.is_running]
+        raise AssertionError(f"workers still running after {WORKER_SECONDS} s: "
+                             f"{running}") from None
+    except Exception:  # noqa: BLE001 - a cancelled worker is fine
+        pass
+    await pilot.pause()
+
+
+async def play_batch(tmp_path: Path, start: list[str], batch) -> int:
+    """Play several sequences in one app, reset between; returns how many were played
+    (fewer when one quits the app). Raises :class:`SequenceFailed` for the first crash or
+    stuck worker."""
     from lowthrust_tui.app import LowThrustApp
 
     mission = tmp_path / "saturn.toml"
     shutil.copy(SATURN, mission)
     app = LowThrustApp(mission)
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
-        for key in start:
-            await pilot.press(key)
+    index = 0
+    try:
+        async with app.run_test(size=SIZE) as pilot:
             await pilot.pause()
-        for kind, keys in steps:
-            if not app.is_running:
-                break
-            if kind == "theme":
-                app.theme = keys[0]
-            elif kind == "burst":
-                _send_burst(app, keys)
-            else:
-                await pilot.press(*keys)
-            await pilot.pause()
-        if app.is_running:
-            try:
-                await asyncio.wait_for(app.workers.wait_for_complete(), WORKER_SECONDS)
-            except TimeoutError:
-                running = [w.name for w in app.workers if w.is_running]
-                raise AssertionError(f"workers still running after {WORKER_SECONDS} s: "
-                                     f"{running}") from None
-            except Exception:  # noqa: BLE001 - a cancelled worker is fine
-                pass
-            await pilot.pause()
+            for index, steps in enumerate(batch):
+                if not app.is_running:
+                    return index
+                if index:
+                    await _reset(app, pilot, mission)
+                for key in start:
+                    await pilot.press(key)
+                    await pilot.pause()
+                for kind, keys in steps:
+                    if not app.is_running:
+                        break
+                    if kind == "theme":
+                        app.theme = keys[0]
+                    elif kind == "burst":
+                        _send_burst(app, keys)
+                    else:
+                        await pilot.press(*keys)
+                    await pilot.pause()
+                if app.is_running:
+                    await _settle(app, pilot)
+    except SequenceFailed:
+        raise
+    except Exception as exc:  # noqa: BLE001 - the app's or the worker check's
+        raise SequenceFailed(index, exc) from exc
+    return len(batch)
+
+
+async def play(tmp_path: Path, start: list[str], steps) -> None:
+    """Run one sequence in a fresh app; raise what the app raised, or AssertionError for a
+    stuck worker."""
+    try:
+        await play_batch(tmp_path, start, [steps])
+    except SequenceFailed as failed:
+        raise failed.error from None
 
 
 def _log(name: str, seed: int, steps, outcome: str) -> None:
@@ -131,7 +186,7 @@ def _log(name: str, seed: int, steps, outcome: str) -> None:
 
 def seeds(name: str) -> list[int]:
     if os.environ.get("FUZZ_APP_SEED"):
-        return [int(os.environ["FUZZ_APP_SEED"])]
+        return [int(x) for x in os.environ["FUZZ_APP_SEED"].split(",")]
     base = sum(ord(c) * 31 ** i for i, c in enumerate(name)) % 100_000
     return [base * 1000 + i for i in range(EXAMPLES or 1)]
 
@@ -139,17 +194,32 @@ def seeds(name: str) -> list[int]:
 @pytest.mark.parametrize("name, start", START_SCREENS, ids=[n for n, _ in START_SCREENS])
 def test_random_keys_do_not_crash_the_app(tmp_path, monkeypatch, name, start):
     monkeypatch.chdir(tmp_path)
-    for seed in seeds(name):
-        steps = sequence(seed, LENGTH)
+    todo = seeds(name)
+    batch = len(todo) if os.environ.get("FUZZ_APP_SEED") else BATCH
+    while todo:
+        group = todo[:batch]
+        steps = [sequence(seed, LENGTH) for seed in group]
+        try:
+            played = asyncio.run(play_batch(tmp_path, start, steps))
+        except SequenceFailed as failed:
+            seed, before = group[failed.index], group[:failed.index]
+            _tally(steps[:failed.index + 1])
+            _log(name, seed, steps[failed.index], f"CRASH {failed}")
+            replay = ",".join(map(str, [*before, seed]))
+            raise AssertionError(f"seed {seed} on {name}: {failed}\n"
+                                 f"replay: FUZZ_APP_SEED={replay}\n"
+                                 f"steps: {steps[failed.index]}") from failed.error
+        played = max(played, 1)  # a sequence that quit the app still counts
+        _tally(steps[:played])
+        for seed, st in zip(group[:played], steps[:played], strict=True):
+            _log(name, seed, st, "ok")
+        todo = todo[played:]
+
+
+def _tally(batch) -> None:
+    for steps in batch:
         tally("app-sequences")
         tally("app-keys", sum(len(keys) for _, keys in steps))
-        try:
-            asyncio.run(play(tmp_path, start, steps))
-        except Exception as exc:  # noqa: BLE001 - that is the finding
-            _log(name, seed, steps, f"CRASH {type(exc).__name__}: {exc}")
-            raise AssertionError(f"seed {seed} on {name}: {type(exc).__name__}: {exc}\n"
-                                 f"steps: {steps}") from exc
-        _log(name, seed, steps, "ok")
 
 
 # --- the two crashes issue 11 named, pinned (defects 1 and 2, fixed) ----------------------
