@@ -177,7 +177,7 @@ def run(args) -> int:
     if args.toml:
         if fit.reason:
             print(f"lowthrust transfer: no fit to print: {fit.reason}", file=sys.stderr)
-            return 1
+            return 2
         from lowthrust_tui.engine.transfers import PowerLawFit  # noqa: F401 (type of fit)
 
         print(fit.toml(f"computed {payload['kind']}, {payload['thrust']} thrust, "

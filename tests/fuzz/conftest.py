@@ -22,6 +22,11 @@ from tests.test_computed import FakeSolver
 REAL_SOLVER = os.environ.get("LOWTHRUST_FUZZ_REAL_SOLVER", "") not in ("", "0")
 
 
+#: the real sweep, for the ``transfer`` command's fuzz (it keeps the sweep's own validation
+#: and fit and fakes only the solves: :func:`tests.fuzz.test_fuzz_cli.fast_solves`)
+REAL_HELIOCENTRIC_TABLE = transfers.heliocentric_table
+
+
 @pytest.fixture(autouse=True, scope="package")
 def _known_power_law_for_computed_transfers(tmp_path_factory):
     """The stand-in, with a cache directory of its own (its curves must never be read back

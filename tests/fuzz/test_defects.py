@@ -359,3 +359,15 @@ def test_fuzz_toml_text_of_a_valid_name_loads_back(name):
     text = to_toml({"mission": {"name": name, "duration_days": 1000.0},
                     "powerplant": {"specific_mass_kg_per_kw": 20.0}})
     assert missionfile.loads(text, "x.toml")["mission"]["name"] == name
+
+
+def test_transfer_toml_without_a_fit_is_exit_2(monkeypatch, capsys):
+    """`transfer --toml` with one trip time (no fit) exited 1, outside the rule's 0 or 2."""
+    from .conftest import REAL_SOLVER
+
+    if not REAL_SOLVER:
+        from .test_fuzz_cli import fast_solves
+
+        fast_solves.__wrapped__(monkeypatch)
+    assert main(["transfer", "--to", "mars", "--days", "400", "--toml"]) == 2
+    assert "fewer than two" in one_line_error(capsys)

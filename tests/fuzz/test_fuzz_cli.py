@@ -10,6 +10,7 @@ values. Runs are in process (``main(argv)``), plus a few real subprocesses.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 
 import pytest
@@ -18,6 +19,7 @@ from hypothesis import strategies as st
 
 from lowthrust_tui import cli, schema
 
+from .conftest import REAL_HELIOCENTRIC_TABLE, REAL_SOLVER
 from .rule import ROOT, fuzz_settings, run_in_process, run_subprocess
 
 EXAMPLE = str(ROOT / "examples" / "staging-example.toml")
@@ -38,6 +40,13 @@ BASELINES = {
                ["--capture", "--alpha", "1e-3", "--rho-c", "27.8", "--phi-c-deg", "129.2",
                 "--K1", "30"]],
     "staging": [[EXAMPLE], [EXAMPLE, "--json"]],
+    "transfer": [["--to", "mars", "--days", "200"],
+                 ["--to", "mars", "--days", "150:400:50", "--json"],
+                 ["--to", "2.8", "--kind", "flyby", "--days", "300,500", "--thrust", "constant",
+                  "--csv"],
+                 ["--from", "venus", "--to", "mars", "--days", "300,400", "--phase-deg", "40",
+                  "--toml"]],
+    "constants": [[], ["--json"]],
     "presets": [[]],
     "fields": [[], ["--markdown"]],
 }
@@ -57,6 +66,11 @@ def _options(command: str) -> dict[str, bool]:
 
 NUMBER_TEXT = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    # ranges and lists (``transfer --days``): huge counts, tiny steps, non-finite ends
+    st.tuples(*[st.sampled_from(["1", "5", "200", "1e9", "-1", "0", "nan", "inf", "1e-9",
+                                 "40000", "400", "1e308", ""])] * 3).map(":".join),
+    st.lists(st.sampled_from(["5", "200", "1e-9", "nan", "-3", "40000.0001", " "]),
+             min_size=2, max_size=5).map(",".join),
     st.floats(-320, 307).map(lambda e: f"{10.0 ** e:g}"),
     st.floats(-320, 307).map(lambda e: f"-{10.0 ** e:g}"),
     st.integers(-10**6, 10**6).map(str),
@@ -108,7 +122,9 @@ def _commands() -> list[str]:
 
 
 @pytest.mark.parametrize("command", sorted(BASELINES))
-def test_baselines_work(command):
+def test_baselines_work(command, request):
+    if command == "transfer":
+        request.getfixturevalue("fast_solves")
     for argv in BASELINES[command]:
         run = run_in_process([command, *argv]).check()
         assert run.code == 0, run.err
@@ -116,11 +132,38 @@ def test_baselines_work(command):
 
 #: CI examples per subcommand (20 for one this file has no entry for yet)
 CI_EXAMPLES = {"solve": 15, "sweep": 25, "approach": 60, "escape": 30, "staging": 15,
-               "presets": 5, "fields": 5, "constants": 4}
+               "presets": 5, "fields": 5, "constants": 4, "transfer": 30}
+
+
+@pytest.fixture
+def fast_solves(monkeypatch):
+    """The ``transfer`` command's arguments, validation, sweep and fit for real; each solve
+    a power law J = 40 (T/300 d)^-2 m^2/s^3 on the circular orbit (the real solves cost
+    0.1-3 s per trip time: the fuzz checks the argument layer, ``--real-solver`` the rest)."""
+    from lowthrust_tui.engine import transfers, transfers_coast
+
+    def result(r0, r1, T, kind, thrust):
+        stay = transfers._stay(transfers._Case(r0, r1, T / transfers.TU_DAYS, kind, None), T)
+        return dataclasses.replace(stay, J=40.0 * (T / 300.0) ** -2, thrust=thrust)
+
+    def variable(r0, r1, T_days, kind, phase_deg=None, warm=None, scan=True):
+        return result(r0, r1, T_days, kind, "variable"), None
+
+    def constant(r0, r1, T, kind, phase_deg, alpha_w, d, guess):
+        transfers_coast._check_inputs(r0, r1, T, kind, phase_deg, alpha_w, d)
+        return result(r0, r1, T, kind, "constant")
+
+    if not REAL_SOLVER:
+        monkeypatch.setattr(transfers, "heliocentric_table", REAL_HELIOCENTRIC_TABLE)
+        monkeypatch.setattr(transfers, "_solve_variable", variable)
+        monkeypatch.setattr(transfers, "_constant", constant)
 
 
 @pytest.mark.parametrize("command", _commands())
-def test_hostile_arguments_keep_the_rule(command):
+def test_hostile_arguments_keep_the_rule(command, request):
+    if command == "transfer":
+        request.getfixturevalue("fast_solves")
+
     @fuzz_settings(CI_EXAMPLES.get(command, 20))
     @given(hostile_argv(command))
     def case(argv):
