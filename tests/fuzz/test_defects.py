@@ -371,3 +371,30 @@ def test_transfer_toml_without_a_fit_is_exit_2(monkeypatch, capsys):
         fast_solves.__wrapped__(monkeypatch)
     assert main(["transfer", "--to", "mars", "--days", "400", "--toml"]) == 2
     assert "fewer than two" in one_line_error(capsys)
+
+
+def test_calculator_opened_and_closed_in_a_burst_from_the_palette_does_not_crash():
+    """Found by the batched app fuzz (seeds 95610000-3 on calculator-1): F8, ctrl+p, then
+    escape 4 i enter n escape typed without waiting crashed the app with NoMatches
+    ('HeaderTitle' on Header()): Textual's Header updates its title from a watcher that
+    outlives the header's children when its screen is closed that fast."""
+    pytest.importorskip("textual")
+    import asyncio
+
+    from lowthrust_tui.app import LowThrustApp
+
+    from .test_fuzz_app import SIZE, _send_burst
+
+    async def run():
+        app = LowThrustApp(SATURN)
+        async with app.run_test(size=SIZE) as pilot:
+            await pilot.pause()
+            for key in ("f8", "ctrl+p"):
+                await pilot.press(key)
+                await pilot.pause()
+            _send_burst(app, ["escape", "4", "i", "enter", "n", "escape"])
+            for _ in range(5):
+                await pilot.pause()
+            assert app.is_running
+
+    asyncio.run(run())

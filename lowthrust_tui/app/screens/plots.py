@@ -19,13 +19,14 @@ from textual.binding import Binding
 from textual.containers import Grid
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import Header, Static
+from textual.widgets import Static
 from textual.worker import get_current_worker
 from textual_plotext import PlotextPlot
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.header import Header
 from lowthrust_tui.app.widgets.plot import Line, Mark, StablePlot, draw
 from lowthrust_tui.quantities import quantity
 

@@ -27,10 +27,11 @@ from textual.containers import Grid, Horizontal, Vertical, VerticalScroll
 from textual.screen import Screen
 from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
-from textual.widgets import Header, Input, Label, Select, Static
+from textual.widgets import Input, Label, Select, Static
 
 from lowthrust_tui.app.widgets.editing import OrderedInput
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.header import Header
 from lowthrust_tui.app.widgets.plot import Line, Mark, draw
 from lowthrust_tui.calculators import CalcResult, Heading, Param, Quantity
 from lowthrust_tui.errors import UsageError
@@ -280,6 +281,8 @@ class CalculatorScreen(Screen):
         yield from ()
 
     def on_mount(self) -> None:
+        if not self.query("#calc-grid"):
+            return  # closed by the same burst of keys that opened it (fuzz)
         grid = self.query_one("#calc-grid", Grid)
         n_cols = len(self.COLUMNS)
         grid.styles.grid_size_columns = n_cols + 3

@@ -23,10 +23,11 @@ from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.markup import escape
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import Button, Header, Input, Label, ProgressBar, Select, Static
+from textual.widgets import Button, Input, Label, ProgressBar, Select, Static
 
 from lowthrust_tui import schema
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.header import Header
 from lowthrust_tui.engine import PLANETS, heliocentric_fits, heliocentric_requirement
 
 __all__ = ["SCREEN_INFO", "TransfersScreen", "SweepRequest", "parse_request"]
