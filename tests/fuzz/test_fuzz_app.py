@@ -103,10 +103,17 @@ class SequenceFailed(Exception):
 
 
 async def _reset(app, pilot, mission: Path) -> None:
-    """Back to the state of a fresh app: the sizing screen, the mission as shipped."""
-    while len(app.screen_stack) > 1:
-        app.pop_screen()
-        await pilot.pause()
+    """Back to the state of a fresh app: every mode's screens closed, the sizing screen,
+    the mission as shipped."""
+    for mode in [app.current_mode, *(m for m in list(app._screen_stacks)
+                                      if m != app.current_mode)]:
+        if len(app._screen_stacks.get(mode, ())) > 1:
+            await app.switch_mode(mode)
+            while len(app.screen_stack) > 1:
+                app.pop_screen()
+                await pilot.pause()
+    await app.switch_mode("sizing")
+    await pilot.pause()
     shutil.copy(SATURN, mission)
     app.open_path(mission)
     app.theme = THEMES[0]
