@@ -79,8 +79,8 @@ def main(argv=None) -> int:
         over = sum(t > rule.MAX_SECONDS for t in cpu)
         print(f"  real-solver runs: {len(cpu)}, CPU s median {cpu[len(cpu) // 2]:.1f}, "
               f"max {cpu[-1]:.1f}, over {rule.MAX_SECONDS:g} s: {over}")
-        for t, code, target, thrust in rule.SECONDS:
-            print(f"    {t:7.1f} s  exit {code}  {target} {thrust}")
+        for t, code, target, thrust, err in rule.SECONDS:
+            print(f"    {t:7.1f} s  exit {code}  {target} {thrust}  {err}")
     print(f"  tests: {len(plugin.results)}, failed {len(failed)}, xfailed {len(xfailed)}")
     for nodeid, kind, message in failed + xfailed:
         print(f"  {kind.upper()} {nodeid}: {message}")

@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from lowthrust_tui import schema
-from lowthrust_tui.errors import FileError
+from lowthrust_tui.errors import _NO_VALUE, FileError
 from lowthrust_tui.errors import toml_repr as _toml_repr
 
 __all__ = [
@@ -57,9 +57,6 @@ __all__ = [
 
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
 DEFAULT_PRESET = "saturn-flyby-snap50"
-
-_NO_VALUE = object()
-
 
 class MissionFileError(FileError):
     """A mission file (or mission dict) that can't be used: a :class:`FileError` (``path``

@@ -34,7 +34,7 @@ from lowthrust_tui.quantities import format_value, json_safe
 # spirals of --sensitivities included.
 ALPHA_RANGE = (1e-5, 100.0)
 # the capture guidance (4-14) is integrated from the capture point to the circular orbit:
-# ~1 s at 1e-4 (400 revolutions), ten times that at 1e-5; it has no secular form here
+# ~1 s at 1e-4 (400 revolutions), ten times the revolutions at 1e-5; no secular form here
 CAPTURE_ALPHA_RANGE = (1e-4, 100.0)
 # below SECULAR_ALPHA a coast is followed by the integration of every revolution left
 COAST_MAX_REVOLUTIONS_LEFT = 300.0

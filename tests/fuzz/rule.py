@@ -34,8 +34,9 @@ EXAMPLES = int(os.environ.get("LOWTHRUST_FUZZ_EXAMPLES", "0")) or None
 
 #: Cases tried in this process, by area (read by ``benchmarks/fuzz.py``).
 TALLY: collections.Counter = collections.Counter()
-#: (CPU seconds, exit status, target, thrust) of the real-solver runs (test_fuzz_computed)
-SECONDS: list[tuple[float, int, str, str]] = []
+#: (CPU seconds, exit status, target, thrust, stderr) of the real-solver runs
+#: (test_fuzz_computed)
+SECONDS: list[tuple[float, int, str, str, str]] = []
 
 
 def tally(area: str, n: int = 1) -> None:

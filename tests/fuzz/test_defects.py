@@ -398,3 +398,14 @@ def test_calculator_opened_and_closed_in_a_burst_from_the_palette_does_not_crash
             assert app.is_running
 
     asyncio.run(run())
+
+
+def test_incomplete_fit_group_error_names_no_internal_object():
+    """A [heliocentric] with Tp_ref_days and m_p only said "heliocentric.J_ref = <object
+    object at 0x...>": missionfile's "no value" sentinel was not the one errors.py tests."""
+    text = ("[mission]\nduration_days = 1000\n[powerplant]\nspecific_mass_kg_per_kw = 20\n"
+            "[heliocentric]\nTp_ref_days = 100.0\nm_p = 0.5\n")
+    with pytest.raises(missionfile.MissionFileError) as err:
+        missionfile.loads(text, "fit.toml")
+    assert str(err.value).startswith("fit.toml: heliocentric.J_ref: own fit constants need all")
+    assert "object at" not in str(err.value)

@@ -18,6 +18,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from lowthrust_tui import schema
+
 from . import rule
 from .conftest import REAL_SOLVER
 from .rule import fuzz_settings, run_in_process, tally
@@ -30,8 +32,9 @@ pytestmark = pytest.mark.skipif(not REAL_SOLVER, reason="release mode: --real-so
 def computed_missions(draw) -> dict:
     """A valid mission whose heliocentric phase the solver computes."""
     mission = draw(valid_missions())
+    mission.setdefault("mission", {})["kind"] = "interplanetary"  # a heliocentric phase
     helio = mission.setdefault("heliocentric", {})
-    for key in ("J_ref", "T_ref_days", "m"):
+    for key in schema.FIT_GROUPS["heliocentric"]:  # no own fit: the solver's curve
         helio.pop(key, None)
     helio["source"] = "computed"
     helio["thrust"] = draw(st.sampled_from(["constant", "variable"]))
@@ -48,7 +51,7 @@ def test_computed_missions_keep_the_rule_with_the_real_solver(tmp_path_factory, 
     path.write_text(to_toml(mission), encoding="utf-8")
     run = run_in_process(["solve", str(path), "--json"])
     rule.SECONDS.append((run.seconds, run.code, str(mission.get("mission", {}).get("target")),
-                         mission["heliocentric"]["thrust"]))
+                         mission["heliocentric"]["thrust"], run.err.strip()[:100]))
     bad = [p for p in run.problems() if not p.endswith("s of CPU")]
     assert not bad, f"{'; '.join(bad)}\n{to_toml(mission)}\nstderr: {run.err[-2000:]}"
     if run.code == 0:
