@@ -363,9 +363,16 @@ def _resolve_method(method, alpha: float, psi: float | None) -> str:
 
 
 def _method_text(method: str, alpha: float, psi: float | None) -> str:
-    if method == "secular" and _secular_usable(alpha, psi):
-        return (f"secular spiral (orbit-averaged, series in alpha rho^2) to alpha rho^2 = "
-                f"{SECULAR_SWITCH:g}, then integration (DOP853)")
+    """What :func:`_secular_point` / the integration does for these inputs, in words."""
+    if method == "secular":
+        s = 1.0 if psi is None else math.sin(psi)
+        if s <= 0.0:
+            return "secular spiral: no prograde thrust component"
+        if s < _SECULAR_SIN_MIN and 8.0 * math.pi * alpha * s * MAX_REVOLUTIONS < 0.5:
+            return "secular estimate of the revolutions, 1/(8 pi alpha sin psi)"
+        if _secular_usable(alpha, psi):
+            return (f"secular spiral (orbit-averaged, series in alpha rho^2) to alpha rho^2 = "
+                    f"{SECULAR_SWITCH:g}, then integration (DOP853)")
     return "integration (DOP853) from the circular orbit"
 
 

@@ -162,3 +162,9 @@ def test_infeasible_answers_without_integrating():
     assert not r.feasible and "prograde" in r.reason
     almost_radial = esc.escape_spiral(1e-5, "fixed-angle", psi_deg=1.0)
     assert not almost_radial.feasible and "3000 revolutions" in almost_radial.reason
+
+
+def test_method_says_what_answered():
+    assert "no prograde" in esc.escape_spiral(1e-5, "fixed-angle", psi_deg=-30.0).method
+    assert "estimate" in esc.escape_spiral(1e-5, "fixed-angle", psi_deg=1.0).method
+    assert esc.escape_spiral(1.9e-4, "fixed-angle", psi_deg=5.5).method.startswith("integr")
