@@ -219,7 +219,12 @@ def fit_efficiency_parameter(C_km_s, eta) -> float:
 
 
 class ThrusterMass:
-    """A thruster specific-mass curve alpha_F(C) [kg/kW] with its slope [kg/kW per km/s]."""
+    """A thruster specific-mass curve alpha_F(C) [kg/kW] with its slope [kg/kW per km/s].
+
+    The handbook's fits (Tables III-1, III-3) cover C = 20 ... 100 km/s; extrapolated they
+    go negative (contact-1 beyond ~127 km/s, contact-2 beyond ~193 km/s), which the optimum
+    C would exploit (mu_L + mu_w above mu_1): they are clipped at zero mass there.
+    """
 
     def alpha_f(self, C):
         raise NotImplementedError
@@ -254,14 +259,18 @@ class ExponentialThrusterMass(ThrusterMass):
     a2: float
     s2: float
 
-    def alpha_f(self, C):
+    def _raw(self, C):
         x = np.asarray(C, dtype=float) / 20.0 - 1.0
         return self.a1 * np.exp(-self.s1 * x) + self.a2 * np.exp(-self.s2 * x)
 
+    def alpha_f(self, C):
+        return np.maximum(self._raw(C), 0.0)  # extrapolated fits go negative: no mass
+
     def dalpha_f_dC(self, C):
         x = np.asarray(C, dtype=float) / 20.0 - 1.0
-        return -(self.a1 * self.s1 * np.exp(-self.s1 * x)
-                 + self.a2 * self.s2 * np.exp(-self.s2 * x)) / 20.0
+        slope = -(self.a1 * self.s1 * np.exp(-self.s1 * x)
+                  + self.a2 * self.s2 * np.exp(-self.s2 * x)) / 20.0
+        return np.where(self._raw(C) > 0.0, slope, 0.0)
 
 
 @dataclass(frozen=True)
@@ -273,9 +282,12 @@ class DampedCosineThrusterMass(ThrusterMass):
     b: float
     w: float
 
-    def alpha_f(self, C):
+    def _raw(self, C):
         x = np.asarray(C, dtype=float) / 20.0 - 1.0
         return np.exp(-self.s * x) * (self.c * np.cos(self.w * x) + self.b * np.sin(self.w * x))
+
+    def alpha_f(self, C):
+        return np.maximum(self._raw(C), 0.0)  # negative beyond ~190 km/s: no mass
 
     def dalpha_f_dC(self, C):
         x = np.asarray(C, dtype=float) / 20.0 - 1.0
@@ -283,7 +295,7 @@ class DampedCosineThrusterMass(ThrusterMass):
         cos, sin = np.cos(self.w * x), np.sin(self.w * x)
         d_dx = e * ((-self.s * self.c + self.w * self.b) * cos
                     + (-self.s * self.b - self.w * self.c) * sin)
-        return d_dx / 20.0
+        return np.where(self._raw(C) > 0.0, d_dx / 20.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -292,14 +304,18 @@ class PolynomialThrusterMass(ThrusterMass):
 
     coefficients: tuple[float, ...]
 
-    def alpha_f(self, C):
+    def _raw(self, C):
         u = np.asarray(C, dtype=float) / 20.0
         return np.polynomial.polynomial.polyval(u, self.coefficients)
+
+    def alpha_f(self, C):
+        return np.maximum(self._raw(C), 0.0)  # extrapolated fits go negative: no mass
 
     def dalpha_f_dC(self, C):
         u = np.asarray(C, dtype=float) / 20.0
         slope = np.polynomial.polynomial.polyder(self.coefficients)
-        return np.polynomial.polynomial.polyval(u, slope) / 20.0
+        return np.where(self._raw(C) > 0.0,
+                        np.polynomial.polynomial.polyval(u, slope) / 20.0, 0.0)
 
 
 @dataclass(frozen=True)

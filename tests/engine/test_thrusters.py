@@ -128,11 +128,15 @@ FITS = ["electron-bombardment-1", "electron-bombardment-2", "contact-1", "contac
 @pytest.mark.parametrize("name", FITS)
 def test_table_iii_1_fits_as_printed_with_slopes(name):
     C = np.linspace(15.0, 150.0, 28)
-    np.testing.assert_allclose(thruster_specific_mass(name, C), printed_fit(name, C),
+    printed = printed_fit(name, C)
+    # the printed fit, clipped at zero mass where it is extrapolated below zero (contact-1
+    # beyond ~127 km/s; tests/fuzz/test_defects.py)
+    np.testing.assert_allclose(thruster_specific_mass(name, C), np.maximum(printed, 0.0),
                                rtol=1e-13)
     model = thruster_mass_model(name)
     np.testing.assert_allclose(model.dalpha_f_dC(C),
-                               central(lambda c: printed_fit(name, c), C, 1e-3),
+                               np.where(printed > 0, central(lambda c: printed_fit(name, c),
+                                                            C, 1e-3), 0.0),
                                rtol=1e-7, atol=1e-12)
     # the thruster gets lighter per kW as C rises over the fitted range (Fig. III-10)
     assert np.all(np.diff(thruster_specific_mass(name, np.linspace(20, 100, 81))) < 0)

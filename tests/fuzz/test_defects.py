@@ -409,3 +409,25 @@ def test_incomplete_fit_group_error_names_no_internal_object():
         missionfile.loads(text, "fit.toml")
     assert str(err.value).startswith("fit.toml: heliocentric.J_ref: own fit constants need all")
     assert "object at" not in str(err.value)
+
+
+def test_extrapolated_thruster_mass_fit_never_goes_negative(tmp_path):
+    """The release-size files fuzz: a valid mission with specific_mass_model = "contact-2"
+    had its optimum at C = 194 km/s, where the Table III-1 damped cosine is negative, and
+    mu_L + mu_w exceeded mu_1. contact-1's fit reaches -7.8e5 kg/kW at 1000 km/s."""
+    import numpy as np
+
+    from lowthrust_tui.engine.thrusters import thruster_specific_mass
+
+    C = np.linspace(20.0, 2000.0, 400)
+    for model in ("contact-1", "contact-2", "contact-1-polynomial", "contact-2-polynomial"):
+        assert np.all(np.asarray(thruster_specific_mass(model, C)) >= 0.0), model
+    path = tmp_path / "m.toml"
+    path.write_text("[mission]\nduration_days = 221.0\n[powerplant]\n"
+                    "specific_mass_kg_per_kw = 1.0\n[thruster]\n"
+                    'specific_mass_model = "contact-2"\n[arrival]\nJ_ref = 1.0\n'
+                    "T_ref_days = 1.0\nm = -1.0\n[heliocentric]\nJ_ref = 1.0\n"
+                    "T_ref_days = 1.0\nm = -1.0\nTp_ref_days = 1.0\nm_p = 1.0\n")
+    for block in analysis.solve(missionfile.load(path)).to_dict().values():
+        if isinstance(block, dict) and block.get("feasible"):
+            assert block["mu_L"] + block["mu_w"] <= block["mu_1"] * (1 + 1e-12)
