@@ -13,6 +13,7 @@ reported rather than failed on: a cold constant-thrust curve costs about a minut
 from __future__ import annotations
 
 import json
+import os
 
 import pytest
 from hypothesis import given
@@ -50,8 +51,12 @@ def test_computed_missions_keep_the_rule_with_the_real_solver(tmp_path_factory, 
     path = tmp_path_factory.mktemp("computed") / "mission.toml"
     path.write_text(to_toml(mission), encoding="utf-8")
     run = run_in_process(["solve", str(path), "--json"])
-    rule.SECONDS.append((run.seconds, run.code, str(mission.get("mission", {}).get("target")),
-                         mission["heliocentric"]["thrust"], run.err.strip()[:100]))
+    row = (run.seconds, run.code, str(mission.get("mission", {}).get("target")),
+           mission["heliocentric"]["thrust"], run.err.strip()[:100])
+    rule.SECONDS.append(row)
+    if os.environ.get("LOWTHRUST_FUZZ_LOG"):  # long runs report as they go
+        with open(os.environ["LOWTHRUST_FUZZ_LOG"], "a", encoding="utf-8") as handle:
+            handle.write("computed\t" + "\t".join(map(str, row)) + "\n")
     bad = [p for p in run.problems() if not p.endswith("s of CPU")]
     assert not bad, f"{'; '.join(bad)}\n{to_toml(mission)}\nstderr: {run.err[-2000:]}"
     if run.code == 0:
