@@ -214,10 +214,9 @@ def test_solve_prints_no_runtime_warning(tmp_path):
     path = tmp_path / "warns.toml"
     path.write_text(WARNING_MISSION)
     mission = missionfile.load(path)
-    with warnings.catch_warnings(record=True) as caught:  # the engine does overflow here...
-        warnings.simplefilter("always")
-        analysis.solve(mission)
-    assert any(issubclass(w.category, RuntimeWarning) for w in caught)
+    with warnings.catch_warnings(record=True):  # the engine overflowed here until the
+        warnings.simplefilter("always")          # thruster fits were clipped at zero mass;
+        analysis.solve(mission)                  # the CLI must stay quiet either way
     run = subprocess.run([sys.executable, "-m", "lowthrust_tui.cli", "solve", str(path),
                           "--json"], capture_output=True, text=True, timeout=60, cwd=ROOT)
     assert run.returncode == 0 and run.stderr == ""  # ...and the user is not shown it
