@@ -150,7 +150,7 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
     planetocentric = J_D is not None or J_C is not None
     origin, target = _origin_target(m)
     kind, thrust = m["mission"]["heliocentric"], m["heliocentric"]["thrust"]
-    sized = " sized at αw = 5 kg/kW, d = 20 km/s" if thrust == "constant" else ""
+    sized = " sized at α_w = 5 kg/kW, d = 20 km/s" if thrust == "constant" else ""
     sources["J_H"] = f"computed: {describe(origin, target, kind, thrust)}{sized}, free phase"
     for fraction in _COMPUTED_RANGES:
         try:
@@ -349,7 +349,7 @@ def solve(mission: dict, split_cache: dict | None = None) -> Report:
     if power.get("mass_kg") is not None and power.get("power_kw") is not None:
         ratio = power["mass_kg"] / power["power_kw"]
         if abs(ratio - alpha_w) > 0.005 * alpha_w:
-            warnings.append(f"αw = {alpha_w:g} kg/kW is used; the power system's mass/power "
+            warnings.append(f"α_w = {alpha_w:g} kg/kW is used; the power system's mass/power "
                             f"is {ratio:.3g} kg/kW")
 
     a = _variation_a(m, J, T_p)
@@ -398,12 +398,11 @@ def _am_average(m: dict, J: float, T_p: float) -> float:
 
 
 def _echo(m: dict) -> dict:
-    out = {"name": m["mission"].get("name", ""), "kind": m["mission"]["kind"]}
-    for section, values in m.items():
-        for key, value in values.items():
-            if f"{section}.{key}" not in ("mission.name", "mission.kind"):
-                out[f"{section}.{key}"] = value
-    return out
+    """The inputs as solved (defaults filled in), flat by mission-file key path
+    (``{"mission.name": ..., "powerplant.specific_mass_kg_per_kw": ...}``): one shape for
+    the JSON, CSV and Markdown exports (:mod:`lowthrust_tui.report`)."""
+    return {f"{section}.{key}": value for section, values in m.items()
+            for key, value in values.items()}
 
 
 def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:

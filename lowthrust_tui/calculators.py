@@ -172,7 +172,7 @@ ORBIT_TRANSFER_PARAMS = (
           maximum=1000.0, help="Thruster exhaust velocity."),
     Param("d", "d", "Efficiency param.", "km/s", 20.0, minimum=0.0, maximum=500.0,
           help="η = 1/(1 + (d/C)²), enters the zero-payload limit."),
-    Param("alpha_w", "αw", "Powerplant αw", "kg/kW", 15.0, minimum=0.0,
+    Param("alpha_w", "α_w", "Powerplant α_w", "kg/kW", 15.0, minimum=0.0,
           min_exclusive=True, maximum=1000.0, optional=True,
           help="For the least thrusting time at zero payload (blank: skip)."),
 )
@@ -196,16 +196,16 @@ APPROACH_PARAMS = (
     # 1e8 = (100 km/s / 0.01 km/s)^2, a fast pass of a rock
     Param("E1", "E₁", "Initial energy", "", 0.0, minimum=-1.0, maximum=1e8,
           help="E₁ = (V∞/v*)² for a hyperbola, 0 for a parabola."),
-    Param("Rp1", "Rp₁", "Initial perigee", "÷ r_p2", 5.0, minimum=0.0, maximum=1e8,
+    Param("Rp1", "R_p₁", "Initial perigee", "÷ r_p₂", 5.0, minimum=0.0, maximum=1e8,
           help="Perigee of the approach trajectory before the correction."),
-    Param("R", "R", "Correction range", "÷ r_p2", 50.0, minimum=1e-6, maximum=1e9,
+    Param("R", "R", "Correction range", "÷ r_p₂", 50.0, minimum=1e-6, maximum=1e9,
           help="Radius at which the impulse is applied."),
     Param("plot_x", "", "Plot against", choices=(("R", "range R"), ("alpha_2", "angle α₂")),
           default="R", help="Impulse against the correction range R (every direction) "
                             "or against the corrected angle α₂ (Fig. 2)."),
     Param("planet", "", "Planet", choices=(("none", "none"), *_PLANET_CHOICES),
           default="none", help="With a target perigee radius: impulses in km/s too."),
-    Param("r_p2", "r_p2", "Target perigee radius", "km", None, minimum=0.0,
+    Param("r_p2", "r_p₂", "Target perigee radius", "km", None, minimum=0.0,
           min_exclusive=True, maximum=1e9, optional=True,
           help="Radius of the target perigee (planet radius + altitude)."),
 )
@@ -219,22 +219,22 @@ APPROACH_DIMENSIONAL_PARAMS = (
     # a 1-km asteroid to the Sun (696,000 km)
     Param("radius_km", "r_planet", "Planet radius", "km", minimum=1.0, maximum=1e6,
           help="planet radius [km] (with --mu-km3-s2)"),
-    Param("perigee_altitude_km", "h_p2", "Target perigee altitude", "km", minimum=0.0,
+    Param("perigee_altitude_km", "h_p₂", "Target perigee altitude", "km", minimum=0.0,
           maximum=1e9, help="target perigee altitude [km]"),
-    Param("perigee_radius_km", "r_p2", "Target perigee radius", "km", minimum=1.0,
+    Param("perigee_radius_km", "r_p₂", "Target perigee radius", "km", minimum=1.0,
           maximum=1e9, help="target perigee radius [km]"),
     # checked in km/s after the unit conversion (VINF_KM_S_RANGE)
     Param("v_inf", "V∞", "Hyperbolic excess speed", "", minimum=0.0,
           help="hyperbolic excess speed [--speed-unit]"),
-    Param("initial_perigee_altitude_km", "h_p1", "Initial perigee altitude", "km",
+    Param("initial_perigee_altitude_km", "h_p₁", "Initial perigee altitude", "km",
           minimum=0.0, maximum=1e9, help="perigee altitude of the initial trajectory [km]"),
     # 0: a collision course
-    Param("initial_perigee_radius_km", "r_p1", "Initial perigee radius", "km", minimum=0.0,
+    Param("initial_perigee_radius_km", "r_p₁", "Initial perigee radius", "km", minimum=0.0,
           maximum=1e9, help="perigee radius of the initial trajectory [km]"),
     # beyond any planet's sphere of influence (Jupiter's: 4.8e7 km) by a factor of 20
     Param("range_km", "r", "Correction range", "km", minimum=1.0, maximum=1e9,
           help="distance from the planet's centre where the impulse is applied [km]"),
-    Param("R_entry", "R_e", "Entry radius", "÷ r_p2", maximum=1e4,  # >= 1: _entry says why
+    Param("R_entry", "R_e", "Entry radius", "÷ r_p₂", maximum=1e4,  # >= 1: _entry says why
           help="entry radius / target perigee (>= 1)"),
     Param("entry_altitude_km", "h_e", "Entry altitude", "km", minimum=0.0, maximum=1e4,
           help="altitude of the top of the atmosphere [km] (dimensional inputs)"),
@@ -275,12 +275,12 @@ CAPTURE_PLOTS = {
 CAPTURE_PARAMS = (
     Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
           help="Thrust acceleration over the gravity of the final circular orbit."),
-    Param("rho_c", "ρc", "Capture radius", "r", 8.78, minimum=0.0, min_exclusive=True,
+    Param("rho_c", "ρ_c", "Capture radius", "r", 8.78, minimum=0.0, min_exclusive=True,
           maximum=1e4, help="Radius where the vehicle is captured (zero energy)."),
-    Param("phi_c_deg", "φc", "Capture heading", "deg", 128.9, minimum=0.0, maximum=360.0,
+    Param("phi_c_deg", "φ_c", "Capture heading", "deg", 128.9, minimum=0.0, maximum=360.0,
           help="Velocity heading from the outward radial at capture (above 180: "
                "retrograde, the mirror image)."),
-    Param("K1", "K1", "Gain", "", 30.0, minimum=0.0, maximum=1e4,
+    Param("K1", "K₁", "Gain", "", 30.0, minimum=0.0, maximum=1e4,
           help="Gain coefficient of the steering law; 0 is negative-tangential thrust."),
     Param("gain", "", "Gain law", choices=tuple((g, g) for g in CAPTURE_GAINS),
           default="linear", help="K(E): constant (4-9), sqrt (4-11), linear (4-12, "

@@ -205,7 +205,7 @@ def _cmd_sweep(args) -> int:
             print(",".join("" if x is None else f"{x:.10g}" for x in row))
     else:
         head = f"{field.symbol or field.key} [{field.unit}]" if field.unit else field.key
-        print(f"{head:>16} {'C [km/s]':>10} {'μw':>9} {'μL':>9} {'μ1':>9} {'J [m²/s³]':>11}")
+        print(f"{head:>16} {'C [km/s]':>10} {'μ_w':>9} {'μ_L':>9} {'μ1':>9} {'J [m²/s³]':>11}")
         for row in clean:
             cells = ["—" if x is None else f"{x:.{p}f}" for x, p in zip(row[1:], (3, 5, 5, 5, 4))]
             print(f"{row[0]:16.6g} {cells[0]:>10} {cells[1]:>9} {cells[2]:>9} {cells[3]:>9}"

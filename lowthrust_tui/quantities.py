@@ -93,23 +93,23 @@ TRAJECTORY_QUANTITIES: tuple[Quantity, ...] = (
 SYSTEM_QUANTITIES: dict[str, Quantity] = {q.key: q for q in (
     Quantity("C_km_s", "C", "optimum exhaust velocity", "km/s", ".3f",
              "Optimum exhaust velocity C", "closed-form GM optimum: Sec. II Eq. 16"),
-    Quantity("isp_s", "Isp", "specific impulse", "s", ".0f", "Specific impulse Isp = C/g₀ [s]"),
+    Quantity("isp_s", "I_sp", "specific impulse", "s", ".0f", "Specific impulse I_sp = C/g₀ [s]"),
     Quantity("eta", "η", "thruster efficiency", "", ".5f",
              "Thruster efficiency at the optimum, η(C) = 1/(1 + (d/C)²) (or your table)"),
-    Quantity("mu_w", "μw", "powerplant fraction", "", ".5f",
-             "Powerplant mass fraction μw = m_w/m_0", "GM optimum: Sec. II Eq. 17"),
-    Quantity("mu_1", "μ1", "terminal mass fraction", "", ".5f",
-             "Terminal mass fraction μ1 = m_1/m_0, the power-limited rocket equation "
-             "1/μ1 = 1 + αw J/(2 η μw)", "Sec. II Eq. 1; GM optimum Eq. 18"),
-    Quantity("mu_L", "μL", "net (payload) fraction", "", ".5f",
-             "Net (payload) fraction μL = m_L/m_0 = μ1 - μw",
+    Quantity("mu_w", "μ_w", "powerplant fraction", "", ".5f",
+             "Powerplant mass fraction μ_w = m_w/m₀", "GM optimum: Sec. II Eq. 17"),
+    Quantity("mu_1", "μ₁", "terminal mass fraction", "", ".5f",
+             "Terminal mass fraction μ₁ = m₁/m₀, the power-limited rocket equation "
+             "1/μ₁ = 1 + α_w J/(2 η μ_w)", "Sec. II Eq. 1; GM optimum Eq. 18"),
+    Quantity("mu_L", "μ_L", "net (payload) fraction", "", ".5f",
+             "Net (payload) fraction μ_L = m_L/m₀ = μ₁ - μ_w",
              "Sec. II Eq. 2; improved definition Eq. 3; GM optimum Eq. 19"),
-    Quantity("alpha_w_max", "αw,max", "zero-payload specific mass", "kg/kW", ".3f",
-             "The specific mass αw at which the best payload vanishes", "Sec. II Eq. 20"),
-    Quantity("m_0_kg", "m0", "gross mass", "kg", ",.0f",
-             "Gross (initial) mass m_0 [kg], when a mass is given", "Sec. V B-D"),
-    Quantity("m_L_kg", "mL", "net mass", "kg", ",.0f",
-             "Net spacecraft mass m_L = μL m_0 [kg], when a mass is given", "Sec. V B-D"),
+    Quantity("alpha_w_max", "α_w,max", "zero-payload specific mass", "kg/kW", ".3f",
+             "The specific mass α_w at which the best payload vanishes", "Sec. II Eq. 20"),
+    Quantity("m_0_kg", "m₀", "gross mass", "kg", ",.0f",
+             "Gross (initial) mass m₀ [kg], when a mass is given", "Sec. V B-D"),
+    Quantity("m_L_kg", "m_L", "net mass", "kg", ",.0f",
+             "Net spacecraft mass m_L = μ_L m₀ [kg], when a mass is given", "Sec. V B-D"),
 )}
 
 #: the system variations in display order; what each reports, in its order
@@ -118,7 +118,7 @@ VARIATION_QUANTITIES: dict[str, tuple[str, ...]] = {
     "A": ("C_km_s", "isp_s", "eta", "mu_w", "mu_1", "mu_L", "alpha_w_max", "m_0_kg", "m_L_kg"),
     "B": ("C_km_s", "isp_s", "eta", "m_0_kg", "m_L_kg", "mu_w", "mu_1", "mu_L"),
     "C": ("C_km_s", "isp_s", "eta", "mu_w", "mu_1", "mu_L", "m_L_kg"),
-    "D": ("C_km_s", "isp_s", "eta", "m_0_kg", "mu_w", "mu_1", "mu_L"),
+    "D": ("C_km_s", "isp_s", "eta", "m_0_kg", "m_L_kg", "mu_w", "mu_1", "mu_L"),
 }
 VARIATION_TITLES: dict[str, str] = {
     "A": "A. Maximum net mass fraction",
@@ -154,7 +154,7 @@ def quantity(section: str, key: str) -> Quantity:
     description; an unknown key is labelled by its name).
 
     >>> quantity("B", "C_km_s").unit, quantity("X", "mu_L").symbol, quantity("A", "n_rev").label
-    ('km/s', 'μL', 'n rev')
+    ('km/s', 'μ_L', 'n rev')
     """
     if (section, key) in QUANTITIES:
         return QUANTITIES[(section, key)]

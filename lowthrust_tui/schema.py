@@ -29,6 +29,14 @@ HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
 TARGETS = tuple(name.casefold() for name in PLANETS if name != "Sun") + ("orbit",)
 HELIOCENTRIC_SOURCES = ("auto", "table", "computed")
 SPIRAL_PLANETS = tuple(spiral_fits())  # Table IV-3
+#: planet choices are stored lower-case in files; as names they are shown capitalised
+PLANET_NAMES = {name.casefold(): name for name in PLANETS}
+
+
+def choice_label(value: Any) -> Any:
+    """A choice as the form, the results and the reports show it: a planet by its name
+    (``"saturn"`` -> ``"Saturn"``); anything else as it is. Files keep the lower-case value."""
+    return PLANET_NAMES.get(value.casefold(), value) if isinstance(value, str) else value
 THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
 
 
@@ -257,7 +265,7 @@ FIELDS: tuple[Field, ...] = (
     Field("heliocentric", "thrust", "Heliocentric thrust program", kind="choice",
           default="constant", choices=("constant", "variable"),
           help="constant: thrust on/off with optimum coast (Table IV-1's kind; sized at "
-               "αw = 5 kg/kW, d = 20 km/s as the table); variable: power-limited, "
+               "α_w = 5 kg/kW, d = 20 km/s as the table); variable: power-limited, "
                "acceleration unbounded, T_HP = T_H.", reference="Sec. IV, issue 9"),
     Field("heliocentric", "J_ref", "Heliocentric reference J", symbol="Ĵ_H", unit="m²/s³",
           minimum=1e-3, maximum=1e5,
@@ -311,7 +319,7 @@ FIELDS: tuple[Field, ...] = (
           help="α_F(C) for the improved payload definition (Tables III-1, III-3).",
           reference="Tables III-1, III-3"),
     # --- vehicle -----------------------------------------------------------------------
-    Field("vehicle", "gross_mass_kg", "Gross mass", symbol="m_0", unit="kg", minimum=1.0,
+    Field("vehicle", "gross_mass_kg", "Gross mass", symbol="m₀", unit="kg", minimum=1.0,
           maximum=1e8,
           help="Given gross mass (with the powerplant mass): enables variation C. 1 kg to "
                "100,000 t.",

@@ -12,7 +12,10 @@ calls the session and redraws what changed. A session holds
 * ``generation``: bumped on every change of what is to be solved. A solve carries the
   generation it was asked for; a result for an older generation is dropped, so a result
   for an outdated input never reaches the screen;
-* undo/redo of committed edits.
+* undo/redo of committed edits: every commit, a table row or a computed transfer put into
+  the mission (one step however many fields it sets), each undone and redone whole;
+* ``baseline``: results pinned to compare a what-if against (kept through edits and undo,
+  dropped when another file is opened).
 
 Every keystroke is validated once, here (:func:`check`); the engine only sees values that
 passed. The interplanetary time split is cached on the fields it reads, so a powerplant,
@@ -102,6 +105,8 @@ class MissionSession:
         self.shown_generation: int | None = None
         self._undo: list[_Edit] = []
         self._redo: list[_Edit] = []
+        #: pinned results to compare against (a report dict), or None
+        self.baseline: dict | None = None
 
     # --- what is shown ---------------------------------------------------------------
 
@@ -203,7 +208,8 @@ class MissionSession:
         self._bump()
 
     def apply(self, path_values: dict[str, Any]) -> tuple[list[str], list[str]]:
-        """Commit several values at once (a table row): (applied paths, refusals)."""
+        """Commit several values at once (a table row, a computed transfer) as ONE undo
+        step: (applied paths, refusals). A value of None blanks the field (absent)."""
         refused, applied, changes = [], [], {}
         for path, value in path_values.items():
             f = schema.FIELDS_BY_PATH.get(path)
@@ -211,9 +217,12 @@ class MissionSession:
                 refused.append(f"{path}: not a mission-file field")
                 continue
             try:
-                new = f.validate(value)
+                new = None if value is None else f.validate(value)
             except schema.FieldError as error:
                 refused.append(str(error))
+                continue
+            if new is None and f.required:
+                refused.append(f"{path}: a value is required")
                 continue
             if new != self.values.get(path):
                 changes[path] = (self.values.get(path), new)
@@ -234,6 +243,7 @@ class MissionSession:
         self.problem = None
         self._undo.clear()
         self._redo.clear()
+        self.baseline = None  # another mission: nothing to compare with
         self._bump()
 
     def mark_saved(self) -> None:
@@ -302,6 +312,29 @@ class MissionSession:
         self.problem = Problem(path, message)
         self.shown_generation = generation
         return True
+
+    # --- compare ---------------------------------------------------------------------
+
+    def pin_baseline(self) -> bool:
+        """Pin the results shown as the baseline; False when there are none yet."""
+        if self.report is None:
+            return False
+        self.baseline = self.report
+        return True
+
+    def report_with_baseline(self) -> dict | None:
+        """The report shown, with ``compare`` (:func:`lowthrust_tui.report.differences`)
+        when a baseline is pinned: what the exports write."""
+        if self.report is None or self.baseline is None:
+            return self.report
+        from lowthrust_tui.report import differences
+
+        return {**self.report, "compare": differences(self.report, self.baseline)}
+
+    def clear_baseline(self) -> bool:
+        """Forget the baseline; False when there was none."""
+        had, self.baseline = self.baseline is not None, None
+        return had
 
     @property
     def current(self) -> bool:

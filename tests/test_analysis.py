@@ -84,7 +84,7 @@ def test_infeasible_is_reported_not_raised():
     mission = {**SATURN_VI_A, "powerplant": {"specific_mass_kg_per_kw": 60.0}}
     a = solve(mission).to_dict()["A"]
     assert a["feasible"] is False
-    assert "αw,max = 48.1 kg/kW" in a["reason"]
+    assert "α_w,max = 48.1 kg/kW" in a["reason"]
     assert math.isnan(a["mu_L"])
 
 

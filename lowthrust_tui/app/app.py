@@ -73,13 +73,21 @@ class LowThrustApp(App):
                 id="save-as", show=False),
         Binding("ctrl+o,f4", "open", "Open", tooltip="Open a mission file", id="open"),
         Binding("ctrl+r", "export", "Export", id="export",
-                tooltip="Export the results as Markdown, CSV or JSON"),
-        Binding("ctrl+y", "copy_results", "Copy", id="copy-results",
-                tooltip="Copy the results to the clipboard (Markdown)"),
+                tooltip="Export the results of this screen, with their inputs, as Markdown, "
+                        "CSV or JSON"),
+        # ctrl+y is redo; ctrl+k is read before the cells (priority), so Input's
+        # "delete to the end" gives way to it; ctrl+shift+c where the terminal sends it
+        Binding("ctrl+k,ctrl+shift+c", "copy_results", "Copy", id="copy-results",
+                priority=True,
+                tooltip="Copy the results of this screen, with their inputs (Markdown)"),
         Binding("ctrl+z", "undo", "Undo", id="undo", show=False,
-                tooltip="Take back the cell being typed in, then the last committed edit"),
-        Binding("ctrl+shift+z,f9", "redo", "Redo", id="redo", show=False,
+                tooltip="Take back the cell being typed in, then the last edit"),
+        Binding("ctrl+y,ctrl+shift+z", "redo", "Redo", id="redo", show=False,
                 tooltip="Do again the last edit undone"),
+        Binding("ctrl+b", "pin_baseline", "Baseline", id="pin-baseline", show=False,
+                tooltip="Pin the results as a baseline: the differences show beside them"),
+        Binding("escape", "back", "Back", id="back", show=False,
+                tooltip="Close the keys panel or leave this view"),
         *_screen_bindings(),
         # PageUp/PageDown in any list (palette, a Select's list, menus) wait for its first
         # layout instead of crashing in OptionList (issue 11 defect 1)
@@ -235,7 +243,31 @@ class LowThrustApp(App):
             self._changed()
 
     def on_cell_reverted(self, event: CellReverted) -> None:
-        self.revert(event.field.path)
+        """Esc in a cell: put back its committed value if it differs, otherwise go back."""
+        path = event.field.path
+        text = getattr(self.focused, "value", None)
+        preview = self.session.preview
+        if path in self.invalid or (preview is not None and preview[0] == path) or (
+                isinstance(text, str) and getattr(self.focused, "field", None) is event.field
+                and text != bridge.format_input(event.field, self.values.get(path))):
+            self.revert(path)
+        else:
+            self.action_back()
+
+    def action_back(self) -> None:
+        """Esc with nothing to revert: close the keys panel, else close the screen shown
+        over a view, else leave F6/F7/F8 for the sizing view, else leave the results for
+        the form."""
+        if self.screen.query("HelpPanel"):
+            self.action_hide_help_panel()
+        elif len(self.screen_stack) > 1:
+            self.pop_screen()
+        elif self.current_mode != "sizing":
+            self.action_show_screen("sizing")
+        else:
+            back = getattr(self.focused, "action_leave", None)
+            if back is not None:
+                back()
 
     def commit(self, path: str, value: Any) -> None:
         """Make ``value`` (None: blank) the committed value of ``path`` and solve."""
@@ -253,18 +285,19 @@ class LowThrustApp(App):
         self._schedule()
 
     def action_undo(self) -> None:
-        """Undo: a cell being typed in first goes back; then the last committed edit."""
+        """Undo: a cell being typed in first goes back; then the last committed edit
+        (a table row or a computed transfer is one edit)."""
         field = getattr(self.focused, "field", None)
         if field is not None and (field.path in self.invalid or (
                 self.session.preview is not None and self.session.preview[0] == field.path)):
             self.revert(field.path)
             return
-        self._after_history(self.session.undo(), "Nothing to undo")
+        self._after_history(self.session.undo(), "Undone", "Nothing to undo")
 
     def action_redo(self) -> None:
-        self._after_history(self.session.redo(), "Nothing to redo")
+        self._after_history(self.session.redo(), "Redone", "Nothing to redo")
 
-    def _after_history(self, paths: list[str], nothing: str) -> None:
+    def _after_history(self, paths: list[str], done: str, nothing: str) -> None:
         if not paths:
             self.notify(nothing, timeout=2)
             return
@@ -272,9 +305,28 @@ class LowThrustApp(App):
         self.cell_updates = tuple(paths)
         self._changed()
         self._schedule()
-        self.notify(", ".join(f"{schema.FIELDS_BY_PATH[p].label} = "
-                              f"{bridge.format_input(schema.FIELDS_BY_PATH[p], self.values.get(p))}"
-                              for p in paths), timeout=3)
+        self.notify(f"{done}: " + ", ".join(
+            f"{schema.FIELDS_BY_PATH[p].label} = "
+            f"{bridge.format_input(schema.FIELDS_BY_PATH[p], self.values.get(p)) or 'blank'}"
+            for p in paths), timeout=3)
+
+    # --- compare -------------------------------------------------------------------------
+
+    def action_pin_baseline(self) -> None:
+        """Pin the results shown as the baseline of a what-if (kept through edits)."""
+        if self.session.stale or not self.session.pin_baseline():
+            self.notify("No valid results to pin yet", severity="warning")
+            return
+        self._changed()
+        self.notify("Baseline pinned: the results show their differences from it "
+                    "(ctrl+b pins again, the palette's 'Clear baseline' drops it)", timeout=5)
+
+    def action_clear_baseline(self) -> None:
+        if self.session.clear_baseline():
+            self._changed()
+            self.notify("Baseline cleared", timeout=3)
+        else:
+            self.notify("No baseline pinned", timeout=2)
 
     @property
     def stale(self) -> bool:
@@ -497,15 +549,33 @@ class LowThrustApp(App):
 
     # --- output ------------------------------------------------------------------------
 
-    def results_text(self, fmt: str) -> str | None:
+    def _exported(self) -> tuple[str, dict, dict | None] | None:
+        """(name, report, catalog) of what this screen exports: a calculator's own results
+        (``export_report()``), else the mission's; None (and a notice) when none yet."""
+        own = getattr(self.screen, "export_report", None)
+        if own is not None:
+            exported = own()
+            if exported is None:
+                self.notify("No results yet", severity="warning")
+                return None
+            report, catalog = exported
+            return getattr(self.screen, "NAME", "calculator"), report, catalog
         if self.report is None:
             self.notify("No results yet", severity="warning")
             return None
-        return bridge.export_text(self.report, fmt)
+        stem = self.path.stem if self.path else (self.preset_name or "mission")
+        return stem, self.session.report_with_baseline(), None
+
+    def results_text(self, fmt: str) -> str | None:
+        exported = self._exported()
+        return None if exported is None else bridge.export_text(exported[1], fmt, exported[2])
 
     def action_export(self, fmt: str = "markdown") -> None:
-        stem = self.path.with_suffix("") if self.path else Path.cwd() / "mission"
-        default = f"{stem}-results{bridge.EXPORT_FORMATS[fmt]}"
+        exported = self._exported()
+        if exported is None:
+            return
+        folder = self.path.parent if self.path else Path.cwd()
+        default = f"{folder / exported[0]}-results{bridge.EXPORT_FORMATS[fmt]}"
 
         def chosen(text: str | None) -> None:
             if text:
@@ -530,7 +600,9 @@ class LowThrustApp(App):
         except OSError as error:
             self.notify(f"Not exported: {path}: {error.strerror or error}", severity="error")
             return False
-        stale = " (results are STALE: an input is invalid)" if self.stale else ""
+        calculator = hasattr(self.screen, "export_report")
+        stale = " (results are STALE: an input is invalid)" if self.stale and not calculator \
+            else ""
         self.notify(f"Exported {path}{stale}", severity="warning" if stale else "information")
         return True
 
@@ -538,7 +610,9 @@ class LowThrustApp(App):
         text = self.results_text("markdown")
         if text is not None:
             self.copy_to_clipboard(text)
-            self.notify("Results copied to the clipboard (Markdown)")
+            what = "calculator's results" if hasattr(self.screen, "export_report") \
+                else "results"
+            self.notify(f"The {what} and their inputs copied to the clipboard (Markdown)")
 
     # --- command palette ---------------------------------------------------------------
 
@@ -560,12 +634,16 @@ class LowThrustApp(App):
             yield SystemCommand(f"Export results as {title}",
                                 f"Write the results to a {bridge.EXPORT_FORMATS[fmt]} file",
                                 lambda fmt=fmt: self.action_export(fmt))
-        yield SystemCommand("Copy results", "Copy the results to the clipboard (Markdown)"
+        yield SystemCommand("Copy results", "Copy this screen's results and inputs (Markdown)"
                             + self._keys("copy-results"), self.action_copy_results)
         yield SystemCommand("Undo edit", "Take back the last edit" + self._keys("undo"),
                             self.action_undo)
         yield SystemCommand("Redo edit", "Do again the last edit undone" + self._keys("redo"),
                             self.action_redo)
+        yield SystemCommand("Pin baseline", "Pin the results to compare a what-if against"
+                            + self._keys("pin-baseline"), self.action_pin_baseline)
+        yield SystemCommand("Clear baseline", "Stop comparing with the pinned results",
+                            self.action_clear_baseline)
         yield SystemCommand("Help", "Describe this screen in handbook terms"
                             + self._keys("help"), self.action_help)
         for entry in SCREENS:

@@ -106,9 +106,9 @@ def sweep(mission: dict[str, dict[str, Any]], path: str, values) -> dict[str, An
 EXPORT_FORMATS = {"markdown": ".md", "csv": ".csv", "json": ".json"}
 
 
-def export_text(report: dict[str, Any], fmt: str) -> str:
-    """The results as Markdown, CSV or JSON text (:mod:`lowthrust_tui.report`)."""
+def export_text(report: dict[str, Any], fmt: str, catalog: dict | None = None) -> str:
+    """The results as Markdown, CSV or JSON text (:mod:`lowthrust_tui.report`); ``catalog``
+    describes cells the result schema does not know (a calculator's)."""
     from lowthrust_tui import report as report_module
 
-    return {"markdown": report_module.to_markdown, "csv": report_module.to_csv,
-            "json": report_module.to_json}[fmt](report)
+    return report_module.render(report, fmt, catalog)

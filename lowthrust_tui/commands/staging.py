@@ -182,5 +182,5 @@ def run(args) -> int:
     print(f"  μH    electric stage net fraction        {r.mu_H:10.5f}")
     if problem["capture"]:
         print(f"  μC    capture stage net fraction         {r.mu_C:10.5f}")
-    print(f"  μL    overall net fraction               {r.mu_L:10.5f}")
+    print(f"  μ_L   overall net fraction               {r.mu_L:10.5f}")
     return 0

@@ -182,7 +182,7 @@ def _reason(scalar: bool, codes, alpha_w_max) -> str:
         if code == 0:
             return ""
         if code == 2 and np.isfinite(alpha_w_max):
-            return f"no payload: αw above αw,max = {float(alpha_w_max):.1f} kg/kW"
+            return f"no payload: α_w above α_w,max = {float(alpha_w_max):.1f} kg/kW"
         return _MESSAGES[code]
     bad = codes != 0
     if not bad.any():

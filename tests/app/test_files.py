@@ -169,7 +169,7 @@ async def test_export_and_copy(tmp_path):
         assert data["A"]["mu_L"] == app.report["A"]["mu_L"]
         assert app.export_to(tmp_path / "r.csv")
         assert "mu_L" in (tmp_path / "r.csv").read_text() or \
-            "μL" in (tmp_path / "r.csv").read_text()
+            "μ_L" in (tmp_path / "r.csv").read_text()
         assert app.export_to(tmp_path / "r.md")
         assert cell_text(app, "result-A-mu_L") in (tmp_path / "r.md").read_text()
         assert not app.export_to(tmp_path / "r.xls")

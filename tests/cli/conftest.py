@@ -16,8 +16,9 @@ NAN = float("nan")
 def fake_report(mission: dict) -> dict:
     """A report dict in the contract's layout (numbers of Section VI-A; B infeasible)."""
     return {
-        "mission": {"name": mission["mission"]["name"], "kind": mission["mission"]["kind"],
-                    "duration_days": mission["mission"]["duration_days"]},
+        "mission": {"mission.name": mission["mission"]["name"],
+                    "mission.kind": mission["mission"]["kind"],
+                    "mission.duration_days": mission["mission"]["duration_days"]},
         "trajectory": {"T_D_days": 115.27, "T_H_days": 884.73, "T_C_days": 0.0,
                        "T_HP_days": 453.20, "T_p_days": 568.47, "J_D": 4.0865,
                        "J_H": 13.558, "J_C": 0.0, "J": 17.645,

@@ -37,7 +37,7 @@ def test_solve_text(capsys, fake_analysis):
     assert "Trajectory: spiral departure + flyby" in lines
     assert any(line.split()[:1] == ["T_H"] and "884.73" in line and line.endswith("days")
                for line in lines)
-    assert any(line.strip().startswith("μL") and "0.30279" in line for line in lines)
+    assert any(line.strip().startswith("μ_L") and "0.30279" in line for line in lines)
     assert any("19,606" in line and line.endswith("kg") for line in lines)
     assert "B. Fixed power system (optimum C and gross mass) (GM)" in lines
     assert "  infeasible: no real root: beyond the limit" in lines
@@ -72,7 +72,7 @@ def test_solve_markdown(capsys, fake_analysis):
     assert status == 0
     assert out.startswith("# Saturn flyby, SNAP-50-type power system\n")
     assert "## A. Maximum net mass fraction (GM)" in out
-    assert "| net (payload) fraction | μL | 0.30279 |  |" in out
+    assert "| net (payload) fraction | μ_L | 0.30279 |  |" in out
     assert "| total J | J | 17.6450 | m²/s³ |" in out
     assert "**Infeasible:** no real root: beyond the limit" in out
     assert "## Warnings" in out

@@ -8,6 +8,7 @@ import math
 import pytest
 
 from lowthrust_tui import cli, missionfile
+from lowthrust_tui.quantities import json_safe
 
 PRESETS = missionfile.presets()
 
@@ -71,7 +72,13 @@ def test_orbit_raising_matches_the_section_iv_example(capsys):
 @pytest.mark.parametrize("preset", PRESETS, ids=[p.name for p in PRESETS])
 def test_every_preset_solves(capsys, preset):
     data = solve_json(capsys, preset.path)
-    assert data["mission"]["name"] == missionfile.load(preset.path)["mission"]["name"]
+    # the echo is flat by key path and carries every value of the file, as in the file
+    loaded = missionfile.load(preset.path)
+    echo = data["mission"]
+    assert all("." in key for key in echo)
+    for section, keys in loaded.items():
+        for key, value in keys.items():
+            assert echo[f"{section}.{key}"] == json_safe(value), f"{section}.{key}"
     for key in ("T_D_days", "T_H_days", "T_C_days", "T_HP_days", "T_p_days", "J_D", "J_H", "J_C",
                 "J"):
         value = data["trajectory"][key]

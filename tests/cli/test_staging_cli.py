@@ -39,7 +39,7 @@ def test_example_optimum_beats_a_fine_grid(capsys):
 
 def test_text_output(capsys):
     code, out = _run(EXAMPLE, capsys, as_json=False)
-    assert code == 0 and "μL" in out.out and "km/s" in out.out
+    assert code == 0 and "μ_L" in out.out and "km/s" in out.out
 
 
 def test_bad_files_exit_2_with_one_line(tmp_path, capsys):

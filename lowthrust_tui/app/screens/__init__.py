@@ -33,7 +33,7 @@ SCREENS: tuple[ScreenEntry, ...] = (
     ScreenEntry("sizing", "f5", "Sizing", "lowthrust_tui.app.screens.sizing:SizingScreen",
                 "Mission forms with live sizing results"),
     ScreenEntry("plots", "f6", "Plots", "lowthrust_tui.app.screens.plots:PlotsScreen",
-                "μL, μw and optimum C against αw and against mission duration"),
+                "μ_L, μ_w and optimum C against α_w and against mission duration"),
     ScreenEntry("tables", "f7", "Tables", "lowthrust_tui.app.screens.tables:TablesScreen",
                 "Tables IV-1, IV-3, IV-4, III-1, III-3 and the planets; Enter uses a row"),
     ScreenEntry("calculators", "f8", "Calculators",

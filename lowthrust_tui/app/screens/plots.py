@@ -1,4 +1,4 @@
-"""Plots: μL, μw and optimum C against αw (Figs. VI-3, VI-4) and against mission duration.
+"""Plots: μ_L, μ_w and optimum C against α_w (Figs. VI-3, VI-4) and against mission duration.
 
 The curves come from :func:`lowthrust_tui.analysis.sweep` in a thread worker, for the
 current mission, with the current point marked; they are redrawn when the mission changes
@@ -32,11 +32,11 @@ from lowthrust_tui.quantities import quantity
 HELP = """\
 ## Plots
 
-For the current mission (variation A, the given αw):
+For the current mission (variation A, the given α_w):
 
-* **Fig. VI-3 manner**: payload fraction μL and powerplant fraction μw against the
-  powerplant specific mass αw, from small αw up to αw,max where the best payload vanishes.
-* **Fig. VI-4 manner**: the optimum exhaust velocity C [km/s] against αw.
+* **Fig. VI-3 manner**: payload fraction μ_L and powerplant fraction μ_w against the
+  powerplant specific mass α_w, from small α_w up to α_w,max where the best payload vanishes.
+* **Fig. VI-4 manner**: the optimum exhaust velocity C [km/s] against α_w.
 * The same three against the mission duration T (the time split re-optimised at each T).
 
 The current mission is marked ◆. The curves follow edits made on the sizing screen
@@ -65,7 +65,7 @@ class SweepDone(Message):
 
 
 def alpha_values(report: dict, alpha_w: float) -> np.ndarray:
-    """αw from a small value to αw,max (or past the current point)."""
+    """α_w from a small value to α_w,max (or past the current point)."""
     top = report.get("A", {}).get("alpha_w_max")
     top = float(top) if top is not None and math.isfinite(top) else 2.0 * alpha_w
     top = max(top, 1.1 * alpha_w)
@@ -142,7 +142,8 @@ class PlotsScreen(Screen):
                     duration_values(duration))
 
     def _status(self, extra: str = "") -> None:
-        name = self.app.report.get("mission", {}).get("name", "") if self.app.report else ""
+        name = self.app.report.get("mission", {}).get("mission.name", "") if self.app.report \
+            else ""
         self.query_one("#plots-status", Static).update(f"Variation A for {name}{extra}")
 
     def _show_progress(self) -> None:
@@ -177,7 +178,7 @@ class PlotsScreen(Screen):
         curves = {}
         total, done = len(alphas) + len(durations), 0
         for path, values in ((ALPHA, alphas), (DURATION, durations)):
-            # the αw sweep is one vectorised call; the duration sweep re-splits per point:
+            # the α_w sweep is one vectorised call; the duration sweep re-splits per point:
             # in chunks, so it reports progress and stops when cancelled
             chunks = [values] if path == ALPHA else \
                 [values[i:i + CHUNK] for i in range(0, len(values), CHUNK)]
@@ -213,11 +214,11 @@ class PlotsScreen(Screen):
         point = report.get("A", {})
         echo = report.get("mission", {})
         here = {ALPHA: echo.get(ALPHA), DURATION: echo.get(DURATION)}
-        labels = {ALPHA: "αw [kg/kW]", DURATION: "T [days]"}
+        labels = {ALPHA: "α_w [kg/kW]", DURATION: "T [days]"}
         for path, name in ((ALPHA, "alpha"), (DURATION, "duration")):
             x, ys = self._curves.get(path, (np.array([]), {}))
             self._plot(f"#plot-{name}-mu", x, ys, ("mu_L", "mu_w"), labels[path], here[path],
-                       point, "μL, μw vs " + labels[path].split()[0]
+                       point, "μ_L, μ_w vs " + labels[path].split()[0]
                        + (" (Fig. VI-3)" if path == ALPHA else ""))
             self._plot(f"#plot-{name}-C", x, ys, ("C_km_s",), labels[path], here[path],
                        point, "optimum C [km/s] vs " + labels[path].split()[0]

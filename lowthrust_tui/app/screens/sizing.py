@@ -27,7 +27,7 @@ field is absent and switches its feature off, e.g. variation B without a powerpl
 
 The right side is the sizing: the time split T = T_D + T_H + T_C and the powered time, the
 trajectory characteristic J of each phase and in total, and one column per system variation
-(A: given αw; B: fixed power plant m_w; C: given gross mass m_0; D: given net mass m_L).
+(A: given α_w; B: fixed power plant m_w; C: given gross mass m₀; D: given net mass m_L).
 """
 
 

@@ -143,7 +143,7 @@ tables.
                 yield Static(
                     "Table IV-1, NASA CR-121086 (1968), Sec. IV: J_H = Ĵ_H (T_H/T̂_H)^m_H, "
                     "T_HP = T̂_HP (T_H/T̂_H)^m_HP. Constant thrust and power, optimal coast, "
-                    "fitted at αw = 5 kg/kW, d = 20 km/s. No data for Uranus rendezvous. "
+                    "fitted at α_w = 5 kg/kW, d = 20 km/s. No data for Uranus rendezvous. "
                     "Enter: use target and mode.", classes="table-caption")
                 yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True)
             with TabPane("IV-3 Spirals", id="tab-iv3"):

@@ -24,7 +24,7 @@ CALCULATORS: tuple[ScreenEntry, ...] = (
     ScreenEntry("orbit-transfer", "f10", "Orbit transfer",
                 f"{_HERE}.orbit_transfer:OrbitTransferScreen",
                 "Tangential spiral between circular orbits (Eqs. 10-11) and its zero-payload "
-                "limit (Eqs. 12-13): least time for a given αw, largest αw for a given time."),
+                "limit (Eqs. 12-13): least time for a given α_w, largest α_w for a given time."),
     ScreenEntry("offsets", "f11", "Hyperbolic offsets", f"{_HERE}.offsets:OffsetsScreen",
                 "Low-thrust hyperbolic departure: velocity and position offsets δV, δR from "
                 "the exact correction factors D, C beside the fits of Eqs. 24-25 and their "
@@ -40,7 +40,7 @@ CALCULATORS: tuple[ScreenEntry, ...] = (
                 "approximations, with the error sensitivities (4-1 ... 4-5) and the spiral "
                 "plotted."),
     ScreenEntry("capture", "shift+f12", "Capture guidance", f"{_HERE}.capture:CaptureScreen",
-                "Guided low-thrust capture from zero energy at (ρc, φc) into the circular "
+                "Guided low-thrust capture from zero energy at (ρ_c, φ_c) into the circular "
                 "orbit with the steering law 4-14 (gain K1, constraint 4-10), beside pure "
                 "negative-tangential thrust; ατ, time, final eccentricity; the path plotted."),
     ScreenEntry("transfers", "shift+f10", "Transfers", f"{_HERE}.transfers:TransfersScreen",

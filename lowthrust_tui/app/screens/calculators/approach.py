@@ -36,7 +36,7 @@ class ApproachScreen(CalculatorScreen):
 
     NAME = "approach"
     TITLE_TEXT = "Approach corrections (Friedlander & Harry, TN D-255)"
-    SOURCE = ("Normalised: lengths ÷ target perigee r_p2, speeds ÷ v* = √(2μ/r_p2); "
+    SOURCE = ("Normalised: lengths ÷ target perigee r_p₂, speeds ÷ v* = √(2μ/r_p₂); "
               "E1 = (V∞/v*)². Angles from the local horizontal towards the planet.")
     COLUMNS = (("value", "÷ v*"), ("km_s", "km/s"), ("excess", "over min %"))
     COLUMN_WIDTH = 10
@@ -100,7 +100,7 @@ class ApproachScreen(CalculatorScreen):
                         "perigee_intersection", "transfer_ellipse"):
                 cells[f"km_s-{key}"] = cells[f"value-{key}"] * v_star
             cells["km_s-V1"] = m.V1 * v_star
-            notes.append(f"v* = {v_star:.5g} km/s at r_p2 = {values['r_p2']:g} km.")
+            notes.append(f"v* = {v_star:.5g} km/s at r_p₂ = {values['r_p2']:g} km.")
         return CalcResult(cells=cells, notes=notes, plot=self._plot_data(values, m))
 
     @staticmethod

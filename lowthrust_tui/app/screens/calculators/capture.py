@@ -1,5 +1,5 @@
 """Capture-guidance calculator (Auelmann & Lane, Section 4.2-4.3): the terminal steering law
-(4-14) with its constraint (4-10) flown from the capture conditions (ρc, φc) to the circular
+(4-14) with its constraint (4-10) flown from the capture conditions (ρ_c, φ_c) to the circular
 orbit, beside pure negative-tangential thrust from the same point; the capture path plotted.
 
 The integrations run in a worker thread.

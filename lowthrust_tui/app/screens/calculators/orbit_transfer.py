@@ -18,12 +18,12 @@ __all__ = ["OrbitTransferScreen"]
 
 
 class OrbitTransferScreen(CalculatorScreen):
-    """Orbit raising/lowering: μ₁, J, ΔV, a₀; T_min for αw and αw,max for T at zero payload."""
+    """Orbit raising/lowering: μ₁, J, ΔV, a₀; T_min for α_w and α_w,max for T at zero payload."""
 
     NAME = "orbit-transfer"
     TITLE_TEXT = "Orbit transfer and the zero-payload limit (Sec. IV, Eqs. 10-13)"
     SOURCE = ("μ₁ = exp[-(V_p/C)|ρ₀^-½ - ρ₁^-½|] (Eq. 10), J = C²(1-μ₁)²/(0.0864 T μ₁) "
-              "(Eq. 11). Zero payload: J T constant (Eq. 12), αw,max/T = 2000/(J T (1 + "
+              "(Eq. 11). Zero payload: J T constant (Eq. 12), α_w,max/T = 2000/(J T (1 + "
               "2d/√(0.0864 J T))) (Eq. 13), with J at this C and T as the reference.")
     PLOT = True
     LABEL_WIDTH = 26
@@ -37,10 +37,10 @@ class OrbitTransferScreen(CalculatorScreen):
         Quantity("delta_v", "ΔV", "Velocity increment", "km/s"),
         Quantity("a_0", "a₀", "Initial thrust acc.", "m/s²"),
         Heading("Zero-payload limit (Eq. 13)"),
-        Quantity("alpha_w_per_T", "αw/T", "Limit αw per day", "kg/kW/day"),
-        Quantity("alpha_w_max", "αw,max", "Largest αw at this T", "kg/kW"),
-        Quantity("T_min", "T_min", "Least time for this αw", "days"),
-        Quantity("payload_possible", "", "Payload possible (αw, T)?"),
+        Quantity("alpha_w_per_T", "α_w/T", "Limit α_w per day", "kg/kW/day"),
+        Quantity("alpha_w_max", "α_w,max", "Largest α_w at this T", "kg/kW"),
+        Quantity("T_min", "T_min", "Least time for this α_w", "days"),
+        Quantity("payload_possible", "", "Payload possible (α_w, T)?"),
     )
     PARAMS = ORBIT_TRANSFER_PARAMS
 
@@ -60,7 +60,7 @@ class OrbitTransferScreen(CalculatorScreen):
             if values["alpha_w"] is not None:
                 cells["payload_possible"] = bool(values["alpha_w"] < zp.alpha_w_max)
                 if values["alpha_w"] >= zp.alpha_w_max:
-                    notes.append(f"αw = {values['alpha_w']:g} kg/kW is beyond αw,max at "
+                    notes.append(f"α_w = {values['alpha_w']:g} kg/kW is beyond α_w,max at "
                                  f"T = {values['T']:g} d: no payload; T ≥ "
                                  f"{zp.T_min:.4g} d is needed.")
             if not zp.feasible:
@@ -73,7 +73,7 @@ class OrbitTransferScreen(CalculatorScreen):
             grid = np.linspace(0.0, t_end, 101)
             limit = zero_payload_limit(tr.J, values["T"], values["d"], T=grid[1:]).alpha_w_max
             aw = values["alpha_w"] if values["alpha_w"] is not None else cells["alpha_w_max"]
-            plot = {"x": grid[1:], "series": {"αw,max (zero payload)": limit},
+            plot = {"x": grid[1:], "series": {"α_w,max (zero payload)": limit},
                     "point": (values["T"], aw), "xlabel": "thrusting time T [days]",
-                    "title": "Largest powerplant specific mass αw,max [kg/kW] against T"}
+                    "title": "Largest powerplant specific mass α_w,max [kg/kW] against T"}
         return CalcResult(cells=cells, notes=notes, plot=plot)

@@ -27,7 +27,7 @@ _FIT_PLANETS = set(spiral_fits())
 
 _SPIRAL_ROWS = (
     ("mu_1", "μ₁", "Mass fraction", ""),
-    ("mu_w_per_alpha_w", "μw/αw", "Power/initial mass", "kW/kg"),
+    ("mu_w_per_alpha_w", "μ_w/α_w", "Power/initial mass", "kW/kg"),
     ("J", "J", "Trajectory char.", "m²/s³"),
     ("delta_v", "ΔV", "C ln(1/μ₁)", "km/s"),
     ("a_0", "a₀", "Initial thrust acc.", "m/s²"),

@@ -47,7 +47,7 @@ A sweep over trip times T_H of minimum-J heliocentric transfers between coplanar
 orbits (free phase, the optimum central angle, as Table IV-1 assumes).
 
 * **variable thrust**: power-limited, acceleration unbounded, J = ∫a² dt, T_HP = T_H.
-* **constant thrust**: thrust on/off with optimum coast, sized at αw = 5 kg/kW, d = 20 km/s
+* **constant thrust**: thrust on/off with optimum coast, sized at α_w = 5 kg/kW, d = 20 km/s
   as Table IV-1 was (when the constant-thrust solver is installed).
 
 The left plot is J_H [m²/s³] against T_H [days] on log-log axes, with Table IV-1's fit
