@@ -1,8 +1,8 @@
 """One notation for symbols everywhere (issue 13 item 9).
 
 The rule: digits as Unicode subscripts (m₀, μ₁, ρ₀, K₁), letters after an underscore
-(α_w, μ_w, μ_L, m_L, r_p, T_D, I_sp, ρ_min). Checked on every symbol the form, the results, the calculators, the help and the
-exports show (they all read these tables).
+(α_w, μ_w, μ_L, m_L, r_p, T_D, I_sp, ρ_min). Checked on every symbol the form, the results,
+the calculators, the help and the exports show (they all read these tables).
 """
 
 from __future__ import annotations
