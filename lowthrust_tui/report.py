@@ -87,7 +87,7 @@ def _result_sections(report: dict) -> list[str]:
 
 
 def _section_title(name: str, body: dict) -> str:
-    title = SECTION_TITLES.get(name, body.get("title", name))
+    title = body.get("title") or SECTION_TITLES.get(name, name)
     if body.get("mean"):
         title += f" ({body['mean']})"
     if name == "trajectory" and body.get("profile"):
@@ -131,7 +131,7 @@ def _input_rows(report: dict, catalog: Catalog | None = None
     order; choices as names (planets capitalised), numbers to 10 significant figures."""
     rows = []
     for path, value in _flat_echo(report.get("mission") or {}).items():
-        if path == "mission.name":
+        if path in ("mission.name", "calculator"):
             continue
         if catalog and ("mission", path) in catalog:
             q = catalog[("mission", path)]

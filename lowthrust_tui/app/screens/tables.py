@@ -380,3 +380,5 @@ tables.
     def action_close(self) -> None:
         if self.is_current and len(self.app.screen_stack) > 1:
             self.dismiss(None)
+        elif hasattr(self.app, "action_back"):  # the F7 view: back to the sizing view
+            self.app.action_back()

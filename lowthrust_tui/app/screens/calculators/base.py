@@ -324,9 +324,24 @@ class CalculatorScreen(Screen):
             if not param.is_choice:
                 text += f"\nAllowed: {param.range_text()}"
             self.query_one(f"#calc-{self.NAME}-help", Static).update(text)
+            self._entered = (widget_id, getattr(event.widget, "value", None))
+
+    def _revertable(self) -> Input | None:
+        """The focused input when its text differs from what it held on arrival (Esc)."""
+        focused = self.focused
+        entered = getattr(self, "_entered", None)
+        if isinstance(focused, Input) and entered and entered[0] == focused.id \
+                and focused.value != entered[1]:
+            return focused
+        return None
 
     def action_close(self) -> None:
-        """Esc: cancel a computation under way; else back to where it was opened from."""
+        """Esc: put back the text a cell held on arrival when it was edited; else cancel a
+        computation under way; else back to where it was opened from."""
+        cell = self._revertable()
+        if cell is not None:
+            cell.value = self._entered[1]
+            return
         if self._computing is not None:
             self.cancel_computing()
             return
@@ -340,8 +355,9 @@ class CalculatorScreen(Screen):
         self.query_one("#calc-results").border_title = "Results (cancelled: edit to recompute)"
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action == "close":  # only when pushed or while computing
-            return len(self.app.screen_stack) > 1 or self._computing is not None
+        if action == "close":  # only when pushed, while computing, or to revert a cell
+            return len(self.app.screen_stack) > 1 or self._computing is not None \
+                or self._revertable() is not None
         return True
 
     # ------------------------------------------------------------------ computing
@@ -444,3 +460,27 @@ class CalculatorScreen(Screen):
     def cell_text(self, quantity: str, column: str | None = None) -> str:
         """The text shown in a result cell (for tests and copying)."""
         return str(self.query_one("#" + self.cell_id(quantity, column), Label).content)
+
+    def export_report(self) -> tuple[dict, dict] | None:
+        """This calculator's inputs and results in the report layout of
+        :mod:`lowthrust_tui.report` with a catalog of their labels: what copy (ctrl+k) and
+        export (ctrl+r) write on this screen. None before the first result."""
+        from lowthrust_tui.quantities import Quantity as Described
+
+        if self.result is None:
+            return None
+        report: dict[str, Any] = {"mission": {"calculator": self.TITLE_TEXT, **self.values}}
+        catalog = {("mission", p.key): Described(p.key, p.symbol, p.label, p.unit)
+                   for p in self.PARAMS}
+        for column, title in self.COLUMNS:
+            body: dict[str, Any] = {"title": title if len(self.COLUMNS) > 1 else "Results"}
+            for q in self.QUANTITIES:
+                value = None if isinstance(q, Heading) else self.result.cells.get(
+                    self._cell_key(q.key, column))
+                if value is not None:
+                    body[q.key] = value
+                    catalog[(column, q.key)] = Described(q.key, q.symbol, q.label, q.unit,
+                                                         f".{q.digits}g")
+            report[column] = body
+        report["warnings"] = list(self.result.notes)
+        return report, catalog

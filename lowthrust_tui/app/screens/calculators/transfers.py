@@ -540,15 +540,11 @@ class TransfersScreen(Screen):
         return values
 
     def _send(self, values: dict, clear: tuple[str, ...]) -> None:
+        """Put ``values`` into the mission and blank the ``clear`` fields (the new source
+        replaces them): one edit, undone whole by ctrl+z."""
         from lowthrust_tui.app.screens.tables import UseTableRow
 
-        mission = getattr(self.app, "values", None)
-        if isinstance(mission, dict):  # fields the new source replaces: absent, not stale
-            for path in clear:
-                mission.pop(path, None)
-        self.app.post_message(UseTableRow(values))
-        if clear and hasattr(self.app, "cell_updates"):  # after the row: show them blank
-            self.app.call_later(setattr, self.app, "cell_updates", tuple(clear))
+        self.app.post_message(UseTableRow({**values, **dict.fromkeys(clear)}))
 
     @on(Button.Pressed, "#transfers-use-fit")
     def use_fit(self) -> None:
