@@ -383,6 +383,7 @@ def solve(mission: dict, split_cache: dict | None = None) -> Report:
     if net is not None:
         dd = engine.given_powerplant_and_net_mass(alpha_w, J, m_w, net, d, mean=mean, **timing)
         report.variations["D"] = _system_dict(dd, VARIATION_QUANTITIES["D"], mean)
+        report.variations["D"]["m_L_kg"] = float(net)  # given: shown beside the m_0 it needs
     return report
 
 

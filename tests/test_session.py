@@ -144,3 +144,56 @@ def test_a_powerplant_change_resizes_without_resplitting(monkeypatch):
     mission["mission"]["duration_days"] = 950.0  # the split reads this one
     analysis.solve(mission, split_cache=cache)
     assert len(calls) == 1
+
+
+def test_a_row_that_blanks_fields_is_one_step_undone_and_redone_whole(session):
+    """A computed transfer sets the source and blanks the fit: one edit (issue 13 item 5)."""
+    fit = {"heliocentric.J_ref": 13.5, "heliocentric.T_ref_days": 900.0, "heliocentric.m": -2.0}
+    session.apply(fit)
+    before = dict(session.values)
+    applied, refused = session.apply({"heliocentric.source": "computed",
+                                      **dict.fromkeys(fit)})
+    assert refused == [] and set(applied) == {"heliocentric.source", *fit}
+    assert not set(fit) & set(session.values)
+    assert sorted(session.undo()) == sorted(applied)
+    assert session.values == before
+    assert sorted(session.redo()) == sorted(applied)
+    assert session.values["heliocentric.source"] == "computed"
+    assert not set(fit) & set(session.values)
+    assert session.undo() and session.undo()  # the row, then the fit
+    assert not set(fit) & set(session.values) and not session.can_undo
+
+
+def test_a_required_field_cannot_be_blanked_by_a_row(session):
+    applied, refused = session.apply({DURATION: None})
+    assert applied == [] and refused == [f"{DURATION}: a value is required"]
+    assert session.values[DURATION] == 1000.0 and not session.can_undo
+
+
+def test_a_choice_commit_is_undone_like_a_number(session):
+    session.commit("mission.target", "jupiter")
+    session.commit("options.mean", "AM")
+    assert session.undo() == ["options.mean"] and session.values["options.mean"] == "GM"
+    assert session.undo() == ["mission.target"] and session.values["mission.target"] == "saturn"
+
+
+def test_the_baseline_survives_edits_and_undo_but_not_a_file_open(session):
+    assert not session.pin_baseline()  # nothing solved yet
+    first = analysis.solve(session.mission()).to_dict()
+    session.accept(session.generation, first)
+    assert session.pin_baseline() and session.baseline is first
+    session.commit(ALPHA, 25.0)
+    second = analysis.solve(session.mission()).to_dict()
+    session.accept(session.generation, second)
+    session.undo()
+    assert session.baseline is first
+    compared = session.report_with_baseline()
+    changed = {(d["section"], d["key"]) for d in compared["compare"]}
+    assert ("A", "mu_L") in changed and ("trajectory", "J") not in changed
+    mu = next(d for d in compared["compare"] if (d["section"], d["key"]) == ("A", "mu_L"))
+    assert mu["change"] == second["A"]["mu_L"] - first["A"]["mu_L"]
+    assert mu["change_pct"] == 100 * mu["change"] / first["A"]["mu_L"]
+    assert session.clear_baseline() and session.report_with_baseline() is second
+    session.pin_baseline()
+    session.replace({DURATION: 700.0})
+    assert session.baseline is None

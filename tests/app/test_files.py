@@ -173,7 +173,7 @@ async def test_export_and_copy(tmp_path):
         assert app.export_to(tmp_path / "r.md")
         assert cell_text(app, "result-A-mu_L") in (tmp_path / "r.md").read_text()
         assert not app.export_to(tmp_path / "r.xls")
-        await pilot.press("ctrl+y")
+        await pilot.press("ctrl+k")
         await pilot.pause()
         assert copied and cell_text(app, "result-A-mu_L") in copied[0]
 

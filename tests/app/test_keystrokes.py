@@ -204,7 +204,7 @@ async def test_undo_and_redo_put_committed_values_back_in_the_cells():
         await settle(pilot)
         assert (cell.value, app.values["mission.duration_days"]) == ("1000", 1000.0)
         assert app.report["mission"]["mission.duration_days"] == 1000.0
-        await pilot.press("f9")
+        await pilot.press("ctrl+y")
         await settle(pilot)
         assert (cell.value, app.values["mission.duration_days"]) == ("950", 950.0)
         assert app.report["mission"]["mission.duration_days"] == 950.0
