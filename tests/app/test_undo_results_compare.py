@@ -333,3 +333,35 @@ async def test_variation_d_shows_the_given_net_mass_and_planets_read_as_names(tm
         assert "| Target |  | Jupiter |  |" in copied[-1]
         assert app.save_to(tmp_path / "m.toml")
         assert 'target = "jupiter"' in (tmp_path / "m.toml").read_text()
+
+
+# --- the look: the cursor and the baseline at 80x24 and 120x40 ----------------------------
+
+
+def _snapshot_cursor_and_baseline(snap_compare, size):
+    from textual.widgets import Input
+
+    async def run_before(pilot):
+        app = pilot.app
+        await settle(pilot)
+        await pilot.press("ctrl+b")
+        await _type_into(pilot, "powerplant-specific_mass_kg_per_kw", "25")
+        app.clear_notifications()
+        panel = app.screen.query_one(ResultsPanel)
+        panel.focus()
+        await pilot.pause()
+        rows = panel.grid()
+        await pilot.press(*["down"] * next(i for i, r in enumerate(rows) if r[0][1] == "mu_L"))
+        for widget in app.screen.query(Input):
+            widget.cursor_blink = False
+        await settle(pilot)
+
+    assert snap_compare(LowThrustApp(SATURN), terminal_size=size, run_before=run_before)
+
+
+def test_snapshot_results_cursor_and_baseline_120x40(snap_compare):
+    _snapshot_cursor_and_baseline(snap_compare, (120, 40))
+
+
+def test_snapshot_results_cursor_and_baseline_80x24(snap_compare):
+    _snapshot_cursor_and_baseline(snap_compare, (80, 24))

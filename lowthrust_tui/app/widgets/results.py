@@ -98,6 +98,7 @@ class ResultsPanel(VerticalScroll):
                 with Horizontal(classes=f"result-row row-trajectory-{key}"):
                     yield Label(q.symbol, classes="result-symbol")
                     yield Static("—", id=f"result-trajectory-{key}", classes="result-value")
+                    yield Static("", id=f"delta-trajectory-{key}", classes="result-delta")
                     yield Label(q.unit, classes="result-unit")
                     yield Label(q.label, classes="result-label", markup=False)
         yield Static("", id="result-trajectory-profile", classes="result-note")
@@ -297,6 +298,10 @@ class ResultsPanel(VerticalScroll):
         changes = {} if baseline is None else {
             f"result-{d['section']}-{d['key']}": d for d in differences(report, baseline)}
         self._changes = changes
+        # the trajectory's % column only when a trajectory number moved (the panel stays
+        # narrow for a powerplant or thruster what-if)
+        self.set_class(any(d["section"] == "trajectory" for d in changes.values()),
+                       "-trajectory-changed")
         for widget_id in self._value_ids:
             self._by_id[widget_id].set_class(widget_id in changes, "-changed")
         if baseline is None:
@@ -314,11 +319,15 @@ class ResultsPanel(VerticalScroll):
             lines.append("no change yet: edit an input")
         self._put("results-compare", "\n".join(lines))
 
-    def _cell_text(self, widget_id: str, text: str) -> str:
+    def _pct(self, widget_id: str) -> str:
+        """The change in % of a cell from the baseline (6 characters; blank: unchanged)."""
         change = self._changes.get(widget_id)
-        if change is None or not self.has_class("-compare"):
+        return "" if change is None else _pct_text(change["change_pct"], change["change"])
+
+    def _cell_text(self, widget_id: str, text: str) -> str:
+        if not self.has_class("-compare"):
             return text
-        return f"{text} {_pct_text(change['change_pct'], change['change']):>6}"
+        return f"{text} {self._pct(widget_id):>6}"
 
     def show(self, report: dict[str, Any] | None, stale: bool, why: str = "") -> None:
         """Display ``report`` (None: nothing yet); ``stale`` greys it and says why."""
@@ -336,15 +345,17 @@ class ResultsPanel(VerticalScroll):
         trajectory = report.get("trajectory", {})
         for key in self.trajectory_keys:
             cell_id = f"result-trajectory-{key}"
-            self._put(cell_id, self._cell_text(
-                cell_id, quantity("trajectory", key).format(trajectory.get(key))), layout=False)
+            self._put(cell_id, quantity("trajectory", key).format(trajectory.get(key)),
+                      layout=False)
+            self._put(f"delta-trajectory-{key}", f"{self._pct(cell_id):>6}", layout=False)
             self._display(self._trajectory_rows[key], key in trajectory)
         self._mark_sources(trajectory.get("sources") or {})
         profile = trajectory.get("profile", "")
         self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
         shown = [v for v in VARIATIONS if report.get(v)]
         column = 17 if self.has_class("-compare") else 10
-        width = max(42 if column == 10 else 48, 17 + column * len(shown))
+        width = max(49 if self.has_class("-trajectory-changed") else 42,
+                    17 + column * len(shown))
         if self.styles.width is None or self.styles.width.value != width:
             self.styles.width = width
         present = set()
