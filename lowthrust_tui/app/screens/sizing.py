@@ -22,6 +22,11 @@ field is absent and switches its feature off, e.g. variation B without a powerpl
 
 * **Enter** commits a cell, **Esc** puts back its last committed value, **Tab/Shift+Tab**
   move (leaving a cell commits it). Choices open with Enter or Space.
+* **Tab** reaches the results too: the arrows move a cursor over them, **c** copies a value,
+  **Enter** explains it (help and equation), **Esc** returns to the form. **ctrl+b** pins the
+  results as a baseline: what moved shows its change beside it. **ctrl+z / ctrl+y** undo and
+  redo every edit (a table row is one), **ctrl+k** copies and **ctrl+r** exports the results
+  with their inputs.
 * Results follow every valid keystroke. A refused value is shown in red with the reason and
   the allowed range; the results keep the last good numbers and say **STALE**.
 
