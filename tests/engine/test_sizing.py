@@ -325,7 +325,7 @@ def test_variable_thrust_alpha_w_max_zero_payload(rho, sigma, alpha_f):
 def assert_infeasible(r):
     assert r.feasible is False
     assert math.isnan(r.mu_L) and math.isnan(r.mu_w)
-    assert "w,max" in r.reason and ("αw" in r.reason or "alpha_w" in r.reason)
+    assert "w,max" in r.reason and ("α_w" in r.reason or "alpha_w" in r.reason)
 
 
 @pytest.mark.parametrize("alpha_w, J, T_c, d", GM_CASES[:4])
