@@ -145,7 +145,15 @@ class _Layout:
 
 _IPOPT_OPTS = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
                "ipopt.tol": 1e-9, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 200}
+#: Built solvers, by structure, for the life of the process. The NLPs are written in CasADi
+#: MX (matrix operations kept whole): building one takes ~0.02 s, where the same NLP in SX
+#: took 0.3-0.6 s (its Jacobian through the dense LGL differentiation matrices needs ~200
+#: colours of symbolic sweeps); IPOPT's time per solve is the same.
 _SOLVERS: dict = {}
+
+
+def _sym(cs):
+    return cs.MX.sym
 
 
 def _cs_rhs(cs, X, ar, at, g):
@@ -165,8 +173,8 @@ def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, wa
     import casadi as cs
 
     L = _Layout(pattern, nodes)
-    z = cs.SX.sym("z", L.size)
-    p = cs.SX.sym("p", 15 + L.size)
+    z = _sym(cs)("z", L.size)
+    p = _sym(cs)("p", 15 + L.size)
     T, x0, x1, kappa, dn, g, mu_min = p[0], p[1:5], p[5:9], p[9], p[10], p[11], p[12]
     rho, z_ref = p[14], p[15:]
     a0, c = z[L.a0], z[L.c]
@@ -275,8 +283,8 @@ def _relaxed_solver(n_seg: int, final_rows: tuple):
 
     n = n_seg + 1
     nz = 8 * n + 2
-    z = cs.SX.sym("z", nz)
-    p = cs.SX.sym("p", 14)
+    z = _sym(cs)("z", nz)
+    p = _sym(cs)("p", 14)
     T, x0, x1, kappa, dn, g, mu_min, eps = (p[0], p[1:5], p[5:9], p[9], p[10], p[11], p[12],
                                             p[13])
     X = cs.reshape(z[:5 * n], n, 5).T
@@ -313,7 +321,7 @@ def _relaxed_solver(n_seg: int, final_rows: tuple):
     return out
 
 
-def _relaxed_solve(case, t_h, X_h, u_h, a0, c, kappa, dn, n_seg=120, eps_seq=(3e-2, 3e-3, 0.0)):
+def _relaxed_solve(case, t_h, X_h, u_h, a0, c, kappa, dn, n_seg=60, eps_seq=(3e-2, 0.0)):
     """Smoothed bang-bang continuation (ε → 0) from a variable-thrust history.
 
     Returns the last converged (t, X (5, n), u (2, n), σ, a0, C) or None.
@@ -384,8 +392,8 @@ def _vt_solver(n: int, final_rows: tuple):
     import casadi as cs
 
     tau, w, D = _lgl(n)
-    z = cs.SX.sym("z", 6 * n)
-    p = cs.SX.sym("p", 14)
+    z = _sym(cs)("z", 6 * n)
+    p = _sym(cs)("p", 14)
     T, x0, x1, g = p[0], p[1:5], p[5:9], p[11]
     X = cs.reshape(z[:4 * n], n, 4).T
     ar, at = z[4 * n:5 * n].T, z[5 * n:].T
