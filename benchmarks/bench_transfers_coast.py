@@ -3,7 +3,11 @@
 Run from the repository root:  python benchmarks/bench_transfers_coast.py  [--repeats N]
 
 Per case (Earth to Jupiter rendezvous 600 d, Mercury rendezvous 120 d, Saturn flyby 900 d),
-measured side by side in one process:
+measured side by side in one run:
+
+- fresh process: a new interpreter that imports the module (numpy, scipy.integrate, casadi)
+  and makes one call; the import and the call are timed separately, and the call is what a
+  user's first solve costs (solver building included);
 
 - first call: includes building the CasADi/IPOPT solvers (once per structure and process);
 - cold: ``constant_thrust_transfer`` with no guess (own variable-thrust seed, then the smoothed
@@ -22,6 +26,7 @@ import functools
 import math
 import os
 import platform
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -81,18 +86,45 @@ def plain(r0, r1, T_days, kind, alpha_w=5.0, d=20.0):
     return best
 
 
+FRESH = """
+import time, json, sys
+t0 = time.perf_counter()
+import scipy.integrate  # noqa: F401
+import lowthrust_tui.engine.transfers_coast as tc
+from lowthrust_tui.engine.planets import get_planet
+t1 = time.perf_counter()
+r = tc.constant_thrust_transfer(get_planet("earth").distance_au,
+                                get_planet(sys.argv[1]).distance_au, float(sys.argv[3]),
+                                kind=sys.argv[2])
+t2 = time.perf_counter()
+print(json.dumps({"import": t1 - t0, "call": t2 - t1, "converged": r.converged}))
+"""
+
+
+def fresh_process(name, kind, T):
+    """(import s, first call s) in a new interpreter."""
+    import json
+
+    out = subprocess.run([sys.executable, "-c", FRESH, name, kind, str(T)], check=True,
+                         capture_output=True, text=True,
+                         cwd=str(Path(__file__).resolve().parents[1])).stdout
+    d = json.loads(out.strip().splitlines()[-1])
+    return d["import"], d["call"]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
     print(f"# python {platform.python_version()}, {os.cpu_count()} cpus, "
           f"load {os.getloadavg()[0]:.1f}")
-    print("| case | first call [s] | cold [s] | with guess [s] | plain [s] | cold / with guess "
+    print("| case | fresh process: import + first call [s] | first call [s] | cold [s] | with guess [s] | plain [s] | cold / with guess "
           "| plain / cold | μL method | μL plain | structure | J [m²/s³] | T_HP [d] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     r0 = get_planet("earth").distance_au
     for name, kind, T in CASES:
         r1 = get_planet(name).distance_au
+        imp, call = min(fresh_process(name, kind, T) for _ in range(args.repeats))
         tc._SOLVERS.clear()
         t0 = time.perf_counter()
         tc.constant_thrust_transfer(r0, r1, T, kind=kind)
@@ -106,7 +138,7 @@ def main():
         eta = r.C_km_s**2 / (r.C_km_s**2 + 400.0)
         a0 = 2 * eta * r.mu_w / (5e-3 * r.C_km_s * 1e3)
         mu_L = 1 - a0 * r.T_powered_days * 86400 / (r.C_km_s * 1e3) - r.mu_w
-        print(f"| {name} {kind} {T:.0f} d | {first:.2f} | {cold:.2f} | {warm:.2f} ({src}) | "
+        print(f"| {name} {kind} {T:.0f} d | {imp:.2f} + {call:.2f} | {first:.2f} | {cold:.2f} | {warm:.2f} ({src}) | "
               f"{plain_t:.2f} | {cold / warm:.2f} | {plain_t / cold:.2f} | {mu_L:.5f} | "
               f"{mu_plain:.5f} | {r.n_burns} burns, {r.n_coasts} coasts | {r.J:.3f} | "
               f"{r.T_powered_days:.1f} |", flush=True)

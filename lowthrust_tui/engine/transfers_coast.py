@@ -153,7 +153,33 @@ _SOLVERS: dict = {}
 
 
 def _sym(cs):
+    _one_blas_thread(cs)
     return cs.MX.sym
+
+
+_BLAS_SET = []
+
+
+def _one_blas_thread(cs) -> None:
+    """Run CasADi's bundled OpenBLAS (under MUMPS) on one thread.
+
+    The KKT systems here are small (~1000 unknowns): BLAS threads gain nothing and, on a
+    loaded machine, spin against each other (IPOPT's linear solves took 0.37 s wall for
+    0.03 s of work in one measured case; 0.03 s with one thread). Only CasADi's private
+    copy of the library is touched, not numpy's.
+    """
+    if _BLAS_SET:
+        return
+    _BLAS_SET.append(True)
+    import ctypes
+    from pathlib import Path
+
+    # the wheel ships copies (.so, .so.0, .so.0.3), not links; IPOPT loads .so.0: set all
+    for lib in sorted(Path(cs.__file__).parent.glob("libcasadi-tp-openblas.so*")):
+        try:
+            ctypes.CDLL(str(lib)).openblas_set_num_threads(1)
+        except (OSError, AttributeError):
+            continue
 
 
 def _cs_rhs(cs, X, ar, at, g):
@@ -161,13 +187,14 @@ def _cs_rhs(cs, X, ar, at, g):
     return cs.vertcat(vr, vt / r, vt * vt / r - g / (r * r) + ar, -vr * vt / r + at)
 
 
-def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, warm=False):
+def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, warm=False,
+               tol=1e-9):
     """CasADi/IPOPT solver of the multi-phase F615 NLP (cached by structure).
 
     Parameters p = [T, x0 (4), x1 (4), κ, d, g, μ_min]; the variables follow :class:`_Layout`.
     Objective −μL = −1 + a0 T_HP/C + κ a0 (C² + d²)/C (μw = κ a0 C/η, η = C²/(C² + d²)).
     """
-    key = ("ct", pattern, nodes, final_rows, mu_init, warm)
+    key = ("ct", pattern, nodes, final_rows, mu_init, warm, tol)
     if key in _SOLVERS:
         return _SOLVERS[key]
     import casadi as cs
@@ -217,6 +244,7 @@ def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, wa
     f = f + rho * cs.sumsqr(z - z_ref)  # proximal term: a first solve with ρ > 0 is well posed
     opts = dict(_IPOPT_OPTS)
     opts["ipopt.mu_init"] = mu_init
+    opts["ipopt.tol"] = tol
     if warm:
         opts["ipopt.warm_start_init_point"] = "yes"
         opts["ipopt.warm_start_bound_push"] = 1e-9
@@ -249,7 +277,8 @@ def _solve_nlp(case, pattern, nodes, z0, kappa, dn, mu_init=1e-4, stage1=False, 
     ``stage1``: arc durations and C held at their values in ``z0``, least a0 sought.
     """
     fr = tuple(case.final_rows())
-    solver, L, lbg, ubg, lbx, ubx = _ct_solver(pattern, tuple(nodes), fr, mu_init)
+    solver, L, lbg, ubg, lbx, ubx = _ct_solver(pattern, tuple(nodes), fr, mu_init,
+                                               tol=1e-9)
     if stage1:
         lbx, ubx = lbx.copy(), ubx.copy()
         fixed = [L.c] + [L.t + q for q in range(len(pattern))]
@@ -305,7 +334,7 @@ def _relaxed_solver(n_seg: int, final_rows: tuple):
     f = (-X[4, -1] + kappa * a0 * (c * c + dn * dn) / c
          + eps * h * cs.mtimes(sg * sg, cs.DM(wq)))
     solver = cs.nlpsol("relaxed", "ipopt", {"x": z, "p": p, "f": f, "g": cs.vertcat(*cons)},
-                       dict(_IPOPT_OPTS, **{"ipopt.mu_init": 1e-3}))
+                       dict(_IPOPT_OPTS, **{"ipopt.mu_init": 1e-3, "ipopt.tol": 1e-6}))
     lbg = np.zeros(n_eq + n + 1)
     ubg = np.concatenate((np.zeros(n_eq), np.full(n + 1, np.inf)))
     lbx = np.full(nz, -np.inf)
