@@ -118,7 +118,8 @@ def main():
     args = ap.parse_args()
     print(f"# python {platform.python_version()}, {os.cpu_count()} cpus, "
           f"load {os.getloadavg()[0]:.1f}")
-    print("| case | fresh process: import + first call [s] | first call [s] | cold [s] | with guess [s] | plain [s] | cold / with guess "
+    print("| case | fresh process: import + first call [s] | first call [s] | cold [s] "
+          "| with guess [s] | plain [s] | cold / with guess "
           "| plain / cold | μL method | μL plain | structure | J [m²/s³] | T_HP [d] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     r0 = get_planet("earth").distance_au
@@ -138,7 +139,8 @@ def main():
         eta = r.C_km_s**2 / (r.C_km_s**2 + 400.0)
         a0 = 2 * eta * r.mu_w / (5e-3 * r.C_km_s * 1e3)
         mu_L = 1 - a0 * r.T_powered_days * 86400 / (r.C_km_s * 1e3) - r.mu_w
-        print(f"| {name} {kind} {T:.0f} d | {imp:.2f} + {call:.2f} | {first:.2f} | {cold:.2f} | {warm:.2f} ({src}) | "
+        print(f"| {name} {kind} {T:.0f} d | {imp:.2f} + {call:.2f} | {first:.2f} | "
+              f"{cold:.2f} | {warm:.2f} ({src}) | "
               f"{plain_t:.2f} | {cold / warm:.2f} | {plain_t / cold:.2f} | {mu_L:.5f} | "
               f"{mu_plain:.5f} | {r.n_burns} burns, {r.n_coasts} coasts | {r.J:.3f} | "
               f"{r.T_powered_days:.1f} |", flush=True)

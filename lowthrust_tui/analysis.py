@@ -64,6 +64,14 @@ def _origin_target(m: dict):
     return m["departure"]["planet"], target
 
 
+def _computed_sizing(m: dict) -> dict:
+    """Constant thrust is sized at the mission's own αw [kg/kW] and d [km/s] (issue 9)."""
+    if m["heliocentric"]["thrust"] != "constant":
+        return {}
+    return {"alpha_w": float(m["powerplant"]["specific_mass_kg_per_kw"]),
+            "d": float(_efficiency_parameter(m))}
+
+
 def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool):
     """The computed (cached) curve over the range the split needs, and its T_H bounds."""
     from .computed import computed_curve
@@ -72,7 +80,7 @@ def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool):
     origin, target = _origin_target(m)
     lo = lo_fraction * T if planetocentric else T
     curve = computed_curve(origin, target, m["mission"]["heliocentric"], lo, T,
-                           thrust=m["heliocentric"]["thrust"])
+                           thrust=m["heliocentric"]["thrust"], **_computed_sizing(m))
     return curve, (max(lo, curve.T_min_days), min(T, curve.T_max_days))
 
 
@@ -150,7 +158,9 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
     planetocentric = J_D is not None or J_C is not None
     origin, target = _origin_target(m)
     kind, thrust = m["mission"]["heliocentric"], m["heliocentric"]["thrust"]
-    sized = " sized at αw = 5 kg/kW, d = 20 km/s" if thrust == "constant" else ""
+    sizing = _computed_sizing(m)
+    sized = (f" sized at αw = {sizing['alpha_w']:g} kg/kW, d = {sizing['d']:.4g} km/s"
+             if sizing else "")
     sources["J_H"] = f"computed: {describe(origin, target, kind, thrust)}{sized}, free phase"
     for fraction in _COMPUTED_RANGES:
         try:
@@ -292,8 +302,11 @@ SPLIT_SECTIONS = ("mission", "departure", "arrival", "heliocentric")
 
 
 def _split_key(m: dict):
-    return repr([sorted((k, v) for k, v in m.get(s, {}).items() if (s, k) != ("mission", "name"))
-                 for s in SPLIT_SECTIONS])
+    key = [sorted((k, v) for k, v in m.get(s, {}).items() if (s, k) != ("mission", "name"))
+           for s in SPLIT_SECTIONS]
+    if heliocentric_source(m) == "computed":  # a constant-thrust curve depends on αw and d
+        key.append(sorted(_computed_sizing(m).items()))
+    return repr(key)
 
 
 def _cached_interplanetary(m: dict, warnings: list[str], cache: dict | None) -> dict:
@@ -406,18 +419,25 @@ def _echo(m: dict) -> dict:
     return out
 
 
+def _sized_by_alpha_w(mission: dict) -> bool:
+    """A computed constant-thrust J_H(T_H) is sized at αw: the split then depends on it."""
+    m = _merged(mission)
+    return heliocentric_source(m) == "computed" and m["heliocentric"]["thrust"] == "constant"
+
+
 def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
     """Variation A's C [km/s], mu_w, mu_L, mu_1 and J [m^2/s^3] as one field varies.
 
     ``path`` is a mission-file key path (e.g. ``powerplant.specific_mass_kg_per_kw`` for
     Figs. VI-3/VI-4, or ``mission.duration_days``). The time split does not depend on
-    alpha_w, so that sweep is one vectorised sizing call; other fields re-solve per value.
+    alpha_w (unless a computed constant-thrust J_H is sized at it), so that sweep is one
+    vectorised sizing call; other fields re-solve per value.
     """
     values = np.asarray(values, dtype=float)
     section, key = path.split(".", 1)
     out = {name: np.full(values.shape, np.nan) for name in ("C_km_s", "mu_w", "mu_L", "mu_1", "J")}
     if path == "powerplant.specific_mass_kg_per_kw" and mission.get("mission", {}).get(
-            "kind", "interplanetary") != "orbit-transfer":
+            "kind", "interplanetary") != "orbit-transfer" and not _sized_by_alpha_w(mission):
         base = solve(mission)
         J, T_p = base.trajectory["J"], base.trajectory["T_p_days"]
         m = _merged(mission)

@@ -37,7 +37,9 @@ from lowthrust_tui import __version__
 __all__ = [
     "NODES_PER_DECADE",
     "ComputedCurve",
+    "CurveCancelled",
     "CurveUnavailable",
+    "reporting",
     "cache_dir",
     "computed_curve",
     "clear_memory_cache",
@@ -56,6 +58,37 @@ _MEMORY: dict[str, dict[int, tuple]] = {}
 
 class CurveUnavailable(RuntimeError):
     """The computed curve cannot be had (no solver in this build, or no converged point)."""
+
+
+class CurveCancelled(RuntimeError):
+    """A listener (see :func:`reporting`) cancelled a curve being solved; the nodes solved
+    before the cancel are kept in the cache."""
+
+
+_LISTENER = threading.local()
+
+
+class reporting:  # noqa: N801 - used as a context manager, like contextlib's
+    """While active in this thread, every cold curve build calls ``listener(done, total,
+    what)`` before its first node and after each node (``what`` names the case, e.g.
+    "Earth → Mars rendezvous, constant thrust"). The listener may raise
+    :class:`CurveCancelled` to stop the build.
+
+    >>> seen = []
+    >>> with reporting(lambda done, total, what: seen.append(done)):
+    ...     pass
+    """
+
+    def __init__(self, listener: Callable[[int, int, str], None]) -> None:
+        self.listener = listener
+
+    def __enter__(self):
+        self._previous = getattr(_LISTENER, "fn", None)
+        _LISTENER.fn = self.listener
+        return self
+
+    def __exit__(self, *exc) -> None:
+        _LISTENER.fn = self._previous
 
 
 def cache_dir() -> Path:
@@ -224,7 +257,16 @@ def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tupl
             pass
 
 
-def _solve_nodes(case: _Case, ks: list[int]) -> dict[int, tuple]:
+def _row(res) -> tuple:
+    ok = bool(res.converged) and math.isfinite(res.J) and res.J > 0 and math.isfinite(
+        res.T_powered_days)
+    return (float(res.J), float(res.T_powered_days), float(res.v_inf_km_s), ok,
+            "" if ok else str(res.reason or "did not converge"))
+
+
+def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None) -> dict[int, tuple]:
+    """Solve the grid nodes ``ks``; with a listener (:func:`reporting`) report progress and
+    put each node into ``done`` as it is solved (what a cancel keeps)."""
     table = _solver()
     kwargs = {"thrust": case.thrust}
     params = inspect.signature(table).parameters
@@ -234,6 +276,18 @@ def _solve_nodes(case: _Case, ks: list[int]) -> dict[int, tuple]:
             if takes_any or name in params:
                 kwargs[name] = value
     T = _node_days(ks)
+    listener = getattr(_LISTENER, "fn", None)
+    if listener is not None and "on_result" in params:
+        what = describe(case.origin, case.target, case.kind, case.thrust)
+        index = {float(t): int(k) for t, k in zip(T, ks, strict=True)}
+        listener(0, len(ks), what)
+
+        def on_result(count, total, res):
+            if done is not None and float(res.T_days) in index:
+                done[index[float(res.T_days)]] = _row(res)
+            listener(count, total, what)
+
+        kwargs["on_result"] = on_result
     try:
         res = table(case.origin, case.target, case.kind, T, **kwargs)
     except (NotImplementedError, ValueError) as exc:  # no such solver / case: say so
@@ -293,9 +347,17 @@ def computed_curve(origin, target, kind: str, T_lo_days: float, T_hi_days: float
     missing = [k for k in wanted if k not in nodes]
     cached = len(wanted) - len(missing)
     if missing:
-        nodes.update(_solve_nodes(case, missing))
-        if use_disk:
-            _write_disk(path, case, fingerprint, nodes)
+        done: dict[int, tuple] = {}
+        try:
+            nodes.update(_solve_nodes(case, missing, done))
+        except CurveCancelled:
+            nodes.update(done)  # keep what was solved: the next run starts from there
+            raise
+        finally:
+            with _LOCK:
+                _MEMORY.setdefault(digest, {}).update(nodes)
+            if use_disk:
+                _write_disk(path, case, fingerprint, nodes)
     with _LOCK:
         _MEMORY.setdefault(digest, {}).update(nodes)
     rows = [(k, *nodes[k]) for k in wanted]

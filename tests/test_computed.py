@@ -217,3 +217,92 @@ def test_a_missing_solver_dependency_is_a_reason(fake, monkeypatch):
     r = solve(SATURN + '[heliocentric]\nsource = "computed"\n')
     assert not r.variations["A"]["feasible"]
     assert any("need the Python package casadi" in w for w in r.warnings)
+
+
+class SizedSolver(FakeSolver):
+    """The stand-in with the real solver's keywords: αw, d and per-point ``on_result``.
+
+    J scales as αw^0.1 d^0.05 (any dependence will do): the split must see the mission's own.
+    """
+
+    def __call__(self, origin, target, kind, T_days, thrust="variable", *, alpha_w=5.0,
+                 d=20.0, progress=None, on_result=None):
+        self.sizing = getattr(self, "sizing", []) + [(alpha_w, d)]
+        out = super().__call__(origin, target, kind, T_days, thrust)
+        scale = (alpha_w / 5.0) ** 0.1 * (max(d, 1e-9) / 20.0) ** 0.05
+        out.J = out.J * scale
+        for i, T in enumerate(out.T_days):
+            if on_result is not None:
+                on_result(i + 1, out.T_days.size, SimpleNamespace(
+                    T_days=T, J=out.J[i], T_powered_days=out.T_powered_days[i],
+                    v_inf_km_s=out.v_inf_km_s[i], converged=out.converged[i],
+                    reason=str(out.reason[i])))
+        return out
+
+
+@pytest.fixture
+def sized(fake, monkeypatch):
+    solver = SizedSolver()
+    monkeypatch.setattr(transfers, "heliocentric_table", solver)
+    return solver
+
+
+CONSTANT = SATURN + '[heliocentric]\nsource = "computed"\nthrust = "constant"\n'
+
+
+def test_constant_thrust_curve_is_sized_at_the_missions_alpha_w_and_d(sized):
+    r20 = solve(CONSTANT + "[thruster]\nefficiency_parameter_km_s = 25\n")
+    assert sized.sizing == [(20.0, 25.0)]
+    assert "sized at αw = 20 kg/kW, d = 25 km/s" in r20.trajectory["sources"]["J_H"]
+    # the same mission at another αw: a new curve (its own cache entry), and a new split
+    r10 = solve(CONSTANT.replace("specific_mass_kg_per_kw = 20", "specific_mass_kg_per_kw = 10")
+                + "[thruster]\nefficiency_parameter_km_s = 25\n")
+    assert sized.sizing[-1] == (10.0, 25.0)
+    assert r10.trajectory["J_H"] != pytest.approx(r20.trajectory["J_H"], rel=1e-3)
+    assert len(list(computed.cache_dir().glob("heliocentric-*.json"))) == 2
+    # variable thrust does not depend on αw or d: one curve serves every αw
+    solve(SATURN + '[heliocentric]\nsource = "computed"\nthrust = "variable"\n')
+    assert len(sized.sizing) == 3
+
+
+def test_split_cache_re_splits_when_alpha_w_moves_a_constant_thrust_curve(sized):
+    cache: dict = {}
+    m = missionfile.loads(CONSTANT)
+    first = analysis.solve(m, split_cache=cache)
+    m["powerplant"]["specific_mass_kg_per_kw"] = 12.0
+    second = analysis.solve(m, split_cache=cache)
+    assert sized.sizing[-1][0] == 12.0
+    assert second.trajectory["J_H"] != pytest.approx(first.trajectory["J_H"], rel=1e-3)
+    # and the αw sweep (Figs. VI-3/VI-4) re-splits per value instead of reusing one split
+    out = analysis.sweep(missionfile.loads(CONSTANT), "powerplant.specific_mass_kg_per_kw",
+                         [8.0, 16.0])
+    assert out["J"][0] != pytest.approx(out["J"][1], rel=1e-3)
+
+
+def test_a_cold_curve_reports_progress_and_a_cached_one_does_not(sized):
+    seen = []
+    with computed.reporting(lambda done, total, what: seen.append((done, total, what))):
+        solve(CONSTANT)
+    total = seen[0][1]
+    assert [s[0] for s in seen] == list(range(total + 1))
+    assert seen[0][2] == "Earth → Saturn flyby, constant thrust"
+    seen.clear()
+    with computed.reporting(lambda *a: seen.append(a)):
+        solve(CONSTANT)
+    assert seen == []
+
+
+def test_cancel_keeps_the_nodes_solved_and_the_next_run_goes_on_from_them(sized):
+    def cancel_after_3(done, total, what):
+        if done == 3:
+            raise computed.CurveCancelled("cancelled")
+
+    with computed.reporting(cancel_after_3), pytest.raises(computed.CurveCancelled):
+        solve(CONSTANT)
+    asked = sized.points
+    computed.clear_memory_cache()  # the three solved nodes are on disk too
+    seen = []
+    with computed.reporting(lambda done, total, what: seen.append(total)):
+        full = solve(CONSTANT)
+    assert seen[0] == asked - 3
+    assert math.isfinite(full.trajectory["J"])

@@ -974,11 +974,12 @@ class TransferTable(EngineResult):
 
 
 def heliocentric_table(origin, target, kind, T_days_array, thrust="variable", *,
-                       alpha_w=5.0, d=20.0, progress=None) -> TransferTable:
+                       alpha_w=5.0, d=20.0, progress=None, on_result=None) -> TransferTable:
     """Sweep trip times T_H [days] (free phase), warm-starting each point from its
     neighbour (continuation in trip time), and fit Table IV-1's power laws.
 
-    ``progress(i, n)``, if given, is called after each point (it may raise to cancel).
+    ``progress(i, n)``, if given, is called after each point (it may raise to cancel);
+    ``on_result(i, n, result)`` likewise, with the point's :class:`TransferResult`.
     """
     r0 = resolve_radius_au(origin)
     r1 = resolve_radius_au(target)
@@ -1006,6 +1007,8 @@ def heliocentric_table(origin, target, kind, T_days_array, thrust="variable", *,
             if loc is not None:
                 warm = loc
         results[i] = res
+        if on_result is not None:
+            on_result(count + 1, len(T_list), res)
         if progress is not None:
             progress(count + 1, len(T_list))
 
