@@ -27,7 +27,7 @@ from textual.screen import Screen
 from textual.widgets import OptionList
 
 from lowthrust_tui import schema
-from lowthrust_tui.app import bridge
+from lowthrust_tui.app import bridge, curve_progress
 from lowthrust_tui.app.screens import SCREENS
 from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
 from lowthrust_tui.app.widgets.editing import page
@@ -85,6 +85,8 @@ class LowThrustApp(App):
         # layout instead of crashing in OptionList (issue 11 defect 1)
         Binding("pageup", "page_list(-1)", show=False, priority=True, id="page-up-list"),
         Binding("pagedown", "page_list(1)", show=False, priority=True, id="page-down-list"),
+        # while a cold computed J_H curve is solved (issue 9): app/curve_progress.py
+        Binding("ctrl+x", "cancel_curve", "Cancel curve", priority=True, id="cancel-curve"),
     ]
 
     #: bumped whenever the session changed what the screens show
@@ -318,7 +320,11 @@ class LowThrustApp(App):
     def _solve(self, request) -> None:
         start = time.perf_counter()
         try:
-            report = bridge.solve(request.mission, split_cache=self._split_cache)
+            with curve_progress.reporting_to(self):  # a cold computed curve shows a bar
+                report = bridge.solve(request.mission, split_cache=self._split_cache)
+        except curve_progress.computed.CurveCancelled as cancelled:
+            self.post_message(Unsolvable(request.generation, "", str(cancelled)))
+            return
         except bridge.MissionProblem as problem:
             self.post_message(Unsolvable(request.generation, problem.path, problem.message))
             return
@@ -334,6 +340,13 @@ class LowThrustApp(App):
         if self.session.accept(message.generation, message.report):
             self._changed()
             self.freeze_heap("first-results")
+
+    def on_curve_progress(self, message: curve_progress.CurveProgress) -> None:
+        curve_progress.show(self, message)
+
+    def action_cancel_curve(self) -> None:
+        self._pending = False  # a solve queued meanwhile would only start the curve again
+        curve_progress.cancel(self)
 
     def on_unsolvable(self, message: Unsolvable) -> None:
         self._solve_ended()
@@ -374,6 +387,8 @@ class LowThrustApp(App):
     def check_action(self, action: str, parameters) -> bool | None:
         if action == "page_list":
             return self._paged_list() is not None
+        if action == "cancel_curve":
+            return curve_progress.building(self) and self.current_mode == "sizing"
         return super().check_action(action, parameters)
 
     def action_page_list(self, direction: int, tries: int = 3) -> None:
