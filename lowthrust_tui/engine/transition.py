@@ -27,10 +27,11 @@ The run, as in the report's Fig. 5-1:
 2. terminal guidance from eta = ``eta_guidance``: beta = pi + K(E)(pi/2 - phi) with
    K(E) = K1 (|E| - E) (4-14); before capture E > 0 and this is pure thrust against the
    velocity (beta = pi), integrated in Eq. (5-1);
-3. at capture (planetocentric two-body energy zero) the state goes to the capture guidance law
-   itself, :func:`capture_trajectory`, about the planet (the solar tide is left out from there
-   on; ``tide_ratio_at_capture`` says how small it is), down to the circular orbit whose
-   thrust/gravity ratio is ``alpha_final``.
+3. from capture (planetocentric two-body energy zero) the capture guidance law of Sec. 4.3
+   (:func:`capture_steering`: beta from the planetocentric (v, phi, rho) normalised on the
+   final orbit) steers, still in Eq. (5-1) with the solar tide and the frame rotation, down
+   to the energy of the circular orbit whose thrust/gravity ratio is ``alpha_final``. The
+   two-body :func:`capture_guidance` from the same capture state is reported beside it.
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ import numpy as np
 from ._common import EngineResult, history_field
 from .planets import get_planet
 
-__all__ = ["TransitionArrival", "transition_arrival", "jacobi_energy"]
+__all__ = ["TransitionArrival", "transition_arrival", "jacobi_energy", "capture_steering"]
 
 _RTOL = 1e-11
 _ATOL = 1e-14
@@ -81,6 +82,32 @@ def _hill_rhs(alpha, m, steer):
     return rhs
 
 
+def capture_steering(m, r0, K1, gain="linear"):
+    """The capture guidance law (Eqs. 4-9 ... 4-14) as a thrust angle psi* in Eq. (5-1).
+
+    beta (from the velocity) comes from :func:`capture.guidance_steering` applied to the
+    planetocentric inertial state (v, phi, rho) in units of the final orbit r0 [r_i] and its
+    circular speed sqrt(m/r0); for prograde motion beta turns the thrust clockwise from the
+    velocity (the sign of Eq. 3-5's -alpha sin(beta)/v), mirrored for retrograde motion.
+    Returns ``steer(state) -> psi*`` [rad] for :func:`_hill_rhs`.
+    """
+    from .capture import guidance_steering
+
+    law = guidance_steering(gain, float(K1))
+    v_unit = math.sqrt(m / r0)
+
+    def steer(s):
+        xi, eta, dxi, deta = s
+        vx, vy = dxi - eta, deta + xi  # inertial velocity in the (instantaneous) axes
+        rho = math.hypot(xi, eta)
+        h = xi * vy - eta * vx
+        phi = math.atan2(abs(h), xi * vx + eta * vy)
+        beta = law(math.hypot(vx, vy) / v_unit, phi, rho / r0)
+        return math.atan2(vy, vx) - (beta if h >= 0 else -beta)
+
+    return steer
+
+
 def _along_track(_s):
     return 0.5 * math.pi
 
@@ -101,12 +128,13 @@ class TransitionArrival(EngineResult):
     """An arrival through the Sun-planet transition region into the capture guidance.
 
     Normalised as in the module docstring (r_i, 1/n). ``phase`` labels the samples:
-    0 approach (psi* = pi/2), 1 guidance before capture (Eq. 5-1), 2 the capture guidance
-    law about the planet (:func:`capture_trajectory`).
+    0 approach (psi* = pi/2), 1 guidance before capture, 2 the capture guidance law (all
+    three in Eq. 5-1).
 
     tau, xi, eta, H, phase : the path and its Jacobi energy (Fig. 5-1) [-]
     xi_massless, eta_massless : the same approach with a massless planet (condition A) [-]
     locus_xi, locus_eta : where the solar force 3 n^2 x equals the planet's m/rho^2 [-]
+    state_capture : (xi, eta, xi', eta') handed to the capture guidance [r_i, n r_i]
     tau_guidance, tau_capture, tau_end : when guidance starts, capture happens, the run ends
     tau_massless_arrival : when the massless planet is reached (= tau_approach) [-]
     rho_capture : capture distance from the planet [r_i]; rho_capture_km [km]
@@ -114,8 +142,11 @@ class TransitionArrival(EngineResult):
     phi_capture_deg : heading at capture from the outward radial (inertial frame) [deg]
     tide_ratio_at_capture : solar tidal force over planet gravity at capture [-]
     H_guidance, H_capture : Jacobi energy at guidance start and at capture [-]
-    capture_char_velocity : alpha tau of the capture phase in units of the final orbit's
-        circular speed; final_eccentricity, rho_final_km : the capture's end
+    capture_char_velocity : alpha tau of the capture phase (in Eq. 5-1, solar tide included)
+        in units of the final orbit's circular speed; final_eccentricity, rho_final_km :
+        the capture's end (two-body elements about the planet)
+    capture_char_velocity_two_body : the same capture by :func:`capture_guidance` about the
+        planet alone (no tide, no frame rotation), for comparison
     converged : reached the final circular orbit; reason : why not, in words
     """
 
@@ -139,6 +170,7 @@ class TransitionArrival(EngineResult):
     capture_char_velocity: float
     final_eccentricity: float
     rho_final_km: float
+    capture_char_velocity_two_body: float
     converged: bool
     reason: str
     tau: np.ndarray = history_field()
@@ -150,6 +182,7 @@ class TransitionArrival(EngineResult):
     eta_massless: np.ndarray = history_field()
     locus_xi: np.ndarray = history_field()
     locus_eta: np.ndarray = history_field()
+    state_capture: np.ndarray = history_field()
 
 
 def _approach_start(alpha, tau_approach):
@@ -205,7 +238,7 @@ def transition_arrival(
     """
     from scipy.integrate import solve_ivp
 
-    from . import capture_guidance, capture_trajectory  # public names (Sec. 4.3)
+    from . import capture_guidance  # public name (Sec. 4.3): the two-body comparison
 
     body = get_planet(planet)
     m = float(body.mass_ratio)
@@ -262,7 +295,9 @@ def transition_arrival(
                         "reached under the guidance law")
     t_c, y_c = float(s_g.t_events[0][0]), s_g.y_events[0][0]
 
-    # 3. the capture guidance law about the planet, normalised on the final orbit r0
+    # 3. the capture guidance law (Sec. 4.3) steering in the full Eq. (5-1): solar tide and
+    #    frame rotation kept; beta from the planetocentric two-body state normalised on the
+    #    final orbit r0, down to its energy (E = -1/2 there) or a stall
     xi_c, eta_c, dxi_c, deta_c = (float(v) for v in y_c)
     r0 = math.sqrt(m * alpha_final / alpha)  # [r_i]
     rho_c = math.hypot(xi_c, eta_c)
@@ -270,24 +305,35 @@ def transition_arrival(
     h_sign = 1.0 if xi_c * vy - eta_c * vx >= 0 else -1.0
     phi_c = math.atan2(abs(xi_c * vy - eta_c * vx), xi_c * vx + eta_c * vy)
     cap = capture_guidance(alpha_final, rho_c / r0, math.degrees(phi_c), K1, gain)
-    tr = capture_trajectory(alpha_final, rho_c / r0, math.degrees(phi_c), K1, gain,
-                            n_points=int(n_points))
-    t_unit = math.sqrt(r0**3 / m)  # [1/n]
-    v_unit = math.sqrt(m / r0)  # [n r_i]
-    tau_cap = t_c + np.asarray(tr.tau) * t_unit
-    ang = math.atan2(eta_c, xi_c) + h_sign * np.radians(np.asarray(tr.theta_deg))
-    R = np.asarray(tr.rho) * r0
-    X, Y = R * np.cos(ang), R * np.sin(ang)
-    phi = np.radians(np.asarray(tr.phi_deg))
-    speed = np.asarray(tr.v) * v_unit
-    vr, vt = speed * np.cos(phi), h_sign * speed * np.sin(phi)
-    VX = vr * np.cos(ang) - vt * np.sin(ang)
-    VY = vr * np.sin(ang) + vt * np.cos(ang)
-    d = tau_cap - t_c  # the rotating frame turns by d after capture
-    c, s = np.cos(d), np.sin(d)
-    xi3, eta3 = c * X + s * Y, -s * X + c * Y
-    vxr, vyr = c * VX + s * VY, -s * VX + c * VY
-    dxi3, deta3 = vxr + eta3, vyr - xi3  # v_rot = v_in - z x r
+    steer = capture_steering(m, r0, K1, gain)
+    v_unit = math.sqrt(m / r0)  # circular speed of the final orbit [n r_i]
+
+    def circular(_t, s):  # two-body energy down to the final circular orbit's
+        return _two_body_energy(s, m) + 0.5 * m / r0
+
+    def stalled(_t, s):  # as capture.py's: speed below 1e-3 of the local circular speed
+        vx, vy = s[2] - s[1], s[3] + s[0]
+        return math.hypot(vx, vy) - 1e-3 * math.sqrt(m / math.hypot(s[0], s[1]))
+
+    def surface(_t, s):  # the planet's surface [r_i]
+        return math.hypot(s[0], s[1]) - body.radius / r_i_km
+
+    circular.terminal = stalled.terminal = surface.terminal = True
+    circular.direction = stalled.direction = surface.direction = -1.0
+    s_cap = solve_ivp(_hill_rhs(alpha, m, steer), (t_c, t_c + 3.0 * v_unit / alpha), y_c,
+                      events=[circular, stalled, surface], **opts)
+    pieces.append((2, s_cap, t_c, s_cap.t[-1]))
+    if len(s_cap.t_events[0]) == 0:
+        why = ("the speed fell to zero where the thrust exceeds gravity"
+               if len(s_cap.t_events[1]) else "the path hit the planet"
+               if len(s_cap.t_events[2]) else "the final orbit's energy was not reached "
+               "within a characteristic velocity of 3")
+        return _stopped(locals(), f"capture guidance in Eq. (5-1) did not converge: {why}")
+    t_end, y_end = float(s_cap.t_events[0][0]), s_cap.y_events[0][0]
+    tau_cap = np.linspace(t_c, t_end, int(n_points))
+    xi3, eta3, dxi3, deta3 = s_cap.sol(tau_cap)
+    h_end = y_end[0] * (y_end[3] + y_end[0]) - y_end[1] * (y_end[2] - y_end[1])
+    e_end = math.sqrt(max(0.0, 1.0 - h_end * h_end / (m * r0)))  # e² = 1 + 2Eh²/m², E=-m/2r0
 
     # samples of phases 0 and 1
     t01 = np.concatenate([np.linspace(0.0, t_g, int(n_points)),
@@ -300,7 +346,7 @@ def transition_arrival(
     H = np.concatenate([jacobi_energy(*y01, m), jacobi_energy(xi3, eta3, dxi3, deta3, m)])
     phase = np.concatenate([ph01, np.full(len(tau_cap), 2)])
     tide = 3.0 * abs(xi_c) * rho_c**2 / m
-    converged = bool(cap.feasible)
+    converged = True
     lx, ly = _equal_force_locus(m)
     return TransitionArrival(
         planet=body.name, alpha=alpha, mass_ratio=m, K1=K1, alpha_final=alpha_final,
@@ -309,11 +355,13 @@ def transition_arrival(
         rho_capture_km=rho_c * r_i_km, rho_equal_accel=math.sqrt(m / alpha),
         phi_capture_deg=math.degrees(phi_c), tide_ratio_at_capture=tide,
         H_guidance=float(jacobi_energy(*y_g, m)), H_capture=float(jacobi_energy(*y_c, m)),
-        capture_char_velocity=float(cap.char_velocity), final_eccentricity=float(cap.eccentricity),
-        rho_final_km=float(cap.rho_final) * r0 * r_i_km if converged else nan,
-        converged=converged, reason="" if converged else cap.reason,
+        capture_char_velocity=alpha * (t_end - t_c) / v_unit, final_eccentricity=e_end,
+        rho_final_km=float(math.hypot(y_end[0], y_end[1])) * r_i_km,
+        capture_char_velocity_two_body=float(cap.char_velocity),
+        converged=converged, reason="",
         tau=tau, xi=xi, eta=eta, H=H, phase=phase,
         xi_massless=ref_xy[0], eta_massless=ref_xy[1], locus_xi=lx, locus_eta=ly,
+        state_capture=np.asarray(y_c, dtype=float),
     )
 
 
@@ -341,11 +389,14 @@ def _stopped(scope, reason):
     return TransitionArrival(
         planet=scope["body"].name, alpha=alpha, mass_ratio=m, K1=scope["K1"],
         alpha_final=scope["alpha_final"], r_i_km=scope["r_i_km"],
-        tau_guidance=float(scope.get("t_g", nan)), tau_capture=nan, tau_end=float(taus[-1][-1]),
-        tau_massless_arrival=float(scope["tau_approach"]), rho_capture=nan, rho_capture_km=nan,
-        rho_equal_accel=math.sqrt(m / alpha), phi_capture_deg=nan, tide_ratio_at_capture=nan,
+        tau_guidance=float(scope.get("t_g", nan)), tau_capture=float(scope.get("t_c", nan)),
+        tau_end=float(taus[-1][-1]), tau_massless_arrival=float(scope["tau_approach"]),
+        rho_capture=float(scope.get("rho_c", nan)),
+        rho_capture_km=float(scope.get("rho_c", nan)) * scope["r_i_km"],
+        rho_equal_accel=math.sqrt(m / alpha),
+        phi_capture_deg=math.degrees(scope.get("phi_c", nan)), tide_ratio_at_capture=nan,
         H_guidance=nan, H_capture=nan, capture_char_velocity=nan, final_eccentricity=nan,
-        rho_final_km=nan, converged=False, reason=reason,
+        rho_final_km=nan, capture_char_velocity_two_body=nan, converged=False, reason=reason,
         tau=np.concatenate(taus), xi=y[0], eta=y[1], H=jacobi_energy(*y, m),
         phase=np.concatenate(phases), xi_massless=scope["ref_xy"][0],
         eta_massless=scope["ref_xy"][1], locus_xi=lx, locus_eta=ly,

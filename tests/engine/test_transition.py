@@ -7,6 +7,7 @@ import pytest
 
 from lowthrust_tui.engine import (
     capture_guidance,
+    capture_steering,
     get_planet,
     jacobi_energy,
     linear_constant_steering,
@@ -66,11 +67,104 @@ def test_capture_phase_is_the_capture_guidance_law(run):
     k2 = np.flatnonzero(run.phase == 2)
     assert run.H[k2[0]] == pytest.approx(run.H_capture, rel=1e-9)
     assert run.tau[k2[0]] == pytest.approx(run.tau_capture)
-    # and the cost is the public capture guidance's for that capture state
+    # the two-body capture guidance from that capture state is reported beside it
     m = run.mass_ratio
     r0 = math.sqrt(m * 0.01 / 0.225)
     cap = capture_guidance(0.01, run.rho_capture / r0, run.phi_capture_deg, 30.0)
-    assert run.capture_char_velocity == pytest.approx(cap.char_velocity, rel=1e-12)
+    assert run.capture_char_velocity_two_body == pytest.approx(cap.char_velocity, rel=1e-12)
+    # the solar tide (1.2 % of the planet's gravity at capture, falling as rho^3) moves the
+    # capture's cost by a fraction of that
+    assert run.capture_char_velocity == pytest.approx(cap.char_velocity, rel=0.3 * 0.012)
+    assert run.capture_char_velocity != pytest.approx(cap.char_velocity, rel=1e-5)
+    # it ends on the final circular orbit's energy
+    assert run.rho_final_km == pytest.approx(r0 * run.r_i_km, rel=0.03)
+
+
+def test_whole_path_is_in_eq_5_1_jacobi_energy_changes_only_by_thrust_work():
+    # dH/dtau = alpha (xi' cos psi* + eta' sin psi*) on every phase, the capture one too (it
+    # used to be flown about the planet alone, where H of Eq. 5-2 is not the integral);
+    # velocities by finite differences of the samples: the capture spiral's ~27 final
+    # revolutions need many
+    run = transition_arrival(n_points=8000)
+    m = run.mass_ratio
+    law = capture_steering(m, math.sqrt(m * 0.01 / 0.225), 30.0)
+    for phase in (0, 1, 2):
+        k = run.phase == phase
+        t, xi, eta, H = run.tau[k], run.xi[k], run.eta[k], run.H[k]
+        dxi, deta = np.gradient(xi, t, edge_order=2), np.gradient(eta, t, edge_order=2)
+        if phase == 0:
+            psi = np.full(t.shape, 0.5 * math.pi)
+        elif phase == 1:
+            psi = np.arctan2(-deta, -dxi)
+        else:
+            psi = np.array([law(s) for s in zip(xi, eta, dxi, deta, strict=True)])
+        power = 0.225 * (dxi * np.cos(psi) + deta * np.sin(psi))
+        dH = np.gradient(H, t, edge_order=2)
+        scale = np.max(np.abs(power))
+        assert np.max(np.abs(dH - power)[5:-5]) < 3e-3 * scale, phase
+
+
+def test_jacobi_energy_is_conserved_with_thrust_off_from_every_phase(run):
+    # the model of the whole path (Eq. 5-1, tide and rotation) coasted from states of each
+    # phase: H stays constant to the integration's accuracy
+    from scipy.integrate import solve_ivp
+
+    from lowthrust_tui.engine.transition import _hill_rhs
+
+    m = run.mass_ratio
+    rhs = _hill_rhs(0.0, m, lambda s: 0.0)
+    for phase in (0, 1, 2):
+        i = np.flatnonzero(run.phase == phase)[len(np.flatnonzero(run.phase == phase)) // 2]
+        t = run.tau[i - 1:i + 2]
+        xi, eta = run.xi[i - 1:i + 2], run.eta[i - 1:i + 2]
+        state = [xi[1], eta[1], (xi[2] - xi[0]) / (t[2] - t[0]), (eta[2] - eta[0]) / (t[2] - t[0])]
+        sol = solve_ivp(rhs, (0.0, 0.05), state, method="DOP853", rtol=1e-12, atol=1e-15,
+                        dense_output=True)
+        H = jacobi_energy(*sol.sol(np.linspace(0.0, 0.05, 200)), m)
+        assert np.ptp(H) < 1e-9 * np.max(np.abs(H)), phase
+
+
+def test_capture_phase_matches_a_direct_inertial_integration(run):
+    # the same physics written independently: planet-centred, non-rotating axes (the Hill
+    # frame turns at n = 1), gravity -m R/|R|^3, the Sun's tide 3 (R.x)x - R with x the
+    # Sun-planet direction, and the capture law on the inertial state; rotated into the
+    # Hill frame it must give the capture phase's path
+    from scipy.integrate import solve_ivp
+
+    from lowthrust_tui.engine.capture import guidance_steering
+
+    m = run.mass_ratio
+    r0 = math.sqrt(m * 0.01 / 0.225)
+    law = guidance_steering("linear", 30.0)
+    k = np.flatnonzero(run.phase == 2)
+    t = run.tau[k]
+    t0 = t[0]
+    # the capture state, in inertial axes that coincide with the Hill axes at tau = 0
+    xi, eta, dxi, deta = run.state_capture
+    assert (xi, eta) == (run.xi[k[0]], run.eta[k[0]])
+    c, s = math.cos(t0), math.sin(t0)
+    vx, vy = dxi - eta, deta + xi
+    Y0 = [c * xi - s * eta, s * xi + c * eta, c * vx - s * vy, s * vx + c * vy]
+
+    def rhs(tau, Y):
+        X, Yp, VX, VY = Y
+        R = math.hypot(X, Yp)
+        ux, uy = math.cos(tau), math.sin(tau)
+        proj = X * ux + Yp * uy
+        h = X * VY - Yp * VX
+        phi = math.atan2(abs(h), X * VX + Yp * VY)
+        beta = law(math.hypot(VX, VY) / math.sqrt(m / r0), phi, R / r0)
+        psi = math.atan2(VY, VX) - (beta if h >= 0 else -beta)
+        return [VX, VY, -m * X / R**3 + 3 * proj * ux - X + 0.225 * math.cos(psi),
+                -m * Yp / R**3 + 3 * proj * uy - Yp + 0.225 * math.sin(psi)]
+
+    sol = solve_ivp(rhs, (t0, t[-1]), Y0, method="DOP853", rtol=1e-12, atol=1e-15,
+                    dense_output=True)
+    X, Yp = sol.sol(t)[:2]
+    xi_d, eta_d = np.cos(t) * X + np.sin(t) * Yp, -np.sin(t) * X + np.cos(t) * Yp
+    rho = np.hypot(run.xi[k], run.eta[k])
+    # agreement to the integrators' accuracy, far below the tide's effect on the path
+    assert np.max(np.hypot(xi_d - run.xi[k], eta_d - run.eta[k]) / rho) < 1e-7
 
 
 def test_failures_are_answers_with_reasons():
