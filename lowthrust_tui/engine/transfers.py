@@ -325,13 +325,23 @@ def _guess(case: _Case, shape: str, n: int):
     return tau, _costates_from_path(tau, y, case)
 
 
-def _nodes_for(case: _Case) -> int:
-    """Initial mesh: about 16 nodes per radian of the fastest orbit's motion."""
+#: Initial mesh nodes per radian of the fastest orbit's motion: final answers, angle scans
+#: (SCAN_TOL asks for J only; solve_bvp refines where the residual needs it).
+NODES_PER_RAD = 10
+SCAN_NODES_PER_RAD = 6
+#: Largest warm-started step of the final angle in a scan [rad].
+SCAN_SUBSTEP_RAD = math.pi / 3
+
+
+def _nodes_for(case: _Case, tol: float = FINAL_TOL) -> int:
+    """Initial mesh: NODES_PER_RAD (SCAN_NODES_PER_RAD at the scan tolerance) nodes per
+    radian of the fastest orbit's motion over the trip."""
     rate = math.sqrt(case.mu / min(case.r0, case.r1) ** 3) if case.mu > 0 else 1.0
     angle = case.T * rate
     if case.theta_f is not None:
         angle = max(angle, abs(case.theta_f))
-    return int(min(2000, max(41, 10 * angle)))
+    per_rad = SCAN_NODES_PER_RAD if tol >= SCAN_TOL else NODES_PER_RAD
+    return int(min(2000, max(41, per_rad * angle)))
 
 
 def _bvp(case: _Case, tau, y, lam_theta=0.0, tol=1e-6):
@@ -392,11 +402,11 @@ def _solve_case(case: _Case, warm: _Local | None = None, tol=1e-6,
     guesses."""
     tries = []
     if warm is not None:
-        tau, y, lt = warm.guess(_nodes_for(case))
+        tau, y, lt = warm.guess(_nodes_for(case, tol))
         tries.append((tau, y, lt))
     order = ("cubic", "spiral") if case.kind == "flyby" else ("spiral", "cubic")
     for shape in (order if cold or warm is None else ()):
-        tau, y = _guess(case, shape, _nodes_for(case))
+        tau, y = _guess(case, shape, _nodes_for(case, tol))
         tries.append((tau, y, 0.0))
     for tau, y, lt in tries:
         sol = _bvp(case, tau, y, lt, tol)
@@ -510,7 +520,7 @@ def _freed(case: _Case) -> _Case:
 
 def _warm_fixed(case: _Case, prev: _Local, tol=1e-6) -> _Local | None:
     """Fixed-angle solve warm-started from ``prev`` with its angle history rescaled."""
-    tau, y, lt = prev.guess(_nodes_for(case))
+    tau, y, lt = prev.guess(_nodes_for(case, tol))
     if prev.theta_f:
         y[1] *= case.theta_f / prev.theta_f
     sol = _bvp(case, tau, y, lt, tol)
@@ -520,11 +530,12 @@ def _warm_fixed(case: _Case, prev: _Local, tol=1e-6) -> _Local | None:
 def _continue_angle(case: _Case, start: _Local, targets, step: float,
                     stop_J: float = math.inf, tol: float = 1e-6) -> list:
     """Continuation in the final angle from ``start`` through the sorted ``targets`` [rad]
-    (all on one side of it), in sub-steps of at most ``step`` (and 45°). Where it fails, a
-    cold fixed-angle solve at the target restarts it; it stops after two targets missed in a
-    row or once J exceeds ``stop_J`` [canonical]. Returns [(theta_f, _Local)] reached."""
+    (all on one side of it), in sub-steps of at most ``step`` (and SCAN_SUBSTEP_RAD). Where
+    it fails, a cold fixed-angle solve at the target restarts it; it stops after two targets
+    missed in a row or once J exceeds ``stop_J`` [canonical].
+    Returns [(theta_f, _Local)] reached."""
     out = []
-    sub = min(step, math.pi / 4)
+    sub = min(step, SCAN_SUBSTEP_RAD)
     prev, theta = start, start.theta_f
     missed = 0
     for target in targets:
