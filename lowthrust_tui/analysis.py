@@ -183,8 +183,10 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
         warnings.append(f"the optimum T_H = {split.T_H_days:.1f} d is at the shortest "
                         "converged computed trip time")
     if curve.failed:
-        warnings.append(f"computed transfer: {len(curve.failed)} trip times did not converge "
-                        f"(used {curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
+        first_T, first_why = curve.failed[0]  # e.g. "no payload at this trip time"
+        warnings.append(f"computed transfer: no answer at {len(curve.failed)} trip times "
+                        f"(at {first_T:.0f} d: {first_why.split(':')[0]}; used "
+                        f"{curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
     if kind == "flyby":
         extra["v_inf_km_s"] = float(curve.v_inf(split.T_H_days))
     return split
