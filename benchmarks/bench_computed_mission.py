@@ -62,6 +62,23 @@ def main() -> None:
           f"(median {table_med * 1e3:.1f})")
     print(f"  cold / disk = {cold / disk:.0f}x, cold / memory = {cold / memory:.0f}x")
 
+    # the same mission with the heliocentric phase at constant thrust with optimum coast,
+    # sized at the mission's own alpha_w and d (issue 9 item 4)
+    constant = {s: dict(v) for s, v in mars.items()}
+    constant["heliocentric"]["thrust"] = "constant"
+    computed.clear_memory_cache()
+    start, cpu = time.perf_counter(), time.process_time()
+    analysis.solve(constant)
+    ct_cold, ct_cpu = time.perf_counter() - start, time.process_time() - cpu
+    ct_mem, _ = timed(lambda: analysis.solve(constant), repeat=5)
+    curve = computed.computed_curve("earth", "mars", "rendezvous", 150.0, 600.0,
+                                    thrust="constant", alpha_w=20.0, d=20.0)
+    print(f"Mars orbiter, constant thrust ({curve.T_days.size} converged nodes, "
+          f"{len(curve.failed)} without payload):")
+    print(f"  cold                      {ct_cold * 1e3:9.1f} ms  (CPU {ct_cpu * 1e3:.0f} ms; "
+          f"{ct_cold / cold:.1f}x the variable-thrust cold run)")
+    print(f"  cached in memory          {ct_mem * 1e3:9.1f} ms")
+
 
 if __name__ == "__main__":
     main()
