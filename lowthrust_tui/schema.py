@@ -256,9 +256,10 @@ FIELDS: tuple[Field, ...] = (
                "constants below replace both.", reference="Table IV-1, issue 9"),
     Field("heliocentric", "thrust", "Heliocentric thrust program", kind="choice",
           default="constant", choices=("constant", "variable"),
-          help="constant: thrust on/off with optimum coast (Table IV-1's kind; sized at "
-               "αw = 5 kg/kW, d = 20 km/s as the table); variable: power-limited, "
-               "acceleration unbounded, T_HP = T_H.", reference="Sec. IV, issue 9"),
+          help="constant: thrust on/off with optimum coast (Table IV-1's kind; computed "
+               "at the mission's αw and d, the table at 5 kg/kW, 20 km/s); variable: "
+               "power-limited, acceleration unbounded, T_HP = T_H.",
+          reference="Sec. IV, issue 9"),
     Field("heliocentric", "J_ref", "Heliocentric reference J", symbol="Ĵ_H", unit="m²/s³",
           minimum=1e-3, maximum=1e5,
           help=_FIT_HELP + ": J_H = Ĵ_H (T_H/T̂_H)^m_H" + _J_RANGE, reference="Table IV-1"),
