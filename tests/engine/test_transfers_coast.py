@@ -226,3 +226,20 @@ def test_two_meshes_agree(jupiter, monkeypatch):
     assert coarse.J == pytest.approx(fine.J, rel=1e-5)
     assert coarse.T_powered_days == pytest.approx(fine.T_powered_days, rel=1e-5)
     assert coarse.C_km_s == pytest.approx(fine.C_km_s, rel=1e-5)
+
+
+@pytest.mark.parametrize("target, kind, T", [
+    ("mars", "rendezvous", 250.0), ("jupiter", "rendezvous", 600.0), ("saturn", "flyby", 900.0),
+    ("venus", "flyby", 300.0), ("mercury", "rendezvous", 140.0)])
+def test_direct_and_indirect_variable_thrust_agree(target, kind, T):
+    # issue 9 item 12: the direct transcription (LGL collocation, IPOPT) against the indirect
+    # one (Euler-Lagrange BVP, solve_bvp, forward-checked): asked for 0.1 %, they agree to 1e-6
+    from lowthrust_tui.engine.transfers import min_J_transfer
+
+    indirect = min_J_transfer("earth", target, T, kind=kind)
+    direct = variable_thrust_estimate(R_EARTH, get_planet(target).distance_au, T, kind=kind)
+    assert indirect.converged and direct.converged
+    assert direct.J == pytest.approx(indirect.J, rel=1e-6)
+    assert direct.transfer_angle_deg == pytest.approx(indirect.transfer_angle_deg, abs=1e-4)
+    if kind == "flyby":
+        assert direct.v_inf_km_s == pytest.approx(indirect.v_inf_km_s, rel=1e-5)
