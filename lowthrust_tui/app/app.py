@@ -322,7 +322,7 @@ class LowThrustApp(App):
         try:
             with curve_progress.reporting_to(self):  # a cold computed curve shows a bar
                 report = bridge.solve(request.mission, split_cache=self._split_cache)
-        except curve_progress.computed.CurveCancelled as cancelled:
+        except curve_progress.CurveCancelled as cancelled:
             self.post_message(Unsolvable(request.generation, "", str(cancelled)))
             return
         except bridge.MissionProblem as problem:

@@ -21,12 +21,18 @@ from dataclasses import dataclass
 
 from textual.containers import Horizontal
 from textual.message import Message
-from textual.widgets import Label, ProgressBar
 
-from lowthrust_tui import computed
+__all__ = ["CANCELLED", "CurveProgress", "CurveProgressBar", "building",
+           "cancel", "reporting_to", "show"]
 
-__all__ = ["CANCELLED", "CurveProgress", "CurveProgressBar", "building", "cancel",
-           "reporting_to", "show"]
+
+def __getattr__(name: str):
+    # lowthrust_tui.computed is imported only when a solve needs it (not at start-up)
+    if name == "CurveCancelled":
+        from lowthrust_tui.computed import CurveCancelled
+
+        return CurveCancelled
+    raise AttributeError(name)
 
 #: What the results say after a cancel.
 CANCELLED = ("computed heliocentric curve cancelled: the trip times solved so far are kept, "
@@ -52,14 +58,16 @@ class CurveProgressBar(Horizontal):
     """
 
     def compose(self):
+        from textual.widgets import Label, ProgressBar
+
         yield Label("", id="curve-progress-label")
         yield ProgressBar(total=1, show_eta=False, id="curve-progress-bar")
         yield Label("ctrl+x cancels", id="curve-progress-key")
 
     def update_progress(self, done: int, total: int, what: str) -> None:
-        self.query_one("#curve-progress-label", Label).update(
+        self.query_one("#curve-progress-label").update(
             f"computing J_H: {what}, {done}/{total} trip times")
-        self.query_one(ProgressBar).update(total=max(total, 1), progress=done)
+        self.query_one("#curve-progress-bar").update(total=max(total, 1), progress=done)
 
 
 class _State:
@@ -83,6 +91,8 @@ def _state(app) -> _State:
 def reporting_to(app):
     """In the solve worker: post :class:`CurveProgress` for each node of a cold curve and
     raise :class:`~lowthrust_tui.computed.CurveCancelled` there once :func:`cancel` ran."""
+    from lowthrust_tui import computed
+
     state = _state(app)
     state.cancel.clear()
     started = []
