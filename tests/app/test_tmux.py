@@ -51,6 +51,17 @@ def _wait_for(session: str, text: str, timeout: float = 20.0) -> str:
     raise AssertionError(f"{text!r} never appeared; the pane was:\n{pane}")
 
 
+def _wait_for_any(session: str, *texts: str, timeout: float = 20.0) -> str:
+    deadline = time.monotonic() + timeout
+    pane = ""
+    while time.monotonic() < deadline:
+        pane = _tmux("capture-pane", "-p", "-t", session)
+        if any(text in pane for text in texts):
+            return pane
+        time.sleep(0.1)
+    raise AssertionError(f"none of {texts!r} appeared; the pane was:\n{pane}")
+
+
 def test_real_terminal_session(tmp_path):
     session = f"lowthrust-test-{uuid.uuid4().hex[:8]}"
     work = tmp_path / "mission.toml"
@@ -118,9 +129,13 @@ def _burst(session: str, *keys: str) -> None:
 def _cell(session: str, label: str) -> str | None:
     """The text in the value column of the form row labelled ``label`` (None while the row is
     not on screen, e.g. while the form scrolls to the focused row)."""
+    from lowthrust_tui.app.screens.sizing import form_widths
+    from lowthrust_tui.app.widgets.form import Columns
+
+    c = Columns.fit(form_widths(120)[0], False)  # the columns at 120x40, variation A only
     for line in _tmux("capture-pane", "-p", "-t", session).splitlines():
-        if label[:20] in line[8:35]:
-            return line[35:52].strip()
+        if label in line[c.symbol:c.value_x]:
+            return line[c.value_x:c.value_x + c.value].strip()
     return None
 
 
@@ -165,7 +180,9 @@ def test_fast_keys_in_a_real_terminal_lose_nothing(tmp_path):
             step = order.index(path) - at
             _burst(session, *(["Tab"] * step if step > 0 else ["BTab"] * -step))
             at = order.index(path)
-            _wait_for(session, field.help[:40])  # the message line: focus has arrived
+            # the message line: focus has arrived (its hint), unless it names a field
+            # refused before (an error comes first there)
+            _wait_for_any(session, field.help[:40], "✗ ")
             # focusing selects the whole value: the first key replaces it
             start = {"float": "95", "floats": "6,", "str": "ab"}[field.kind]
             _burst(session, *start)

@@ -9,9 +9,10 @@ from textual.screen import Screen
 from textual.widgets import Header, Static
 
 from lowthrust_tui import schema
-from lowthrust_tui.app.bridge import format_input
+from lowthrust_tui.app.bridge import VARIATIONS, format_input
 from lowthrust_tui.app.widgets import MissionForm, ResultsPanel
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.form import help_fits
 
 HELP = """\
 ## Sizing screen
@@ -31,19 +32,41 @@ trajectory characteristic J of each phase and in total, and one column per syste
 """
 
 
+#: under this many columns the results go under the form (80x24: the form keeps its labels)
+STACK_BELOW = 110
+#: the results panel's width: 42 columns, up to 57 with variations B, C and D (results.py)
+RESULTS_W, RESULTS_MAX_W = 42, max(42, 17 + 10 * len(VARIATIONS))
+#: the form's padding and scrollbar (app.tcss)
+FORM_EDGE = 2
+
+
+def form_widths(width: int) -> tuple[int, int]:
+    """(first, narrowest) content width of the form in a terminal ``width`` wide."""
+    if width < STACK_BELOW:
+        return width - FORM_EDGE, width - FORM_EDGE
+    return width - RESULTS_W - FORM_EDGE, width - RESULTS_MAX_W - FORM_EDGE
+
+
 class SizingScreen(Screen):
-    """Forms on the left, results on the right, a message line at the bottom."""
+    """Forms on the left, results on the right (under 110 columns: under the form), a
+    message line at the bottom."""
 
     HELP = HELP
 
     def __init__(self) -> None:
         super().__init__()
         self._marked: dict[str, str] = {}
+        # set before the first styling (a class set later restyles every widget)
+        self.set_class(self.app.size.width < STACK_BELOW, "-stacked")
 
     def compose(self) -> ComposeResult:
         yield Header()
+        # the columns are laid out for this terminal before the first frame; whether the
+        # help column shows depends on the terminal's width only (issue 13)
+        first, narrowest = form_widths(self.app.size.width)
         with Horizontal(id="sizing-body"):
-            yield MissionForm(self.app.values, id="forms")
+            yield MissionForm(self.app.values, width=first, help=help_fits(narrowest),
+                              id="forms")
             yield ResultsPanel(id="results")
         yield Static("", id="message-line")
         yield QuietFooter()
@@ -52,8 +75,9 @@ class SizingScreen(Screen):
         self.watch(self.app, "revision", self._show_results, init=False)
         self.watch(self.app, "loaded", self._reload, init=False)
         self.watch(self.app, "cell_updates", self._update_cells, init=False)
+        self._form = self.query_one(MissionForm)
         self._show_results()
-        self.query_one(MissionForm).cell(schema.FIELDS[0]).focus()
+        self._form.cell(schema.FIELDS[0]).focus()
         self.call_after_refresh(self.app.first_solve)
 
     # --- the app's state, shown ----------------------------------------------------------
@@ -61,39 +85,26 @@ class SizingScreen(Screen):
     def _show_results(self, *_):
         session = self.app.session
         self.query_one(ResultsPanel).show(session.report, session.stale, session.stale_why())
-        self._fit_help()
-        self._say_focused()
         problem = session.problem
         marks = dict(self.app.invalid)
         if problem is not None and problem.path in schema.FIELDS_BY_PATH:
             marks.setdefault(problem.path, problem.message)
-        form = self.query_one(MissionForm)
+        form = self._form
         for path in set(marks) | set(self._marked):
             if marks.get(path) != self._marked.get(path):
                 form.cell(schema.FIELDS_BY_PATH[path]).show_problem(marks.get(path, ""))
         self._marked = marks
+        self._say_focused()
 
-    #: symbol + name + value + unit columns (app.tcss) and the narrowest useful help column
-    ROW_FIXED, HELP_MIN = 8 + 27 + 17 + 11, 12
-
-    def _fit_help(self) -> None:
-        """Hide the help column when the results leave it too narrow to read."""
-        form = self.query_one(MissionForm)
-        results = self.query_one(ResultsPanel)
-        width = results.styles.width.value if results.styles.width else 42
-        room = self.size.width - int(width) - 2 - self.ROW_FIXED
-        form.set_class(room < self.HELP_MIN, "-no-help")
-        # too narrow for symbol + name + value (80 columns with B and C shown): the name
-        # and unit columns give way so the values stay on screen
-        form.set_class(room < -11, "-narrow")
-
-    def on_resize(self, _event) -> None:
-        self._fit_help()
+    def on_resize(self, event) -> None:
+        self.set_class(event.size.width < STACK_BELOW, "-stacked")
+        self._form.fit(self._form.scrollable_content_region.width,
+                       help_fits(form_widths(event.size.width)[1]))
 
     def _update_cells(self, paths) -> None:
         """Show committed values set from elsewhere (a table row, Esc, undo); the other
         cells keep what was typed. Results never write into a cell."""
-        form = self.query_one(MissionForm)
+        form = self._form
         for path in paths:
             field = schema.FIELDS_BY_PATH[path]
             cell = form.cell(field)
@@ -107,20 +118,31 @@ class SizingScreen(Screen):
         self._marked = {}
         self._show_results()
 
-    def say(self, text: str) -> None:
-        if text != getattr(self, "_said", None):
-            self._said = text
+    def say(self, text: str, error: bool = False) -> None:
+        if (text, error) != getattr(self, "_said", None):
+            self._said = (text, error)
+            line = self.query_one("#message-line", Static)
             # fixed one-line size: no layout pass (focus moves stay quick)
-            self.query_one("#message-line", Static).update(text, layout=False)
+            line.update(text, layout=False)
+            line.set_class(error, "-error")
 
-    # --- the message line: the focused cell's hint, or why it is refused ------------------
+    # --- the message line: an error naming its field, else the focused cell's hint --------
 
     def _say_focused(self) -> None:
-        field = getattr(self.app.focused, "field", None)
-        if field is None or self.app.focused.screen is not self:
-            return
-        why = self.app.invalid.get(field.path)
-        self.say(f"[b]{escape(field.label)}[/]: {escape(why)}" if why else self._hint(field))
+        focused = self.app.focused
+        field = getattr(focused, "field", None)
+        if field is not None and focused.screen is not self:
+            field = None
+        errors = dict(self._marked)
+        if field is not None and field.path in errors:  # the cell being typed in first
+            errors = {field.path: errors[field.path], **errors}
+        if errors:
+            path, why = next(iter(errors.items()))
+            more = f" [dim](+{len(errors) - 1} more)[/]" if len(errors) > 1 else ""
+            label = schema.FIELDS_BY_PATH[path].label
+            self.say(f"✗ [b]{escape(label)}[/]: {escape(why)}{more}", error=True)
+        elif field is not None:
+            self.say(self._hint(field))
 
     def on_descendant_focus(self, event) -> None:
         self._say_focused()

@@ -1,22 +1,32 @@
 """The mission form, generated from :mod:`lowthrust_tui.schema`.
 
-One row per field, as in the handbook's input sheets: symbol, name, value, unit, help.
-Numbers and text are :class:`CellInput`, choices :class:`CellSelect`; each cell's id is the
-field's ``widget_id``. The form only reports what the user does (messages below); the app
-owns the committed values.
+One row per field, as in the handbook's input sheets: symbol, name, value, unit, help. A row
+is one widget (:class:`FieldRow`) that draws its own text and holds one cell: numbers and text
+are :class:`CellInput`, choices :class:`CellSelect`; each cell's id is the field's
+``widget_id``. A refused value's reason is drawn in full under its cell, in the theme's error
+colour, whether or not the cell has focus. The column widths (:class:`Columns`) follow the
+form's width; whether the help column shows is decided by the terminal's width alone
+(:func:`help_fits`), so it does not come and go as the results panel widens.
+
+The form only reports what the user does (messages below); the app owns the committed values.
+(Issue 10: one widget per row instead of six keeps the start-up and every restyle cheap.)
 """
 
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass
 from typing import Any
 
+from rich.cells import cell_len
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Horizontal, VerticalScroll
+from textual.containers import VerticalScroll
+from textual.content import Content
 from textual.geometry import Size
 from textual.message import Message
 from textual.reactive import Reactive
+from textual.widget import Widget
 from textual.widgets import Input, Label, Select
 from textual.widgets.input import Selection
 
@@ -48,6 +58,73 @@ class CellReverted(Message):
     """Esc: put the last committed value back."""
 
     field: schema.Field
+
+
+# --- column widths -------------------------------------------------------------------------
+
+
+def _name(f: schema.Field) -> str:
+    return f.label + (" *" if f.required else "")
+
+
+#: the widest symbol, name and unit (+1 column of space each): labels are never cut when
+#: the form has room for them
+SYMBOL_W = max(cell_len(f.symbol) for f in schema.FIELDS) + 2
+NAME_W = max(cell_len(_name(f)) for f in schema.FIELDS) + 1
+UNIT_W = max(cell_len(f.unit) for f in schema.FIELDS) + 1
+VALUE_MIN, VALUE_W, VALUE_MAX = 12, 20, 32
+NAME_MIN, HELP_MIN = 14, 20
+
+
+@dataclass(frozen=True)
+class Columns:
+    """Column widths of a row (cells), for a form ``width`` columns wide.
+
+    The name column gets its full width first (down to ``NAME_MIN``), then the value; the
+    help column takes what is left when ``help`` is on, else the value takes up to
+    ``VALUE_MAX``.
+    """
+
+    symbol: int
+    name: int
+    value: int
+    unit: int
+    help: bool
+
+    @classmethod
+    def fit(cls, width: int, help: bool) -> Columns:
+        rest = max(0, width - SYMBOL_W - UNIT_W)
+        name = max(NAME_MIN, min(NAME_W, rest - VALUE_MIN))
+        if help and rest - name - VALUE_W >= HELP_MIN:
+            spare = rest - name - VALUE_W - HELP_MIN
+            value = VALUE_W + min(VALUE_MAX - VALUE_W, spare // 3)
+        else:
+            help = False
+            value = max(VALUE_MIN, min(VALUE_MAX, rest - name))
+        return cls(SYMBOL_W, name, value, UNIT_W, help)
+
+    @property
+    def value_x(self) -> int:
+        return self.symbol + self.name
+
+
+def help_fits(form_width: int) -> bool:
+    """Whether a form ``form_width`` wide (its narrowest, for this terminal) shows help."""
+    return Columns.fit(form_width, True).help
+
+
+def _cut(text: str, width: int) -> str:
+    """``text`` in ``width`` cells, with an ellipsis when cut, padded with spaces."""
+    if width <= 0:
+        return ""
+    if cell_len(text) > width:
+        while text and cell_len(text) > width - 1:
+            text = text[:-1]
+        text += "…"
+    return text + " " * (width - cell_len(text))
+
+
+# --- cells ---------------------------------------------------------------------------------
 
 
 class CellInput(OrderedInput):
@@ -107,8 +184,7 @@ class CellInput(OrderedInput):
 
     def show_problem(self, why: str) -> None:
         """Mark the cell invalid (or clear it when ``why`` is empty)."""
-        self.set_class(bool(why), "-invalid")
-        self.tooltip = f"{why}\n\n{self.field.help}" if why else self.field.help
+        _show_problem(self, why)
 
 
 class CellSelect(OrderedSelect):
@@ -125,33 +201,103 @@ class CellSelect(OrderedSelect):
         self.post_message(CellCommitted(self.field, str(event.value)))
 
     def show_problem(self, why: str) -> None:
-        self.set_class(bool(why), "-invalid")
-        self.tooltip = f"{why}\n\n{self.field.help}" if why else self.field.help
+        """Mark the cell invalid (or clear it when ``why`` is empty)."""
+        _show_problem(self, why)
 
 
-class FieldRow(Horizontal):
-    """symbol | name | value | unit | help."""
+def _show_problem(cell: CellInput | CellSelect, why: str) -> None:
+    cell.set_class(bool(why), "-invalid")
+    cell.tooltip = f"{why}\n\n{cell.field.help}" if why else cell.field.help
+    row = cell.parent
+    if isinstance(row, FieldRow):
+        row.set_error(why)
 
-    def __init__(self, field: schema.Field, value: Any) -> None:
+
+# --- rows and the form ---------------------------------------------------------------------
+
+
+class FieldRow(Widget):
+    """symbol | name | [cell] | unit | help, and under it the cell's error in full.
+
+    The row draws the text itself; the cell is its only child, placed over the value column.
+    """
+
+    DEFAULT_CSS = """
+    FieldRow { height: 1; width: 100%; }
+    FieldRow > CellInput, FieldRow > CellSelect { height: 1; }
+    """
+
+    def __init__(self, field: schema.Field, value: Any, columns: Columns) -> None:
         super().__init__(classes="field-row", id=f"row-{field.widget_id}")
         self.field = field
         self.value = value
+        self.columns = columns
+        self.error = ""
+        self.cell = (CellSelect if field.kind == "choice" else CellInput)(field, value)
+        self._place_cell()
 
     def compose(self) -> ComposeResult:
-        f = self.field
-        yield Label(f.symbol, classes="cell-symbol", markup=False)
-        yield Label(f.label + (" *" if f.required else ""), classes="cell-name", markup=False)
-        yield CellSelect(f, self.value) if f.kind == "choice" else CellInput(f, self.value)
-        yield Label(f.unit, classes="cell-unit", markup=False)
-        yield Label(f.help, classes="cell-help", markup=False)
+        yield self.cell
+
+    def _place_cell(self) -> None:
+        self.cell.styles.margin = (0, 0, 0, self.columns.value_x)
+        self.cell.styles.width = self.columns.value
+
+    def set_columns(self, columns: Columns) -> None:
+        if columns != self.columns:
+            self.columns = columns
+            self._place_cell()
+            self._fit_height()
+            self.refresh()
+
+    def set_error(self, why: str) -> None:
+        """Show ``why`` under the cell ('' clears it)."""
+        if why != self.error:
+            self.error = why
+            self._fit_height()
+            self.refresh()
+
+    def error_lines(self, width: int | None = None) -> list[str]:
+        """The error wrapped to the row's width, under the name column."""
+        if not self.error:
+            return []
+        width = (self.size.width or 80) if width is None else width
+        room = max(10, width - self.columns.symbol - 2)
+        return textwrap.wrap(self.error, room) or [self.error]
+
+    def _fit_height(self) -> None:
+        height = 1 + len(self.error_lines())
+        if self.styles.height is None or self.styles.height.value != height:
+            self.styles.height = height
+
+    def on_resize(self, _event) -> None:
+        if self.error:
+            self._fit_height()
+
+    def render(self) -> Content:
+        f, c = self.field, self.columns
+        parts: list = [(_cut(" " + f.symbol, c.symbol), "$text-accent"),
+                       _cut(_name(f), c.name), " " * c.value,
+                       (_cut(" " + f.unit, c.unit), "$text-muted")]
+        if c.help:
+            room = self.size.width - c.symbol - c.name - c.value - c.unit
+            if room > 0:
+                parts.append((_cut(" " + f.help, room).rstrip(), "$text-muted"))
+        for line in self.error_lines():
+            parts += ["\n" + " " * c.symbol, (f"✗ {line}", "$error")]
+        return Content.assemble(*parts)
 
 
 class MissionForm(VerticalScroll, can_focus=False):
     """Every schema section with its rows, in schema order."""
 
-    def __init__(self, values: dict[str, Any], **kwargs) -> None:
+    def __init__(self, values: dict[str, Any], width: int = 80, help: bool = False,
+                 **kwargs) -> None:
         super().__init__(**kwargs)
         self.values = values
+        self.columns = Columns.fit(width, help)
+        self.help_on = help
+        self.rows: dict[str, FieldRow] = {}
 
     def compose(self) -> ComposeResult:
         for number, section in enumerate(schema.SECTIONS):
@@ -159,10 +305,24 @@ class MissionForm(VerticalScroll, can_focus=False):
             yield Label(schema.SECTION_TITLES.get(section, section), classes=classes,
                         markup=False)
             for f in schema.section_fields(section):
-                yield FieldRow(f, self.values.get(f.path))
+                row = FieldRow(f, self.values.get(f.path), self.columns)
+                self.rows[f.path] = row
+                yield row
+
+    def fit(self, width: int, help: bool) -> None:
+        """Lay the columns out for a form content ``width`` wide; ``help``: show help."""
+        columns = Columns.fit(width, help)
+        self.help_on = help
+        if columns != self.columns:
+            self.columns = columns
+            for row in self.rows.values():
+                row.set_columns(columns)
+
+    def on_resize(self, event) -> None:
+        self.fit(self.scrollable_content_region.width, self.help_on)
 
     def cell(self, field: schema.Field) -> CellInput | CellSelect:
-        return self.query_one(f"#{field.widget_id}")
+        return self.rows[field.path].cell
 
     def show_values(self, values: dict[str, Any]) -> None:
         """Put committed values back in every cell (after opening a file)."""
