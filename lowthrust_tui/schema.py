@@ -9,27 +9,59 @@ dot replaced by a hyphen (``powerplant-specific_mass_kg_per_kw``).
 
 from __future__ import annotations
 
+import csv
 import difflib
+import functools
 import math
+import tomllib
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
-from .engine import PLANETS, THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
 from .errors import FieldError
 from .quantities import (
     SECTION_TITLES,  # noqa: F401 (the sections' titles live there)
     format_value,
 )
 
-# choices come from the engine's tables: one source for what the engine can compute
+# Choices come from the engine's tables, read from its data files without importing the
+# engine (numpy and the solvers are not needed to show a form: issue 10's start-up);
+# tests/test_schema.py checks they are the engine's own.
+_DATA = Path(__file__).with_name("engine") / "data"
+
+
+@functools.cache
+def _data_toml(name: str) -> dict:
+    return tomllib.loads((_DATA / name).read_text("utf-8"))
+
+
+@functools.cache
+def heliocentric_fits() -> dict:
+    """Table IV-1's targets by kind: {"rendezvous"|"flyby": {target: parameters}}."""
+    data = _data_toml("table_iv1.toml")
+    return {kind: data[kind] for kind in ("rendezvous", "flyby")}
+
+
+def _planet_names() -> list[str]:
+    lines = (_DATA / "planets.csv").read_text("utf-8").splitlines()
+    return [row["name"] for row in csv.DictReader(ln for ln in lines if not ln.startswith("#"))]
+
+
+def _thruster_mass_models() -> tuple[str, ...]:
+    data = _data_toml("thruster_mass.toml")
+    named = [*data["exponential"], *data["damped-cosine"]]
+    return ("none", *named, *(f"{name}-polynomial" for name in data["polynomial-nodes"]))
+
+
 HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
     target for kind in heliocentric_fits().values() for target in kind))  # Table IV-1
 #: mission targets: every body of the planet table but the Sun, or "orbit" (a circular
 #: heliocentric orbit of radius mission.target_radius_au)
-TARGETS = tuple(name.casefold() for name in PLANETS if name != "Sun") + ("orbit",)
+TARGETS = tuple(name.casefold() for name in _planet_names() if name != "Sun") + ("orbit",)
 HELIOCENTRIC_SOURCES = ("auto", "table", "computed")
-SPIRAL_PLANETS = tuple(spiral_fits())  # Table IV-3
-THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
+SPIRAL_PLANETS = tuple(k for k, v in _data_toml("table_iv3.toml").items()
+                       if isinstance(v, dict))  # Table IV-3
+THRUSTER_MASS_MODELS = _thruster_mass_models()  # Tables III-1, III-3
 
 
 @dataclass(frozen=True)

@@ -63,3 +63,15 @@ def test_orbit_transfer_needs_two_different_orbits():
     assert cross_check(m)[0][0] == "arrival.parking_radius"  # both default to 1.05
     m["arrival"]["parking_radius"] = 6.63
     assert cross_check(m) == []
+
+
+def test_the_choices_read_without_the_engine_are_the_engines_own():
+    """schema reads the engine's data files itself (no numpy before the app's first frame,
+    issue 10): the choices must be exactly what the engine computes with."""
+    from lowthrust_tui import engine, schema
+
+    assert schema.THRUSTER_MASS_MODELS == engine.THRUSTER_MASS_MODEL_NAMES
+    assert schema.SPIRAL_PLANETS == tuple(engine.spiral_fits())
+    assert schema.heliocentric_fits() == engine.heliocentric_fits()
+    assert schema.TARGETS == tuple(name.casefold() for name in engine.PLANETS
+                                   if name != "Sun") + ("orbit",)

@@ -64,6 +64,9 @@ class LowThrustApp(App):
     CSS_PATH = str(Path(__file__).with_name("app.tcss"))
     TITLE = "lowthrust"
     MODES = {e.name: (lambda e=e: e.load()()) for e in SCREENS}
+    #: start in the sizing view: built once, styled once (``switch_mode`` from the default
+    #: screen restyled the whole view twice more before the first frame, issue 10)
+    DEFAULT_MODE = "sizing"
 
     BINDINGS = [
         Binding("f1,ctrl+g", "help", "Help", tooltip="Describe this screen in handbook terms",
@@ -108,6 +111,11 @@ class LowThrustApp(App):
         self._startup_notes: list[tuple[str, str]] = []
         mission, saved = self._initial(mission_path)
         self.session = MissionSession(bridge.flatten(mission), saved=saved)
+        # no garbage collection while the first view is built (its collections cost ~0.1 s
+        # of the start for nothing to collect); on again with the first results painted
+        # (or after 5 s, or on exit), the heap then frozen (:meth:`freeze_heap`)
+        self._gc_was_enabled = gc.isenabled()
+        gc.disable()
 
     # the session's state, read-only views for the screens and tests
 
@@ -173,12 +181,21 @@ class LowThrustApp(App):
 
     def on_mount(self) -> None:
         self._update_title()
-        self.switch_mode("sizing")
         for severity, text in self._startup_notes:
             self.notify(text, severity=severity, timeout=10)
         # the sizing screen asks for the first solve once it has painted (first_solve);
         # the timer is a fallback should another view come first
         self.set_timer(1.0, self.first_solve)
+        self.set_timer(5.0, self._collect_again)
+
+    def _collect_again(self) -> None:
+        """Garbage collection back on (see ``__init__``), the start-up heap frozen."""
+        if self._gc_was_enabled and not gc.isenabled():
+            gc.freeze()
+            gc.enable()
+
+    def on_unmount(self) -> None:
+        self._collect_again()
 
     def first_solve(self) -> None:
         """Solve once the form is on screen (the first solve imports scipy: paint first)."""
@@ -208,9 +225,12 @@ class LowThrustApp(App):
             name = f"{self.preset_name} (preset, not saved)"
         else:
             name = "new mission (not saved)"
-        title = f"{name}{' ●' if self.dirty else ''}"
-        if self.sub_title != title:
-            self.sub_title = title
+        # typed edits drive the results and are what Save writes: they count as unsaved
+        unsaved = self.dirty or self.session.preview is not None
+        # in the title, not the sub-title: the views' own sub-titles (F7, F8) then keep it
+        title = f"{self.TITLE} — {name}{' ●' if unsaved else ''}"
+        if self.title != title:
+            self.title = title
 
     def mission(self) -> dict:
         """The committed mission as a nested dict (only validated values)."""
@@ -221,7 +241,11 @@ class LowThrustApp(App):
     def on_cell_edited(self, event: CellEdited) -> None:
         """A keystroke: validate once, show results for it without committing."""
         path = event.field.path
+        generation = self.session.generation
         ok, _value, _why = self.session.edit(path, event.text)
+        if self.session.generation == generation:
+            return  # the same value again (a cell reports its text as it mounts)
+        self._update_title()  # a typed change is unsaved at once (issue 13)
         self._changed()
         if ok:
             self._schedule()
@@ -241,13 +265,16 @@ class LowThrustApp(App):
         """Make ``value`` (None: blank) the committed value of ``path`` and solve."""
         changed = self.session.commit(path, value)
         self._update_title()
-        if changed or self.problem is not None or self.report is None:
+        # nothing changed: solve only when nothing is shown or on its way (a choice cell
+        # reports its value as it mounts, while the first solve runs)
+        if changed or (self.report is None and not self.solving):
             self._changed()
             self._schedule()
 
     def revert(self, path: str) -> None:
         """Esc: forget the cell's edits, put its committed value back, solve."""
         self.session.revert(path)
+        self._update_title()
         self.cell_updates = (path,)
         self._changed()
         self._schedule()
@@ -333,6 +360,8 @@ class LowThrustApp(App):
         self._solve_ended()
         if self.session.accept(message.generation, message.report):
             self._changed()
+            if not gc.isenabled():
+                self.call_after_refresh(self._collect_again)
             self.freeze_heap("first-results")
 
     def on_unsolvable(self, message: Unsolvable) -> None:

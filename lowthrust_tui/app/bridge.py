@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from lowthrust_tui import analysis, missionfile, schema, session
+from lowthrust_tui import missionfile, schema, session
 from lowthrust_tui.errors import FileError, MissionError
 from lowthrust_tui.quantities import VARIATION_TITLES, VARIATIONS  # noqa: F401 (re-exported)
 
@@ -90,6 +90,8 @@ def solve(mission: dict[str, dict[str, Any]], split_cache: dict | None = None
     (the analysis runs :func:`~lowthrust_tui.schema.cross_check` once, itself).
     ``split_cache``: see :func:`lowthrust_tui.analysis.solve`.
     """
+    from lowthrust_tui import analysis  # numpy and the engine: off the first frame's path
+
     report = analysis.solve(mission, split_cache=split_cache)
     return report.to_dict() if hasattr(report, "to_dict") else dict(report)
 
@@ -97,6 +99,8 @@ def solve(mission: dict[str, dict[str, Any]], split_cache: dict | None = None
 def sweep(mission: dict[str, dict[str, Any]], path: str, values) -> dict[str, Any]:
     """Variation A as one field varies (:func:`lowthrust_tui.analysis.sweep`); a
     :class:`~lowthrust_tui.errors.MissionError` when the mission can't be analysed."""
+    from lowthrust_tui import analysis
+
     return analysis.sweep(mission, path, values)
 
 

@@ -205,7 +205,7 @@ async def test_opens_on_the_saturn_preset_and_presets_by_name():
         assert app.mission() == {s: v for s, v in preset.items() if v}
         for widget_id, text in expected_cells(preset).items():
             assert cell_text(app, widget_id) == text, widget_id
-        assert missionfile.DEFAULT_PRESET in app.sub_title
+        assert missionfile.DEFAULT_PRESET in app.title
     named = LowThrustApp("jupiter-orbiter")
     async with named.run_test(size=SIZE) as pilot:
         await settle(pilot)

@@ -1,4 +1,5 @@
-"""Cold-start hygiene: the app module loads neither scipy's solvers nor the plot library."""
+"""Cold-start hygiene: the app module and its first view load neither numpy, the engine,
+scipy's solvers nor the plot library (they come with the first solve, in a worker)."""
 
 from __future__ import annotations
 
@@ -11,8 +12,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def test_importing_the_app_stays_light():
     code = ("import sys, lowthrust_tui.app, lowthrust_tui.app.screens.sizing; "
-            "print(sorted(m for m in ('scipy.optimize', 'scipy.integrate', 'plotext', "
-            "'textual_plotext') if m in sys.modules))")
+            "print(sorted(m for m in ('numpy', 'lowthrust_tui.engine', 'lowthrust_tui.analysis', "
+            "'scipy.optimize', 'scipy.integrate', 'plotext', 'textual_plotext') "
+            "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
                          text=True, env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"},
                          check=True)

@@ -57,7 +57,7 @@ async def test_a_preset_opened_by_name_is_titled_by_its_name():
     app = LowThrustApp("jupiter-orbiter")
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        assert app.sub_title.startswith("jupiter-orbiter (preset")
+        assert "— jupiter-orbiter (preset" in app.title
 
 
 @pilot_test
@@ -72,7 +72,7 @@ async def test_the_cli_path_of_a_preset_is_never_saved_over():
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         assert app.path is None
-        assert app.sub_title.startswith("jupiter-orbiter (preset")
+        assert "— jupiter-orbiter (preset" in app.title
         await type_into(pilot, "mission-duration_days", "900")
         await pilot.press("ctrl+s")
         await settle(pilot)
@@ -90,7 +90,7 @@ async def test_opening_a_shipped_preset_file_keeps_it_unsaved():
         assert app.open_path(missionfile.preset_path("uranus-flyby"))
         await settle(pilot)
         assert app.path is None
-        assert app.sub_title.startswith("uranus-flyby (preset")
+        assert "— uranus-flyby (preset" in app.title
 
 
 @pilot_test
