@@ -71,6 +71,14 @@ class SizingScreen(Screen):
         yield Static("", id="message-line")
         yield QuietFooter()
 
+    def on_screen_resume(self, event) -> None:
+        # Textual restyles a whole screen as it resumes (its own handler runs after this
+        # one); the first time, every widget has just been styled as it mounted: a second
+        # pass over ~240 widgets is a fifth of the start-up (issue 10)
+        if not getattr(self, "_resumed", False):
+            self._resumed = True
+            event.refresh_styles = False
+
     def on_mount(self) -> None:
         self.watch(self.app, "revision", self._show_results, init=False)
         self.watch(self.app, "loaded", self._reload, init=False)

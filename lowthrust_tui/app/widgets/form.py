@@ -25,7 +25,7 @@ from textual.containers import VerticalScroll
 from textual.content import Content
 from textual.geometry import Size
 from textual.message import Message
-from textual.reactive import Reactive
+from textual.reactive import Reactive, reactive
 from textual.widget import Widget
 from textual.widgets import Input, Label, Select
 from textual.widgets.input import Selection
@@ -35,6 +35,8 @@ from lowthrust_tui.app.bridge import format_input
 from lowthrust_tui.app.widgets.editing import OrderedInput, OrderedSelect
 
 NUMERIC = ("float", "floats")
+#: the class Input's and Select's ``compact`` reactive toggles
+COMPACT = "-textual-compact"
 
 
 @dataclass
@@ -132,12 +134,16 @@ class CellInput(OrderedInput):
 
     BINDINGS = [Binding("escape", "revert", "Revert cell", show=False, id="revert-cell")]
 
+    #: compact from the start, its class given to the constructor: Input's reactive,
+    #: defaulting to False, restyles each cell twice before it is even mounted
+    compact = reactive(True, toggle_class=COMPACT)
+
     def __init__(self, field: schema.Field, value: Any) -> None:
         # validate_on=(): the session validates each keystroke once and the screen sets
         # -invalid; Input's own validation would restyle the cell on every key
         super().__init__(format_input(field, value), id=field.widget_id, validate_on=(),
                          placeholder="—" if not field.required else "",
-                         select_on_focus=True, compact=True)
+                         select_on_focus=True, compact=True, classes=COMPACT)
         self.field = field
         self.tooltip = field.help
 
@@ -190,9 +196,12 @@ class CellInput(OrderedInput):
 class CellSelect(OrderedSelect):
     """A choice cell; picking an option commits it."""
 
+    compact = reactive(True, toggle_class=COMPACT)  # as CellInput's
+
     def __init__(self, field: schema.Field, value: Any) -> None:
         super().__init__([(c, c) for c in field.choices], value=value or field.default,
-                         id=field.widget_id, allow_blank=False, compact=True)
+                         id=field.widget_id, allow_blank=False, compact=True,
+                         classes=COMPACT)
         self.field = field
         self.tooltip = field.help
 
