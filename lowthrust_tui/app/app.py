@@ -416,8 +416,32 @@ class LowThrustApp(App):
 
     def action_show_screen(self, name: str) -> None:
         if self.current_mode != name:
-            self.switch_mode(name)
+            self._switching_to = name
+            try:
+                self.switch_mode(name)
+            finally:
+                self._switching_to = None
             self.freeze_heap(name)
+
+    _switching_to: str | None = None
+
+    def _css_key(self) -> tuple:
+        return (self.theme, self.ansi_color)
+
+    def refresh_css(self, animate: bool = True) -> None:
+        """Textual refreshes the CSS of every view (reparse and restyle every widget of
+        every screen) twice on the first visit to each view, though nothing changed: a
+        view is styled as it mounts. That was most of F6/F7/F8's first second (issue 10).
+        Switching views, the refresh runs only when the theme changed since the view was
+        last styled; every other refresh (a theme change, CSS reloaded) runs as ever."""
+        key = self._css_key()
+        styled = self.__dict__.setdefault("_view_css", {})
+        target = self._switching_to
+        if target is not None and styled.get(target, key) == key:
+            styled[target] = key
+            return
+        super().refresh_css(animate)
+        styled[target or self.current_mode] = key
 
     def action_help(self) -> None:
         from lowthrust_tui.app.screens.help import HelpScreen

@@ -27,7 +27,13 @@ __all__ = ["Line", "Mark", "StablePlot", "draw"]
 class StablePlot(PlotextPlot):
     """PlotextPlot whose every render builds from the data as plotted."""
 
+    #: set by :func:`draw`: until then there is nothing to plot, and plotext's empty
+    #: canvas would cost the view's first paint ~0.1 s a plot (issue 10)
+    drawn = False
+
     def render(self):
+        if not self.drawn:
+            return ""
         figure = self._plot
         self._plot = copy.deepcopy(figure)
         try:
@@ -63,6 +69,7 @@ def draw(widget, items: Iterable[Line | Mark], *, title: str = "", xlabel: str =
     mark that is not finite (or None) is not drawn.
     """
     plt = widget.plt
+    widget.drawn = True
     plt.clear_data()
     plt.clear_figure()
     for item in items:
