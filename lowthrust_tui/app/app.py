@@ -53,6 +53,10 @@ class Unsolvable(Message):
     message: str
 
 
+#: a solve slower than this (seconds) starts after the typed character is drawn
+SLOW_SOLVE_S = 0.015
+
+
 def _screen_bindings() -> list[Binding]:
     return [Binding(e.key, f"show_screen('{e.name}')", e.title, tooltip=e.description,
                     id=f"screen-{e.name}") for e in SCREENS]
@@ -241,12 +245,13 @@ class LowThrustApp(App):
     def on_cell_edited(self, event: CellEdited) -> None:
         """A keystroke: validate once, show results for it without committing."""
         path = event.field.path
-        generation = self.session.generation
+        generation, refused = self.session.generation, dict(self.session.invalid)
         ok, _value, _why = self.session.edit(path, event.text)
         if self.session.generation == generation:
             return  # the same value again (a cell reports its text as it mounts)
         self._update_title()  # a typed change is unsaved at once (issue 13)
-        self._changed()
+        if self.session.invalid != refused:
+            self._changed()  # a mark to set or clear; else nothing changed on screen yet
         if ok:
             self._schedule()
 
@@ -326,7 +331,18 @@ class LowThrustApp(App):
         solver coalesce into one solve of the latest input, without a fixed delay."""
         if self._in_flight:
             self._pending = True
+        elif self.last_solve_seconds > SLOW_SOLVE_S:
+            # a slow solve (the iterative AM optimum, ~0.1 s) would hold the interpreter
+            # while the typed character is drawn: draw it first, then solve
+            self._pending = True
+            self._in_flight += 1
+            self.call_after_refresh(self._solve_after_refresh)
         else:
+            self.solve_now()
+
+    def _solve_after_refresh(self) -> None:
+        self._in_flight -= 1
+        if self._pending and not self._in_flight:
             self.solve_now()
 
     def solve_now(self) -> None:

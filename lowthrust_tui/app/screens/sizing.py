@@ -92,7 +92,10 @@ class SizingScreen(Screen):
 
     def _show_results(self, *_):
         session = self.app.session
-        self.query_one(ResultsPanel).show(session.report, session.stale, session.stale_why())
+        shown = (id(session.report), session.stale, session.stale_why())
+        if shown != getattr(self, "_shown", None):  # the same results: nothing to redraw
+            self._shown = shown
+            self.query_one(ResultsPanel).show(session.report, session.stale, shown[2])
         problem = session.problem
         marks = dict(self.app.invalid)
         if problem is not None and problem.path in schema.FIELDS_BY_PATH:

@@ -8,7 +8,9 @@ colour, whether or not the cell has focus. The column widths (:class:`Columns`) 
 form's width; whether the help column shows is decided by the terminal's width alone
 (:func:`help_fits`), so it does not come and go as the results panel widens.
 
-The form only reports what the user does (messages below); the app owns the committed values.
+The form only reports what the user does (messages below, posted straight to the app, which
+handles them: no bubbling through five queues per keystroke); the app owns the committed
+values.
 (Issue 10: one widget per row instead of six keeps the start-up and every restyle cheap.)
 """
 
@@ -21,7 +23,7 @@ from typing import Any
 from rich.cells import cell_len
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import VerticalScroll
+from textual.containers import Vertical, VerticalScroll
 from textual.content import Content
 from textual.geometry import Size
 from textual.message import Message
@@ -170,10 +172,10 @@ class CellInput(OrderedInput):
             self.selection = Selection(len(self.value), 0)
 
     def action_revert(self) -> None:
-        self.post_message(CellReverted(self.field))
+        self.app.post_message(CellReverted(self.field))
 
     def _report(self, cls) -> None:
-        self.post_message(cls(self.field, self.value))
+        self.app.post_message(cls(self.field, self.value))
 
     def on_input_changed(self, event: Input.Changed) -> None:
         event.stop()
@@ -207,7 +209,7 @@ class CellSelect(OrderedSelect):
 
     def on_select_changed(self, event: Select.Changed) -> None:
         event.stop()
-        self.post_message(CellCommitted(self.field, str(event.value)))
+        self.app.post_message(CellCommitted(self.field, str(event.value)))
 
     def show_problem(self, why: str) -> None:
         """Mark the cell invalid (or clear it when ``why`` is empty)."""
@@ -232,6 +234,7 @@ class FieldRow(Widget):
     """
 
     DEFAULT_CSS = """
+    .form-section { height: auto; }
     FieldRow { height: 1; width: 100%; }
     FieldRow > CellInput, FieldRow > CellSelect { height: 1; }
     """
@@ -309,14 +312,18 @@ class MissionForm(VerticalScroll, can_focus=False):
         self.rows: dict[str, FieldRow] = {}
 
     def compose(self) -> ComposeResult:
+        # one container per section: Textual repaints every child of a scrolled container
+        # whose viewport a change touches; grouped, a keystroke repaints its own section's
+        # rows only, not all 44 (issue 10's keystroke-to-results)
         for number, section in enumerate(schema.SECTIONS):
             classes = "section-title -first" if number == 0 else "section-title"
-            yield Label(schema.SECTION_TITLES.get(section, section), classes=classes,
-                        markup=False)
-            for f in schema.section_fields(section):
-                row = FieldRow(f, self.values.get(f.path), self.columns)
-                self.rows[f.path] = row
-                yield row
+            with Vertical(classes="form-section", id=f"section-{section}"):
+                yield Label(schema.SECTION_TITLES.get(section, section), classes=classes,
+                            markup=False)
+                for f in schema.section_fields(section):
+                    row = FieldRow(f, self.values.get(f.path), self.columns)
+                    self.rows[f.path] = row
+                    yield row
 
     def fit(self, width: int, help: bool) -> None:
         """Lay the columns out for a form content ``width`` wide; ``help``: show help."""
