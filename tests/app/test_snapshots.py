@@ -1,4 +1,5 @@
-"""SVG snapshots (pytest-textual-snapshot) of each screen at 120x40.
+"""SVG snapshots (pytest-textual-snapshot) of each screen at 120x40 (the sizing screen also
+at 80x24 and 200x60).
 
 Deterministic: a fixed mission file (tests/app/data/saturn.toml), no clock in the header,
 no notifications on screen. Update with ``pytest tests/app --snapshot-update`` and read the
@@ -35,6 +36,23 @@ async def _type(pilot, widget_id, text, enter=True):
 
 def test_sizing_screen(snap_compare):
     assert snap_compare(_app(), terminal_size=SIZE, run_before=settle)
+
+
+def test_sizing_screen_80x24(snap_compare):
+    """The default terminal: names whole, units shown, the results under the form."""
+    assert snap_compare(_app(), terminal_size=(80, 24), run_before=settle)
+
+
+def test_sizing_screen_200x60_with_an_error(snap_compare):
+    """A wide terminal: the help column, a wide name cell, a refused value's reason in full
+    under its cell (focus elsewhere) and in the message line."""
+    async def run_before(pilot):
+        await settle(pilot)
+        await _type(pilot, "mission-duration_days", "abc", enter=False)
+        await pilot.press("tab")
+        await settle(pilot)
+
+    assert snap_compare(_app(), terminal_size=(200, 60), run_before=run_before)
 
 
 def test_sizing_invalid_cell_and_stale_results(snap_compare):
