@@ -324,8 +324,16 @@ class ResultsPanel(VerticalScroll):
         change = self._changes.get(widget_id)
         return "" if change is None else _pct_text(change["change_pct"], change["change"])
 
+    #: widest the panel gets (the sizing screen lays the form out for it): beyond it the
+    #: % beside the variations' values gives way (the list below still has every change)
+    MAX_WIDTH = 57
+
+    def _wide_compare(self) -> bool:
+        shown = sum(1 for v in VARIATIONS if (self.report or {}).get(v))
+        return self.has_class("-compare") and 17 + 17 * shown <= self.MAX_WIDTH
+
     def _cell_text(self, widget_id: str, text: str) -> str:
-        if not self.has_class("-compare"):
+        if not self._wide_compare():
             return text
         return f"{text} {self._pct(widget_id):>6}"
 
@@ -353,7 +361,8 @@ class ResultsPanel(VerticalScroll):
         profile = trajectory.get("profile", "")
         self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
         shown = [v for v in VARIATIONS if report.get(v)]
-        column = 17 if self.has_class("-compare") else 10
+        column = 17 if self._wide_compare() else 10
+        self.set_class(column == 17, "-wide-compare")
         width = max(49 if self.has_class("-trajectory-changed") else 42,
                     17 + column * len(shown))
         if self.styles.width is None or self.styles.width.value != width:
