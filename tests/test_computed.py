@@ -253,7 +253,7 @@ CONSTANT = SATURN + '[heliocentric]\nsource = "computed"\nthrust = "constant"\n'
 def test_constant_thrust_curve_is_sized_at_the_missions_alpha_w_and_d(sized):
     r20 = solve(CONSTANT + "[thruster]\nefficiency_parameter_km_s = 25\n")
     assert sized.sizing == [(20.0, 25.0)]
-    assert "sized at αw = 20 kg/kW, d = 25 km/s" in r20.trajectory["sources"]["J_H"]
+    assert "sized at α_w = 20 kg/kW, d = 25 km/s" in r20.trajectory["sources"]["J_H"]
     # the same mission at another αw: a new curve (its own cache entry), and a new split
     r10 = solve(CONSTANT.replace("specific_mass_kg_per_kw = 20", "specific_mass_kg_per_kw = 10")
                 + "[thruster]\nefficiency_parameter_km_s = 25\n")
