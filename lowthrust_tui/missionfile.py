@@ -302,20 +302,24 @@ def header_of(text: str) -> str:
     return "\n".join(lines).strip("\n")
 
 
-def save(mission: dict, path, header: str | None = None) -> None:
+def save(mission: dict, path, header: str | None = None, template: str | None = None) -> None:
     """Write a mission to ``path`` atomically (temp file + ``os.replace``).
 
-    The mission is validated first, so an invalid mission never reaches the disk. If ``path``
-    is an existing TOML file its comments and layout are kept (tomlkit): known keys are
-    updated in place, keys the mission no longer has are removed, new non-default values are
-    added. Otherwise a new file is written with ``header`` (or the old file's comment header)
-    as leading comments. The written text is re-read and must give the same mission.
+    The mission is validated first, so an invalid mission never reaches the disk. The
+    layout comes from ``template`` (the text of the file the mission came from, e.g. a
+    preset saved under a new name) or else from the existing file at ``path``: every
+    comment, blank line and section is kept byte for byte (tomlkit round trip); only values
+    that changed are rewritten (their inline comments kept), keys the mission no longer has
+    are removed and new non-default values are added to their section. With neither, a new
+    file is written with ``header`` (or the old file's comment header) as leading comments.
+    The written text is re-read and must give the same mission.
     """
     mission = validate(mission, str(path))
     target = Path(os.path.realpath(path))
-    old_text = None
-    with contextlib.suppress(OSError, UnicodeDecodeError):
-        old_text = target.read_text(encoding="utf-8")
+    old_text = template
+    if old_text is None:
+        with contextlib.suppress(OSError, UnicodeDecodeError):
+            old_text = target.read_text(encoding="utf-8")
     text = None
     if old_text is not None and header is None:
         text = _update_existing(old_text, mission)
@@ -335,32 +339,26 @@ def _update_existing(old_text: str, mission: dict) -> str | None:
         for section in list(doc.keys()):
             body = doc[section]
             if section not in schema.SECTIONS or not isinstance(body, dict):
-                del doc[section]
-                continue
+                continue  # the re-read below refuses it: then the file is written afresh
             for key in list(body.keys()):
                 field = schema.FIELDS_BY_PATH.get(f"{section}.{key}")
                 if field is None or key not in mission.get(section, {}):
-                    del body[key]
-                    if not body and not _has_comments(body):
-                        del doc[section]
+                    del body[key]  # the section itself stays, with its comments
                 elif _current(body[key]) != mission[section][key]:
-                    body[key] = mission[section][key]
+                    body[key] = mission[section][key]  # tomlkit keeps the inline comment
         for section in schema.SECTIONS:
             for key, value in wanted.get(section, {}).items():
                 if section not in doc:
                     doc.add(section, tomlkit.table())
                 if key not in doc[section]:
                     doc[section][key] = value
-        text = _tidy(tomlkit.dumps(doc))
+        text = tomlkit.dumps(doc)
+        text = text if text.endswith("\n") else text + "\n"
         if validate(tomllib.loads(text)) != mission:
             return None
         return text
     except Exception:  # noqa: BLE001 - any oddity of the old layout: write afresh instead
         return None
-
-
-def _has_comments(table: Any) -> bool:
-    return "#" in (table.as_string() if hasattr(table, "as_string") else "")
 
 
 def _current(item: Any) -> Any:
