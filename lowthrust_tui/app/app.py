@@ -29,7 +29,8 @@ from textual.widgets import OptionList
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.screens import SCREENS
-from lowthrust_tui.app.screens.dialogs import PathDialog, UnsavedDialog
+from lowthrust_tui import settings as settings_file
+from lowthrust_tui.app.screens.dialogs import ConfirmDialog, PathDialog, UnsavedDialog
 from lowthrust_tui.app.widgets.editing import page
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 from lowthrust_tui.session import MissionSession, check
@@ -106,6 +107,14 @@ class LowThrustApp(App):
         self._split_cache: dict = {}
         self._frozen: set[str] = set()
         self._startup_notes: list[tuple[str, str]] = []
+        #: the text of the file the mission came from (a preset's too): Save As keeps its
+        #: comments and sections
+        self.source_text: str | None = None
+        self.settings, warning = settings_file.load()
+        self._settings_warned = warning is not None  # one warning per run at most
+        if warning:
+            self._startup_notes.append(("warning", warning))
+        self._restore_theme()
         mission, saved = self._initial(mission_path)
         self.session = MissionSession(bridge.flatten(mission), saved=saved)
 
@@ -131,7 +140,26 @@ class LowThrustApp(App):
     def problem(self):
         return self.session.problem
 
+    def _restore_theme(self) -> None:
+        """The theme chosen in an earlier run (settings file), if this Textual has it."""
+        name = self.settings.theme
+        if not name:
+            return
+        if name in self.available_themes:
+            self.theme = name
+        else:
+            self._startup_notes.append(("warning", f"Theme {name!r} from the settings is "
+                                                   "not available: using the default."))
+
     def _initial(self, mission_path):
+        mission, saved = self._initial_mission(mission_path)
+        if self.source_text is None:
+            source = self.path if self.path is not None and self.path.exists() else (
+                bridge.preset_named(self.preset_name) if self.preset_name else None)
+            self.source_text = bridge.read_text(source) if source is not None else None
+        return mission, saved
+
+    def _initial_mission(self, mission_path):
         if mission_path is not None:
             path = Path(mission_path)
             if path.exists() and bridge.shipped_preset_name(path) is not None:
@@ -173,6 +201,7 @@ class LowThrustApp(App):
 
     def on_mount(self) -> None:
         self._update_title()
+        self.theme_changed_signal.subscribe(self, self._remember_theme)
         self.switch_mode("sizing")
         for severity, text in self._startup_notes:
             self.notify(text, severity=severity, timeout=10)
@@ -441,59 +470,180 @@ class LowThrustApp(App):
         elif self.save_to(self.path) and then is not None:
             then()
 
+    def last_folder(self) -> Path:
+        """The folder of the last file opened, saved or exported (the cwd at first)."""
+        folder = self.settings.last_folder
+        if folder and Path(folder).is_dir():
+            return Path(folder)
+        return Path.cwd()
+
+    def save_as_suggestion(self) -> Path:
+        """Save As's first path: the file's own, else ``<preset>.toml`` (or mission.toml)
+        in the last folder used."""
+        if self.path is not None:
+            return self.path
+        stem = self.preset_name if self.preset_name and bridge.preset_named(
+            self.preset_name) else "mission"
+        return self.last_folder() / f"{stem}.toml"
+
+    def _file_dialog(self, title: str, value: str, action: str, submit, **extra) -> None:
+        self.push_screen(PathDialog(title, value, action, submit=submit,
+                                    recent=self.settings.recent, **extra))
+
+    def _confirm_overwrite(self, path: Path, dialog: PathDialog,
+                           write: Callable[[], None]) -> None:
+        """Ask before replacing an existing file; No (or Esc) goes back to the dialog."""
+        def answered(yes: bool | None) -> None:
+            if yes:
+                write()
+            else:
+                dialog.query_one("#path-input").focus()
+
+        self.push_screen(ConfirmDialog(f"{path} already exists. Replace it?"), answered)
+
     def _save_as(self, then: Callable[[], Any] | None = None) -> None:
-        default = str(self.path) if self.path else str(Path.cwd() / "mission.toml")
+        def submit(text: str, dialog: PathDialog) -> None:
+            path = Path(text).expanduser()
+            if path.is_dir():
+                dialog.fail(f"{path} is a folder: add a file name (e.g. mission.toml).")
+                return
+            if not path.suffix:
+                path = path.with_suffix(".toml")
 
-        def chosen(text: str | None) -> None:
-            if text and self.save_to(Path(text).expanduser()) and then is not None:
-                then()
+            def write() -> None:
+                error = self._save_error(path)
+                if error:
+                    dialog.fail(f"Not saved: {error}")
+                    return
+                dialog.dismiss(str(path))
+                if then is not None:
+                    then()
 
-        self.push_screen(PathDialog("Save the mission as", default, "Save"), chosen)
+            if path.exists() and not self._same_file(path):
+                self._confirm_overwrite(path, dialog, write)
+            else:
+                write()
 
-    def save_to(self, path: Path) -> bool:
-        """Write the committed mission to ``path``; on failure say so and keep the edits."""
+        self._file_dialog("Save the mission as", str(self.save_as_suggestion()), "Save",
+                          submit)
+
+    def _same_file(self, path: Path) -> bool:
         try:
-            bridge.save_mission(self.mission(), path)
-        except (bridge.FileProblem, OSError) as error:
-            text = str(error)
-            self.notify(f"Not saved: {text}\nYour edits are kept.", severity="error",
-                        timeout=10, title="Save failed")
+            return self.path is not None and path.resolve() == self.path.resolve()
+        except OSError:
             return False
+
+    def _save_error(self, path: Path) -> str | None:
+        """Write the committed mission to ``path``: None when written, else why not.
+
+        The layout (comments, sections) is the file's own when saving over it, else the
+        one of the file the mission came from (a preset's too)."""
+        template = None if self._same_file(path) and path.exists() else self.source_text
+        try:
+            bridge.save_mission(self.mission(), path, template=template)
+        except (bridge.FileProblem, OSError) as error:
+            return str(error)
         self.path = Path(path)
+        self.preset_name = None
+        self.source_text = bridge.read_text(path)
         self.session.mark_saved()
         self._update_title()
+        self._remember_file(path)
         if self.invalid:
             cells = ", ".join(schema.FIELDS_BY_PATH[p].label for p in self.invalid)
             self.notify(f"Saved {path}, with the last valid values of: {cells}",
                         severity="warning", timeout=8)
         else:
             self.notify(f"Saved {path}", timeout=4)
-        return True
+        return None
+
+    def save_to(self, path: Path) -> bool:
+        """Write the committed mission to ``path``; on failure say so and keep the edits."""
+        error = self._save_error(Path(path))
+        if error:
+            self.notify(f"Not saved: {error}\nYour edits are kept.", severity="error",
+                        timeout=10, title="Save failed")
+        return error is None
 
     def action_open(self) -> None:
+        def submit(text: str, dialog: PathDialog) -> None:
+            path = Path(text).expanduser()
+            if path.is_dir():
+                dialog.query_one("#path-input").value = str(path) + "/"
+                dialog.fail(f"{path} is a folder: choose a file in the list.")
+                return
+            error = self.open_error(text)
+            if error:
+                dialog.fail(f"Not opened: {error}")
+            else:
+                dialog.dismiss(text)
+
         def ask() -> None:
-            default = str(self.path.parent) + "/" if self.path else str(Path.cwd()) + "/"
-            self.push_screen(PathDialog("Open a mission file", default, "Open"),
-                             lambda text: text and self.open_path(Path(text).expanduser()))
+            folder = self.path.parent if self.path else self.last_folder()
+            self._file_dialog("Open a mission file or a preset by name", f"{folder}/",
+                              "Open", submit,
+                              presets=[(p.name, p.title) for p in bridge.presets()])
 
         self._guard("opening another mission", ask)
 
-    def open_path(self, path: Path) -> bool:
-        """Load ``path`` into the form; on failure say why and change nothing."""
+    def open_error(self, text: str | Path) -> str | None:
+        """Open a file, or a shipped preset by name (``jupiter-orbiter``): None when opened,
+        else why not (a missing name lists the presets)."""
+        path = Path(text).expanduser()
+        if not path.exists():
+            preset = bridge.preset_named(str(text))
+            if preset is None:
+                names = [p.name for p in bridge.presets()]
+                hint = schema.suggest(str(text), names)
+                return (f"no file or preset named {str(text)!r}{hint}. "
+                        f"Presets: {', '.join(names)}")
+            path = preset
         try:
             mission = bridge.load_mission(path)
         except bridge.FileProblem as error:
-            self.notify(f"Not opened: {error}", severity="error", timeout=10,
-                        title="Open failed")
-            return False
+            return str(error)
         self.preset_name = bridge.shipped_preset_name(path)
         self.path = None if self.preset_name else Path(path)  # a preset: Save asks where
+        self.source_text = bridge.read_text(path)
         self.session.replace(bridge.flatten(mission))
         self._update_title()
+        if self.path is not None:
+            self._remember_file(path)
         self.loaded += 1
         self._changed()
         self._schedule()
-        return True
+        return None
+
+    def open_path(self, path: Path) -> bool:
+        """Load ``path`` (or a preset by name) into the form; on failure say why and change
+        nothing."""
+        error = self.open_error(path)
+        if error:
+            self.notify(f"Not opened: {error}", severity="error", timeout=10,
+                        title="Open failed")
+        return error is None
+
+    # --- settings ------------------------------------------------------------------------
+
+    def _remember_file(self, path: Path, recent: bool = True) -> None:
+        """Note ``path``'s folder (and the file, in the recent files) in the settings."""
+        path = Path(path).expanduser().absolute()
+        self.settings.last_folder = str(path.parent)
+        if recent:
+            self.settings.add_recent(path)
+        self._write_settings()
+
+    def _write_settings(self) -> None:
+        warning = settings_file.save(self.settings)
+        if warning and not self._settings_warned:
+            self._settings_warned = True
+            self.notify(warning, severity="warning", timeout=8)
+
+    def _remember_theme(self, theme) -> None:
+        name = getattr(theme, "name", theme)
+        if name != self.settings.theme:
+            self.settings.theme = name
+            self._write_settings()
 
     # --- output ------------------------------------------------------------------------
 
@@ -504,35 +654,56 @@ class LowThrustApp(App):
         return bridge.export_text(self.report, fmt)
 
     def action_export(self, fmt: str = "markdown") -> None:
-        stem = self.path.with_suffix("") if self.path else Path.cwd() / "mission"
+        if self.path:
+            stem = self.path.with_suffix("")
+        else:
+            stem = self.save_as_suggestion().with_suffix("")
         default = f"{stem}-results{bridge.EXPORT_FORMATS[fmt]}"
 
-        def chosen(text: str | None) -> None:
-            if text:
-                self.export_to(Path(text).expanduser())
+        def submit(text: str, dialog: PathDialog) -> None:
+            path = Path(text).expanduser()
 
-        self.push_screen(PathDialog("Export the results to (.md, .csv or .json)", default,
-                                    "Export"), chosen)
+            def write() -> None:
+                error = self.export_error(path)
+                if error:
+                    dialog.fail(f"Not exported: {error}")
+                else:
+                    dialog.dismiss(str(path))
 
-    def export_to(self, path: Path) -> bool:
-        """Write the results in the format the suffix names."""
+            if path.is_file():
+                self._confirm_overwrite(path, dialog, write)
+            else:
+                write()
+
+        self._file_dialog("Export the results to (.md, .csv or .json)", default, "Export",
+                          submit, suffixes=(".md", ".markdown", ".csv", ".json"))
+
+    def export_error(self, path: Path) -> str | None:
+        """Write the results in the format the suffix names: None when written, else why not."""
         by_suffix = {v: k for k, v in bridge.EXPORT_FORMATS.items()} | {".markdown": "markdown"}
         fmt = by_suffix.get(path.suffix.lower())
         if fmt is None:
-            self.notify(f"Not exported: {path.suffix or 'no suffix'} is not .md, .csv or .json",
-                        severity="error")
-            return False
+            return f"{path.suffix or 'no suffix'} is not .md, .csv or .json"
         text = self.results_text(fmt)
         if text is None:
-            return False
+            return "no results yet"
+        if path.is_dir():
+            return f"{path} is a folder: add a file name"
         try:
             path.write_text(text, encoding="utf-8")
         except OSError as error:
-            self.notify(f"Not exported: {path}: {error.strerror or error}", severity="error")
-            return False
+            return f"{path}: {error.strerror or error}"
+        self._remember_file(path, recent=False)
         stale = " (results are STALE: an input is invalid)" if self.stale else ""
         self.notify(f"Exported {path}{stale}", severity="warning" if stale else "information")
-        return True
+        return None
+
+    def export_to(self, path: Path) -> bool:
+        """Write the results in the format the suffix names (no question asked)."""
+        error = self.export_error(Path(path))
+        if error:
+            self.notify(f"Not exported: {error}", severity="error")
+        return error is None
 
     def action_copy_results(self) -> None:
         text = self.results_text("markdown")

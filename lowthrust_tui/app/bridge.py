@@ -70,10 +70,25 @@ def load_mission(path: str | Path) -> dict[str, dict[str, Any]]:
         raise FileError(path, message=error.strerror or str(error)) from error
 
 
-def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
-    """Write a mission file (:func:`lowthrust_tui.missionfile.save`; keeps its comments)."""
+def presets() -> list[missionfile.Preset]:
+    """The shipped presets (name, path, title), sorted by name."""
+    return missionfile.presets()
+
+
+def read_text(path: str | Path) -> str | None:
+    """A file's text (the layout Save As keeps), or None when it can't be read."""
     try:
-        missionfile.save(mission, path)
+        return Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
+def save_mission(mission: dict[str, dict[str, Any]], path: str | Path,
+                 template: str | None = None) -> None:
+    """Write a mission file (:func:`lowthrust_tui.missionfile.save`): the layout and
+    comments of ``template`` (the text the mission came from) or of the file at ``path``."""
+    try:
+        missionfile.save(mission, path, template=template)
     except OSError as error:
         raise FileError(path, message=error.strerror or str(error)) from error
 
