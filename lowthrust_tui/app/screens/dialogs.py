@@ -133,9 +133,11 @@ class PathDialog(ModalScreen[str | None]):
     # --- the list --------------------------------------------------------------------
 
     def _fill_list(self) -> None:
-        """Recent files, presets, then the typed path's folder filtered by the typed name."""
+        """Recent files, the typed path's folder filtered by the typed name, the presets."""
         text = self.query_one("#path-input", Input).value
         folder, prefix = _split(text)
+        if text == self.value:  # the suggested path: show its whole folder
+            prefix = ""
         key = f"{folder}\0{prefix}"
         if key == self._listed:
             return
@@ -144,12 +146,8 @@ class PathDialog(ModalScreen[str | None]):
         if self.recent:
             options.append(Option("[b]Recent files[/b]", disabled=True))
             options += [Option(f"  {p}", id=f"recent:{p}") for p in self.recent]
-        if self.presets:
-            options.append(Option("[b]Presets[/b] (open by name too)", disabled=True))
-            options += [Option(f"  {name}  [dim]{title}[/dim]", id=f"preset:{name}")
-                        for name, title in self.presets]
         folders, files = folder_entries(folder, prefix, self.suffixes)
-        shown = f"{folder}" + (f"  (names starting {prefix!r})" if prefix else "")
+        shown = f"{folder.absolute()}" + (f"  (names starting {prefix!r})" if prefix else "")
         options.append(Option(f"[b]Folder[/b] {_escape(shown)}", disabled=True))
         if folder.parent != folder and not prefix:
             options.append(Option("  ../", id=f"dir:{folder.parent}"))
@@ -158,6 +156,11 @@ class PathDialog(ModalScreen[str | None]):
         if not folders and not files:
             options.append(Option(f"  [dim](no folders or {'/'.join(self.suffixes)} files)"
                                   "[/dim]", disabled=True))
+        if self.presets:
+            options.append(Option("[b]Presets[/b] (open by name too)", disabled=True))
+            options += [Option(f"  {name}  [dim]{_escape(_short(title, 60 - len(name)))}[/dim]",
+                               id=f"preset:{name}")
+                        for name, title in self.presets]
         listing = self.query_one("#path-list", OptionList)
         listing.set_options(options)
 
@@ -236,6 +239,11 @@ class PathDialog(ModalScreen[str | None]):
 
     def action_cancel(self) -> None:
         self.dismiss(None)
+
+
+def _short(text: str, width: int) -> str:
+    width = max(width, 8)
+    return text if len(text) <= width else text[:width - 1] + "…"
 
 
 def _escape(text: str) -> str:
