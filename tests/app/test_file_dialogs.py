@@ -238,8 +238,10 @@ async def test_the_picker_lists_toml_files_folders_and_recent_files(tmp_path):
         await pilot.press("enter")
         await pilot.pause()
         assert dialog.query_one("#path-input").value == f"{tmp_path / 'sub'}/"
-        assert dialog.listed()[-1] == f"file:{tmp_path / 'sub' / 'deep.toml'}"
-        listing.highlighted = listing.option_count - 1
+        deep = f"file:{tmp_path / 'sub' / 'deep.toml'}"
+        assert [e for e in dialog.listed() if e.startswith(("dir:", "file:"))] == [
+            f"dir:{tmp_path}", deep]  # ../ and the one file
+        listing.highlighted = _index(listing, deep)
         await pilot.press("enter")
         await settle(pilot)
         assert not isinstance(app.screen, PathDialog)
