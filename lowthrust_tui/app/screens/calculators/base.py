@@ -91,6 +91,13 @@ def calculator_help(cls: type[CalculatorScreen]) -> str:
     return "\n".join(lines)
 
 
+def kept_inputs(app: Any, name: str) -> dict[str, Any]:
+    """The inputs of calculator ``name`` as last typed in this run of ``app`` (the text of a
+    number cell, the value of a choice): a calculator opens as it was left (issue 13 item 4).
+    """
+    return app.__dict__.setdefault("calculator_inputs", {}).setdefault(name, {})
+
+
 class CalculatorScreen(Screen):
     """A handbook-style form on the left, live results (and plots) on the right."""
 
@@ -168,8 +175,13 @@ class CalculatorScreen(Screen):
             raise UsageError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
         self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
         self.errors: dict[str, str] = {}
-        for key, value in values.items():
-            self._set_initial(self._params[key], value)
+        try:  # what was typed on an earlier visit
+            self._kept = kept_inputs(self.app, self.NAME)
+        except Exception:  # noqa: BLE001 - built outside a running app (NoActiveAppError)
+            self._kept = {}
+        for key, value in {**self._kept, **values}.items():
+            if key in self._params:
+                self._set_initial(self._params[key], value)
         self.result: CalcResult | None = None
         self._computing: dict[str, Any] | None = None
         self._by_widget_id = {self.input_id(p.key): p for p in self.PARAMS}
@@ -299,6 +311,7 @@ class CalculatorScreen(Screen):
         if param is None:
             return
         event.stop()
+        self._kept[param.key] = event.value
         try:
             self.values[param.key] = param.parse(event.value)
         except ValueError as error:
@@ -313,7 +326,7 @@ class CalculatorScreen(Screen):
         if param is None or event.value is Select.NULL:
             return
         event.stop()
-        self.values[param.key] = event.value
+        self.values[param.key] = self._kept[param.key] = event.value
         self.recompute()
 
     def on_descendant_focus(self, event) -> None:
