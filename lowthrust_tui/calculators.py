@@ -15,13 +15,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lowthrust_tui.engine import (
-    CAPTURE_GAINS,
     MELBOURNE_P,
     MELBOURNE_P_MATCHED,
     PLANETS,
     STEERING_ZETA,
 )
-from lowthrust_tui.schema import NumberRange
+from lowthrust_tui.schema import FIELDS_BY_PATH, NumberRange
 
 __all__ = [
     "APPROACH_DIMENSIONAL_PARAMS",
@@ -93,6 +92,17 @@ class Param:
 
     def default_text(self) -> str:
         return "" if self.default is None else f"{self.default:g}"
+
+    @classmethod
+    def from_field(cls, path: str, labels: dict[str, str] | None = None) -> Param:
+        """The input for a mission-file field (``schema.CALCULATOR_FIELDS``): the schema
+        stays the one source of its range, default and help; ``labels`` name choices."""
+        f = FIELDS_BY_PATH[path]
+        labels = labels or {}
+        return cls(f.key, f.symbol, f.label, f.unit, f.default, f.minimum, f.maximum,
+                   f.min_exclusive, f.max_exclusive,
+                   tuple((c, labels.get(c, c)) for c in f.choices),
+                   optional=not f.required and f.default is None, help=f.help)
 
 
 @dataclass(frozen=True)
@@ -191,23 +201,17 @@ OFFSETS_PARAMS = (
 )
 
 # ---------------------------------------------------------------------------- approach
-APPROACH_PARAMS = (
-    # E1 < 0: an elliptic approach (the engine says when its apogee is short of R);
-    # 1e8 = (100 km/s / 0.01 km/s)^2, a fast pass of a rock
-    Param("E1", "E₁", "Initial energy", "", 0.0, minimum=-1.0, maximum=1e8,
-          help="E₁ = (V∞/v*)² for a hyperbola, 0 for a parabola."),
-    Param("Rp1", "Rp₁", "Initial perigee", "÷ r_p2", 5.0, minimum=0.0, maximum=1e8,
-          help="Perigee of the approach trajectory before the correction."),
-    Param("R", "R", "Correction range", "÷ r_p2", 50.0, minimum=1e-6, maximum=1e9,
-          help="Radius at which the impulse is applied."),
+_PLANET_LABELS = dict(_PLANET_CHOICES)
+
+APPROACH_PARAMS = (  # all but the plot choice are mission-file fields ([approach])
+    Param.from_field("approach.E1"),
+    Param.from_field("approach.Rp1"),
+    Param.from_field("approach.R"),
     Param("plot_x", "", "Plot against", choices=(("R", "range R"), ("alpha_2", "angle α₂")),
           default="R", help="Impulse against the correction range R (every direction) "
                             "or against the corrected angle α₂ (Fig. 2)."),
-    Param("planet", "", "Planet", choices=(("none", "none"), *_PLANET_CHOICES),
-          default="none", help="With a target perigee radius: impulses in km/s too."),
-    Param("r_p2", "r_p2", "Target perigee radius", "km", None, minimum=0.0,
-          min_exclusive=True, maximum=1e9, optional=True,
-          help="Radius of the target perigee (planet radius + altitude)."),
+    Param.from_field("approach.planet", _PLANET_LABELS),
+    Param.from_field("approach.r_p2"),
 )
 
 #: the approach command's dimensional inputs (``lowthrust approach``), beside the
@@ -249,16 +253,11 @@ ESCAPE_PLOTS = {
     "path": ("path x–y", "x", "y", "x [r₀]", "y [r₀]"),
 }
 
-ESCAPE_PARAMS = (
-    Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
-          help="Thrust acceleration over the gravity of the circular orbit."),
-    Param("steering", "", "Steering",
-          choices=(("tangential", "tangential"), ("circumferential", "circumf."),
-                   ("fixed-angle", "fixed angle")), default="tangential",
-          help="Thrust along the velocity, perpendicular to the radius, or at a fixed "
-               "angle ψ from the outward radial."),
-    Param("psi_deg", "ψ", "Fixed thrust angle", "deg", 90.0, minimum=0.0, maximum=180.0,
-          help="Thrust angle from the outward radial (fixed-angle steering only)."),
+ESCAPE_PARAMS = (  # all but the plot choice are mission-file fields ([escape_spiral])
+    Param.from_field("escape_spiral.alpha"),
+    Param.from_field("escape_spiral.steering", {"circumferential": "circumf.",
+                                                "fixed-angle": "fixed angle"}),
+    Param.from_field("escape_spiral.psi_deg"),
     Param("plot_y", "", "Plot", choices=tuple((k, v[0]) for k, v in ESCAPE_PLOTS.items()),
           default="rho", help="Radius or energy against time, the E–h trace, or the "
                               "spiral's path."),
@@ -272,19 +271,9 @@ CAPTURE_PLOTS = {
     "eh": ("E–h trace", "momentum", "energy", "h = ρ v sin φ", "E"),
 }
 
-CAPTURE_PARAMS = (
-    Param("alpha", "α", "Thrust acceleration", "", 0.01, minimum=1e-4, maximum=10.0,
-          help="Thrust acceleration over the gravity of the final circular orbit."),
-    Param("rho_c", "ρc", "Capture radius", "r", 8.78, minimum=0.0, min_exclusive=True,
-          maximum=1e4, help="Radius where the vehicle is captured (zero energy)."),
-    Param("phi_c_deg", "φc", "Capture heading", "deg", 128.9, minimum=0.0, maximum=360.0,
-          help="Velocity heading from the outward radial at capture (above 180: "
-               "retrograde, the mirror image)."),
-    Param("K1", "K1", "Gain", "", 30.0, minimum=0.0, maximum=1e4,
-          help="Gain coefficient of the steering law; 0 is negative-tangential thrust."),
-    Param("gain", "", "Gain law", choices=tuple((g, g) for g in CAPTURE_GAINS),
-          default="linear", help="K(E): constant (4-9), sqrt (4-11), linear (4-12, "
-                                 "4-14) or quadratic (4-13)."),
+CAPTURE_PARAMS = (  # all but the plot choice are mission-file fields ([capture_guidance])
+    *(Param.from_field(f"capture_guidance.{key}")
+      for key in ("alpha", "rho_c", "phi_c_deg", "K1", "gain")),
     Param("plot_y", "", "Plot", choices=tuple((k, v[0]) for k, v in CAPTURE_PLOTS.items()),
           default="path", help="The capture path, radius against time or the E–h trace."),
 )

@@ -186,7 +186,7 @@ def _cmd_sweep(args) -> int:
 
     source, mission = _load(args.file)
     field = schema.FIELDS_BY_PATH.get(args.field)
-    if field is None or field.kind != "float":
+    if field is None or field.kind != "float" or args.field in schema.CALCULATOR_PATHS:
         numeric = [f.path for f in schema.FIELDS if f.kind == "float"]
         raise UsageError(f"--field {args.field!r} is not a numeric mission-file key"
                          f"{schema.suggest(args.field, numeric)}")
@@ -267,7 +267,7 @@ def _field_row(field: schema.Field) -> tuple[str, ...]:
 
 def fields_table() -> str:
     """The schema as an aligned text table: key, symbol, unit, range, default, help."""
-    rows = [_COLUMNS] + [_field_row(f) for f in schema.FIELDS]
+    rows = [_COLUMNS] + [_field_row(f) for f in schema.FILE_FIELDS]
     widths = [min(max(len(r[i]) for r in rows), 40) for i in range(len(_COLUMNS) - 1)]
     lines = []
     for row in rows:
@@ -300,8 +300,14 @@ def fields_markdown() -> str:
         "specific_mass_kg_per_kw = 20.0",
         "```",
     ]
-    for section in schema.SECTIONS:
-        out += ["", f"## [{section}]: {schema.SECTION_TITLES.get(section, section)}", "",
+    calculators = {v: k for k, v in schema.CALCULATOR_SECTIONS.items()}
+    for section in schema.FILE_SECTIONS:
+        out += ["", f"## [{section}]: {schema.SECTION_TITLES.get(section, section)}"]
+        if section in calculators:
+            out += ["", f"Inputs of the {calculators[section]} calculator (F8) that belong to "
+                        "the mission: not used by the sizing; the calculator opens on them and "
+                        "its edits are saved here (only values that differ from the defaults)."]
+        out += ["",
                 "| key | symbol | unit | range | default | help |",
                 "|---|---|---|---|---|---|"]
         for field in schema.section_fields(section):

@@ -140,7 +140,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
     if not isinstance(data, dict):
         raise MissionFileError(source, message="a mission must be a table of sections")
     for section, body in data.items():
-        if section not in schema.SECTIONS:
+        if section not in schema.FILE_SECTIONS:
             problems.append(_unknown_top_level(source, section, body))
             continue
         if not isinstance(body, dict):
@@ -162,7 +162,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
                 given[section][key] = _check_value(field, value)
             except schema.FieldError as exc:
                 problems.append(_field_problem(source, field, value, exc.message))
-    for field in schema.FIELDS:
+    for field in schema.FILE_FIELDS:
         if field.required and field.path not in present:
             example = f" (e.g. {field.key} = {_toml_repr(field.default)})" \
                 if field.default is not None else ""
@@ -229,7 +229,7 @@ def _field_problem(source, field: schema.Field, value, message: str) -> MissionF
 
 def _suggest_key(section: str, key: str) -> str:
     hint = schema.suggest(key, [f.key for f in schema.section_fields(section)])
-    elsewhere = [f.path for f in schema.FIELDS if f.key == key]
+    elsewhere = [f.path for f in schema.FILE_FIELDS if f.key == key]
     if elsewhere and not hint:
         return f" (did you mean {elsewhere[0]!r}?)"
     if elsewhere:
@@ -241,12 +241,12 @@ def _suggest_key(section: str, key: str) -> str:
 
 def _unknown_top_level(source, name: str, body: Any) -> MissionFileError:
     if not isinstance(body, dict):
-        homes = [f.path for f in schema.FIELDS if f.key == name]
+        homes = [f.path for f in schema.FILE_FIELDS if f.key == name]
         hint = f" (did you mean {homes[0]!r}?)" if homes else ""
         return MissionFileError(source, name, body,
                                 f"keys belong in a section such as [mission]{hint}")
-    hint = schema.suggest(name, schema.SECTIONS) or \
-        "; sections are: " + ", ".join(schema.SECTIONS)
+    hint = schema.suggest(name, schema.FILE_SECTIONS) or \
+        "; sections are: " + ", ".join(schema.FILE_SECTIONS)
     return MissionFileError(source, name, message="unknown section" + hint, section=True)
 
 
@@ -255,7 +255,7 @@ def _unknown_top_level(source, name: str, body: Any) -> MissionFileError:
 def given_values(mission: dict) -> dict[str, dict[str, Any]]:
     """The part of a complete mission worth writing: required fields and non-defaults."""
     out: dict[str, dict[str, Any]] = {}
-    for field in schema.FIELDS:
+    for field in schema.FILE_FIELDS:
         if field.key not in mission.get(field.section, {}):
             continue
         value = mission[field.section][field.key]
@@ -338,7 +338,7 @@ def _update_existing(old_text: str, mission: dict) -> str | None:
         wanted = given_values(mission)
         for section in list(doc.keys()):
             body = doc[section]
-            if section not in schema.SECTIONS or not isinstance(body, dict):
+            if section not in schema.FILE_SECTIONS or not isinstance(body, dict):
                 continue  # the re-read below refuses it: then the file is written afresh
             for key in list(body.keys()):
                 field = schema.FIELDS_BY_PATH.get(f"{section}.{key}")
@@ -346,7 +346,7 @@ def _update_existing(old_text: str, mission: dict) -> str | None:
                     del body[key]  # the section itself stays, with its comments
                 elif _current(body[key]) != mission[section][key]:
                     body[key] = mission[section][key]  # tomlkit keeps the inline comment
-        for section in schema.SECTIONS:
+        for section in schema.FILE_SECTIONS:
             for key, value in wanted.get(section, {}).items():
                 if section not in doc:
                     doc.add(section, tomlkit.table())

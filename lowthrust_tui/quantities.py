@@ -137,6 +137,9 @@ SECTION_TITLES: dict[str, str] = {
     "thruster": "Thruster",
     "vehicle": "Vehicle",
     "options": "Options",
+    "approach": "Approach correction (calculator)",
+    "escape_spiral": "Escape spiral (calculator)",
+    "capture_guidance": "Capture guidance (calculator)",
     "trajectory": "Trajectory",
     **VARIATION_TITLES,
 }

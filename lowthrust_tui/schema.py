@@ -14,7 +14,13 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .engine import PLANETS, THRUSTER_MASS_MODEL_NAMES, heliocentric_fits, spiral_fits
+from .engine import (
+    CAPTURE_GAINS,
+    PLANETS,
+    THRUSTER_MASS_MODEL_NAMES,
+    heliocentric_fits,
+    spiral_fits,
+)
 from .errors import FieldError
 from .quantities import (
     SECTION_TITLES,  # noqa: F401 (the sections' titles live there)
@@ -338,12 +344,85 @@ FIELDS: tuple[Field, ...] = (
 )
 
 SECTIONS: tuple[str, ...] = tuple(dict.fromkeys(f.section for f in FIELDS))
-FIELDS_BY_PATH: dict[str, Field] = {f.path: f for f in FIELDS}
+
+_PLANETS = TARGETS[:-1]  # every body of the planet table but the Sun
+
+#: Calculator inputs that describe the mission (issue 13 item 4): the approach correction at
+#: the target, the escape spiral and the capture guidance. Saved in the mission file (only
+#: when they differ from the defaults), not in the sizing form: the calculator (F8) of the
+#: same name shows and edits them, and :mod:`lowthrust_tui.calculators` builds its inputs
+#: from these entries. The other calculators' inputs (plot choices, the spirals' and orbit
+#: transfer's what-ifs) are kept while the app runs, not in the file.
+CALCULATOR_FIELDS: tuple[Field, ...] = (
+    # --- approach (Friedlander & Harry, TN D-255) -------------------------------------------
+    # E1 < 0: an elliptic approach (the engine says when its apogee is short of R);
+    # 1e8 = (100 km/s / 0.01 km/s)^2, a fast pass of a rock
+    Field("approach", "E1", "Initial energy", symbol="E₁", default=0.0, minimum=-1.0,
+          maximum=1e8, help="E₁ = (V∞/v*)² for a hyperbola, 0 for a parabola.",
+          reference="TN D-255 Eq. 2"),
+    Field("approach", "Rp1", "Initial perigee", symbol="Rp₁", unit="÷ r_p2", default=5.0,
+          minimum=0.0, maximum=1e8,
+          help="Perigee of the approach trajectory before the correction.",
+          reference="TN D-255"),
+    Field("approach", "R", "Correction range", symbol="R", unit="÷ r_p2", default=50.0,
+          minimum=1e-6, maximum=1e9, help="Radius at which the impulse is applied.",
+          reference="TN D-255"),
+    Field("approach", "planet", "Planet", kind="choice", default="none",
+          choices=("none", *_PLANETS),
+          help="With a target perigee radius: impulses in km/s too.", reference="Table IV-2"),
+    Field("approach", "r_p2", "Target perigee radius", symbol="r_p2", unit="km", minimum=0.0,
+          min_exclusive=True, maximum=1e9,
+          help="Radius of the target perigee (planet radius + altitude).",
+          reference="TN D-255"),
+    # --- escape spiral (Auelmann & Lane) ---------------------------------------------------
+    Field("escape_spiral", "alpha", "Thrust acceleration", symbol="α", default=0.01,
+          minimum=1e-4, maximum=10.0,
+          help="Thrust acceleration over the gravity of the circular orbit.",
+          reference="Auelmann & Lane Eqs. 3-4 ... 3-7"),
+    Field("escape_spiral", "steering", "Steering", kind="choice", default="tangential",
+          choices=("tangential", "circumferential", "fixed-angle"),
+          help="Thrust along the velocity, perpendicular to the radius, or at a fixed "
+               "angle ψ from the outward radial.", reference="Auelmann & Lane"),
+    Field("escape_spiral", "psi_deg", "Fixed thrust angle", symbol="ψ", unit="deg",
+          default=90.0, minimum=0.0, maximum=180.0,
+          help="Thrust angle from the outward radial (fixed-angle steering only).",
+          reference="Auelmann & Lane"),
+    # --- capture guidance (Auelmann & Lane) ------------------------------------------------
+    Field("capture_guidance", "alpha", "Thrust acceleration", symbol="α", default=0.01,
+          minimum=1e-4, maximum=10.0,
+          help="Thrust acceleration over the gravity of the final circular orbit.",
+          reference="Auelmann & Lane Sec. 4"),
+    Field("capture_guidance", "rho_c", "Capture radius", symbol="ρc", unit="r", default=8.78,
+          minimum=0.0, min_exclusive=True, maximum=1e4,
+          help="Radius where the vehicle is captured (zero energy).",
+          reference="Auelmann & Lane Sec. 4"),
+    Field("capture_guidance", "phi_c_deg", "Capture heading", symbol="φc", unit="deg",
+          default=128.9, minimum=0.0, maximum=360.0,
+          help="Velocity heading from the outward radial at capture (above 180: "
+               "retrograde, the mirror image).", reference="Auelmann & Lane Sec. 4"),
+    Field("capture_guidance", "K1", "Gain", symbol="K1", default=30.0, minimum=0.0,
+          maximum=1e4,
+          help="Gain coefficient of the steering law; 0 is negative-tangential thrust.",
+          reference="Auelmann & Lane Eq. 4-14"),
+    Field("capture_guidance", "gain", "Gain law", kind="choice", default="linear",
+          choices=tuple(CAPTURE_GAINS),
+          help="K(E): constant (4-9), sqrt (4-11), linear (4-12, 4-14) or quadratic (4-13).",
+          reference="Auelmann & Lane Eqs. 4-9 ... 4-14"),
+)
+#: calculator name (F8) -> its mission-file section
+CALCULATOR_SECTIONS: dict[str, str] = {
+    "approach": "approach", "escape": "escape_spiral", "capture": "capture_guidance"}
+#: every field a mission file may hold: the sizing form's, then the calculators'
+FILE_FIELDS: tuple[Field, ...] = FIELDS + CALCULATOR_FIELDS
+FILE_SECTIONS: tuple[str, ...] = tuple(dict.fromkeys(f.section for f in FILE_FIELDS))
+FIELDS_BY_PATH: dict[str, Field] = {f.path: f for f in FILE_FIELDS}
+#: paths of the calculators' fields (not in the sizing form)
+CALCULATOR_PATHS: frozenset[str] = frozenset(f.path for f in CALCULATOR_FIELDS)
 
 
 def section_fields(section: str) -> tuple[Field, ...]:
-    """The fields of one section, in schema order."""
-    return tuple(f for f in FIELDS if f.section == section)
+    """The fields of one section (a form's or a calculator's), in schema order."""
+    return tuple(f for f in FILE_FIELDS if f.section == section)
 
 
 def suggest(name: str, candidates) -> str:

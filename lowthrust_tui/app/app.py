@@ -27,9 +27,9 @@ from textual.screen import Screen
 from textual.widgets import OptionList
 
 from lowthrust_tui import schema
+from lowthrust_tui import settings as settings_file
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.screens import SCREENS
-from lowthrust_tui import settings as settings_file
 from lowthrust_tui.app.screens.dialogs import ConfirmDialog, PathDialog, UnsavedDialog
 from lowthrust_tui.app.widgets.editing import page
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
@@ -298,7 +298,8 @@ class LowThrustApp(App):
             self.notify(nothing, timeout=2)
             return
         self._update_title()
-        self.cell_updates = tuple(paths)
+        # the sizing form's cells; a calculator's inputs follow ``revision``
+        self.cell_updates = tuple(p for p in paths if p not in schema.CALCULATOR_PATHS)
         self._changed()
         self._schedule()
         self.notify(", ".join(f"{schema.FIELDS_BY_PATH[p].label} = "

@@ -211,8 +211,8 @@ def test_fields_table_is_generated_from_the_schema(capsys):
     assert status == 0
     lines = out.splitlines()
     assert lines[0].split() == ["key", "symbol", "unit", "range", "default", "help"]
-    assert len(lines) == 1 + len(schema.FIELDS)
-    for field, line in zip(schema.FIELDS, lines[1:]):
+    assert len(lines) == 1 + len(schema.FILE_FIELDS)
+    for field, line in zip(schema.FILE_FIELDS, lines[1:]):
         assert line.startswith(field.path)
         assert field.range_text() in line
 
