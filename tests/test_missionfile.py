@@ -447,3 +447,49 @@ def test_an_endless_file_is_refused_not_read_forever():
     """/dev/zero would be read for ever; the load stops at the size limit."""
     with pytest.raises(missionfile.MissionFileError, match="larger than 10 MB"):
         missionfile.load("/dev/zero")
+
+
+def test_the_calculators_mission_inputs_round_trip(tmp_path):
+    """[approach], [escape_spiral], [capture_guidance] (schema.CALCULATOR_FIELDS): each
+    field set to a value other than its default is written, read back equal, and an
+    out-of-range one is refused naming the key."""
+    from lowthrust_tui import calculators, schema
+
+    base = missionfile.load(missionfile.preset_path("jupiter-orbiter"))
+    for field in schema.CALCULATOR_FIELDS:
+        if field.kind == "choice":
+            value = next(c for c in field.choices if c != field.default)
+        else:
+            low = field.minimum if field.minimum is not None else 0.0
+            value = (low + (field.maximum or low + 2.0)) / 7.0 + 0.5
+        mission = {s: dict(v) for s, v in base.items()}
+        mission.setdefault(field.section, {})[field.key] = value
+        path = tmp_path / f"{field.section}-{field.key}.toml"
+        missionfile.save(mission, path)
+        assert missionfile.load(path) == mission, field.path
+        assert f"[{field.section}]" in path.read_text()
+        if field.kind == "float" and field.maximum is not None:
+            with pytest.raises(missionfile.MissionFileError, match=field.path.replace(".", r"\.")):
+                missionfile.loads(f"[{field.section}]\n{field.key} = {field.maximum * 10 + 1}\n")
+    # the calculators' inputs are these fields (one source for range, default and help)
+    for params, section in ((calculators.APPROACH_PARAMS, "approach"),
+                            (calculators.ESCAPE_PARAMS, "escape_spiral"),
+                            (calculators.CAPTURE_PARAMS, "capture_guidance")):
+        for param in params:
+            field = schema.FIELDS_BY_PATH.get(f"{section}.{param.key}")
+            if field is None:
+                assert param.key.startswith("plot_"), param.key  # a view choice, not saved
+                continue
+            assert (param.default, param.minimum, param.maximum, param.help) == (
+                field.default, field.minimum, field.maximum, field.help)
+            assert [c for c, _ in param.choices] == list(field.choices)
+
+
+def test_missions_without_calculator_sections_are_unchanged():
+    """Defaults stay out of files and out of the loaded mission: a preset loads without the
+    calculator sections, and saving it writes none."""
+    from lowthrust_tui import schema
+
+    mission = missionfile.load(missionfile.preset_path("saturn-flyby-snap50"))
+    assert not set(mission) & set(schema.CALCULATOR_SECTIONS.values())
+    assert "[approach]" not in missionfile.dumps(mission)

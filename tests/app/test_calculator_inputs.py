@@ -84,3 +84,70 @@ async def test_every_calculator_keeps_an_edited_number():
                 typed, entry.name
             await pilot.press("escape")
             await pilot.pause()
+
+
+def _number(entry_name: str) -> int:
+    return next(i for i, e in enumerate(CALCULATORS, start=1) if e.name == entry_name)
+
+
+@pilot_test
+async def test_mission_inputs_of_a_calculator_are_saved_in_the_mission_file(tmp_path):
+    target = tmp_path / "m.toml"
+    target.write_text(SATURN.read_text())
+    app = LowThrustApp(target)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        screen = await _open(pilot, _number("approach"))
+        assert screen.query_one("#calc-approach-E1", Input).value == "0"  # the default
+        field = screen.query_one("#calc-approach-E1", Input)
+        field.value = "0.25"
+        screen.query_one("#calc-approach-planet", Select).value = "saturn"
+        screen.query_one("#calc-approach-plot_x", Select).value = "alpha_2"  # a view choice
+        await settle(pilot)
+        assert app.values["approach.E1"] == 0.25 and app.dirty and "●" in app.sub_title
+        await pilot.press("ctrl+s")
+        await settle(pilot)
+        assert not app.dirty
+        # undo (ctrl+z) on the calculator takes the last edit back, on screen too
+        await pilot.press("ctrl+z")
+        await settle(pilot)
+        assert app.values.get("approach.planet") is None
+        assert screen.query_one("#calc-approach-planet", Select).value == "none"
+        await pilot.press("ctrl+shift+z")
+        await settle(pilot)
+        assert screen.query_one("#calc-approach-planet", Select).value == "saturn"
+    text = target.read_text()
+    assert "[approach]\nE1 = 0.25\nplanet = \"saturn\"\n" in text
+    assert "plot_x" not in text  # how it is plotted is not the mission
+    assert text.startswith(SATURN.read_text().rstrip("\n"))  # the rest as it was
+    again = LowThrustApp(target)  # a new run opens the calculator on the file's values
+    async with again.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        screen = await _open(pilot, _number("approach"))
+        assert screen.query_one("#calc-approach-E1", Input).value == "0.25"
+        assert screen.values["planet"] == "saturn" and screen.values["plot_x"] == "R"
+        assert not again.dirty
+
+
+@pilot_test
+async def test_opening_another_mission_shows_its_calculator_inputs(tmp_path):
+    other = tmp_path / "other.toml"
+    other.write_text(SATURN.read_text() + "\n[capture_guidance]\nK1 = 12.0\n")
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        screen = await _open(pilot, _number("capture"))
+        assert screen.query_one("#calc-capture-K1", Input).value == "30"
+        assert app.open_path(other)
+        await settle(pilot)
+        assert screen.query_one("#calc-capture-K1", Input).value == "12"
+        await pilot.press("escape")
+        await pilot.pause()
+        screen = await _open(pilot, _number("capture"))
+        assert screen.values["K1"] == 12.0
+        # back to the default: the key leaves the mission (nothing new to save)
+        field = screen.query_one("#calc-capture-K1", Input)
+        field.value = "30"
+        await settle(pilot)
+        assert "capture_guidance.K1" not in app.values or \
+            app.values["capture_guidance.K1"] is None
