@@ -307,12 +307,16 @@ async def test_a_corrupt_or_unreadable_settings_file_warns_once_and_uses_default
     else:
         path.write_bytes(content)
     app = LowThrustApp(SATURN)
+    said = []
+    shown = app.notify
+    app.notify = lambda message, **kw: (said.append((message, kw.get("severity"))),
+                                        shown(message, **kw))
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        warnings = [n for n in app._notifications if "Settings" in n.message]
-        assert len(warnings) == 1 and warnings[0].severity == "warning"
+        warnings = [(m, s) for m, s in said if "Settings" in m]
+        assert len(warnings) == 1 and warnings[0][1] == "warning", said
         assert app.theme == LowThrustApp(SATURN).theme  # the default
         app.theme = "nord"  # a later write may fail too: no second warning, no crash
         await pilot.pause()
         assert app.save_to(Path(os.devnull).parent / "no-such" / "x.toml") is False
-        assert len([n for n in app._notifications if "Settings" in n.message]) == 1
+        assert len([m for m, _ in said if "Settings" in m]) == 1
