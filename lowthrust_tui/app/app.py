@@ -569,9 +569,8 @@ class LowThrustApp(App):
     def action_open(self) -> None:
         def submit(text: str, dialog: PathDialog) -> None:
             path = Path(text).expanduser()
-            if path.is_dir():
-                dialog.query_one("#path-input").value = str(path) + "/"
-                dialog.fail(f"{path} is a folder: choose a file in the list.")
+            if path.is_dir():  # Enter on a folder goes into it
+                dialog.browse(path)
                 return
             error = self.open_error(text)
             if error:

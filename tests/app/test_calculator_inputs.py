@@ -6,6 +6,7 @@ from textual.widgets import Input, Select
 
 from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens.calculators import CALCULATORS
+from lowthrust_tui.app.screens.calculators.base import CalculatorScreen
 
 from .harness import SATURN, SIZE, pilot_test, settle
 
@@ -66,13 +67,14 @@ async def test_every_calculator_keeps_an_edited_number():
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        for number, entry in enumerate(CALCULATORS, start=1):
+        # the CalculatorScreen ones (transfers has a form of its own, read from the mission)
+        forms = [(n, e) for n, e in enumerate(CALCULATORS, start=1)
+                 if issubclass(e.load(), CalculatorScreen)]
+        assert [e.name for _, e in forms] == ["spirals", "orbit-transfer", "offsets",
+                                              "approach", "escape", "capture"]
+        for number, entry in forms:
             screen = await _open(pilot, number)
-            params = [p for p in getattr(screen, "PARAMS", ()) if not p.is_choice]
-            if not params:  # a calculator with its own form (transfers)
-                await pilot.press("escape")
-                continue
-            param = params[0]
+            param = next(p for p in screen.PARAMS if not p.is_choice)
             field = screen.query_one(f"#calc-{screen.NAME}-{param.key}", Input)
             typed = f"{param.parse(field.value) * 1.5:g}" if field.value else "1"
             field.value = typed

@@ -248,6 +248,14 @@ async def test_the_picker_lists_toml_files_folders_and_recent_files(tmp_path):
         assert app.path == tmp_path / "sub" / "deep.toml"
         assert settings.load()[0].recent[:2] == [str(tmp_path / "sub" / "deep.toml"),
                                                  str(tmp_path / "b.toml")]
+        # Enter in the path field on a folder goes into it (Open)
+        dialog = await _dialog(pilot, "ctrl+o")
+        await _submit(pilot, dialog, str(tmp_path / "sub"))
+        assert app.screen is dialog and not dialog.error_text
+        assert dialog.query_one("#path-input").value == f"{tmp_path / 'sub'}/"
+        assert f"file:{tmp_path / 'sub' / 'deep.toml'}" in dialog.listed()
+        await pilot.press("escape")
+        await pilot.pause()
         # Tab order: input, list, Open, Cancel
         dialog = await _dialog(pilot, "ctrl+o")
         order = []

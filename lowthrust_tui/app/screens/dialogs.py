@@ -178,14 +178,19 @@ class PathDialog(ModalScreen[str | None]):
         kind, _, target = (event.option.id or "").partition(":")
         field = self.query_one("#path-input", Input)
         if kind == "dir":
-            field.value = str(Path(target)) + os.sep
-            field.cursor_position = len(field.value)
-            self._fill_list()
-            self.query_one("#path-list", OptionList).highlighted = None
-            self.call_after_refresh(self._highlight_first)
+            self.browse(Path(target))
         elif kind in ("file", "recent", "preset"):
             field.value = target
             self._finish()
+
+    def browse(self, folder: Path) -> None:
+        """Show ``folder`` in the path field and its entries in the list."""
+        field = self.query_one("#path-input", Input)
+        field.value = str(folder).rstrip(os.sep) + os.sep
+        field.cursor_position = len(field.value)
+        self._fill_list()
+        self.query_one("#path-list", OptionList).highlighted = None
+        self.call_after_refresh(self._highlight_first)
 
     def _highlight_first(self) -> None:
         listing = self.query_one("#path-list", OptionList)
