@@ -29,7 +29,7 @@ from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
 from textual.widgets import Header, Input, Label, Select, Static
 
-from lowthrust_tui import schema
+from lowthrust_tui.app.screens.calculators.inputs import MissionInputs
 from lowthrust_tui.app.widgets.editing import OrderedInput
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.plot import Line, Mark, draw
@@ -92,30 +92,7 @@ def calculator_help(cls: type[CalculatorScreen]) -> str:
     return "\n".join(lines)
 
 
-def mission_links(name: str, params) -> dict[str, str]:
-    """{param key: mission-file path} of calculator ``name``'s inputs that the mission file
-    holds (``schema.CALCULATOR_SECTIONS``): edits go into the mission, Save writes them."""
-    section = schema.CALCULATOR_SECTIONS.get(name)
-    return {p.key: f"{section}.{p.key}" for p in params
-            if section and f"{section}.{p.key}" in schema.FIELDS_BY_PATH}
-
-
-def _parses(param: Param, text: Any) -> bool:
-    try:
-        param.parse(text) if not param.is_choice and isinstance(text, str) else None
-    except ValueError:
-        return False
-    return True
-
-
-def kept_inputs(app: Any, name: str) -> dict[str, Any]:
-    """The inputs of calculator ``name`` as last typed in this run of ``app`` (the text of a
-    number cell, the value of a choice): a calculator opens as it was left (issue 13 item 4).
-    """
-    return app.__dict__.setdefault("calculator_inputs", {}).setdefault(name, {})
-
-
-class CalculatorScreen(Screen):
+class CalculatorScreen(MissionInputs, Screen):
     """A handbook-style form on the left, live results (and plots) on the right."""
 
     NAME: ClassVar[str] = "calc"
@@ -192,19 +169,9 @@ class CalculatorScreen(Screen):
             raise UsageError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
         self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
         self.errors: dict[str, str] = {}
-        try:  # what was typed on an earlier visit, and the mission's values
-            self._kept = kept_inputs(self.app, self.NAME)
-            mission = dict(getattr(self.app, "values", {}))
-        except Exception:  # noqa: BLE001 - built outside a running app (NoActiveAppError)
-            self._kept, mission = {}, {}
-        #: param key -> mission-file path of the inputs that belong to the mission
-        self._linked = mission_links(self.NAME, self.PARAMS)
-        initial = {k: mission[p] for k, p in self._linked.items() if mission.get(p) is not None}
-        initial |= {k: text for k, text in self._kept.items()  # the mission's value wins,
-                    if k not in self._linked or not _parses(self._params[k], text)}  # but
-        for key, value in {**initial, **values}.items():  # a refused text is never lost
-            if key in self._params:
-                self._set_initial(self._params[key], value)
+        # kept from an earlier visit or held by the mission (.inputs), then the arguments
+        for key, value in {**self._remembered(self._params), **values}.items():
+            self._set_initial(self._params[key], value)
         self.result: CalcResult | None = None
         self._computing: dict[str, Any] | None = None
         self._by_widget_id = {self.input_id(p.key): p for p in self.PARAMS}
@@ -325,8 +292,7 @@ class CalculatorScreen(Screen):
         for key in self.errors:  # constructor values out of range: mark them at once
             widget = self.query_one("#" + self.input_id(key), Input)
             widget.validate(widget.value)
-        if self._linked and hasattr(self.app, "session"):
-            self.watch(self.app, "revision", self._from_mission, init=False)
+        self._watch_mission()
         self.recompute()
 
     # ------------------------------------------------------------------ editing
@@ -336,14 +302,13 @@ class CalculatorScreen(Screen):
         if param is None:
             return
         event.stop()
-        self._kept[param.key] = event.value
         try:
             self.values[param.key] = param.parse(event.value)
         except ValueError as error:
             self.errors[param.key] = str(error)
         else:
             self.errors.pop(param.key, None)
-            self._to_mission(param.key)
+        self._edited(param.key, event.value, param.key not in self.errors)
         self.recompute()
 
     @on(Select.Changed)
@@ -352,33 +317,9 @@ class CalculatorScreen(Screen):
         if param is None or event.value is Select.NULL:
             return
         event.stop()
-        self.values[param.key] = self._kept[param.key] = event.value
-        self._to_mission(param.key)
+        self.values[param.key] = event.value
+        self._edited(param.key, event.value, True)
         self.recompute()
-
-    def _to_mission(self, key: str) -> None:
-        """A valid edit of an input the mission file holds: commit it (undo, ●, Save)."""
-        path = self._linked.get(key)
-        commit = getattr(self.app, "commit", None)
-        if path is None or commit is None:
-            return
-        value = self.values[key]
-        value = None if value == schema.FIELDS_BY_PATH[path].default else value
-        if self.app.values.get(path) != value:
-            commit(path, value)
-
-    def _from_mission(self, *_) -> None:
-        """The mission changed from outside (undo, a file opened): show its values."""
-        for key, path in self._linked.items():
-            value = self.app.values.get(path)
-            value = self._params[key].default if value is None else value
-            if key in self.errors or value == self.values[key]:
-                continue
-            widget = self.query_one("#" + self.input_id(key))
-            if isinstance(widget, Select):
-                widget.value = value
-            else:
-                widget.value = f"{value:.12g}" if isinstance(value, float) else str(value)
 
     def on_descendant_focus(self, event) -> None:
         widget_id = getattr(event.widget, "id", None) or ""
