@@ -40,7 +40,7 @@ def test_every_reported_number_is_described_with_a_unit_in_its_name():
 
 
 def test_section_titles_cover_the_input_sections_and_the_report_sections():
-    assert set(schema.SECTIONS) | {"trajectory", "A", "B", "C", "D"} == set(SECTION_TITLES)
+    assert set(schema.FILE_SECTIONS) | {"trajectory", "A", "B", "C", "D"} == set(SECTION_TITLES)
     assert schema.SECTION_TITLES is SECTION_TITLES
 
 
