@@ -9,33 +9,59 @@ dot replaced by a hyphen (``powerplant-specific_mass_kg_per_kw``).
 
 from __future__ import annotations
 
+import csv
 import difflib
+import functools
 import math
+import tomllib
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
-from .engine import (
-    CAPTURE_GAINS,
-    PLANETS,
-    THRUSTER_MASS_MODEL_NAMES,
-    heliocentric_fits,
-    spiral_fits,
-)
 from .errors import FieldError
 from .quantities import (
     SECTION_TITLES,  # noqa: F401 (the sections' titles live there)
     format_value,
 )
 
-# choices come from the engine's tables: one source for what the engine can compute
+# Choices come from the engine's tables, read from its data files without importing the
+# engine (numpy and the solvers are not needed to show a form: issue 10's start-up);
+# tests/test_schema.py checks they are the engine's own.
+_DATA = Path(__file__).with_name("engine") / "data"
+
+
+@functools.cache
+def _data_toml(name: str) -> dict:
+    return tomllib.loads((_DATA / name).read_text("utf-8"))
+
+
+@functools.cache
+def heliocentric_fits() -> dict:
+    """Table IV-1's targets by kind: {"rendezvous"|"flyby": {target: parameters}}."""
+    data = _data_toml("table_iv1.toml")
+    return {kind: data[kind] for kind in ("rendezvous", "flyby")}
+
+
+def _planet_names() -> list[str]:
+    lines = (_DATA / "planets.csv").read_text("utf-8").splitlines()
+    return [row["name"] for row in csv.DictReader(ln for ln in lines if not ln.startswith("#"))]
+
+
+def _thruster_mass_models() -> tuple[str, ...]:
+    data = _data_toml("thruster_mass.toml")
+    named = [*data["exponential"], *data["damped-cosine"]]
+    return ("none", *named, *(f"{name}-polynomial" for name in data["polynomial-nodes"]))
+
+
 HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
     target for kind in heliocentric_fits().values() for target in kind))  # Table IV-1
 #: mission targets: every body of the planet table but the Sun, or "orbit" (a circular
 #: heliocentric orbit of radius mission.target_radius_au)
-TARGETS = tuple(name.casefold() for name in PLANETS if name != "Sun") + ("orbit",)
+TARGETS = tuple(name.casefold() for name in _planet_names() if name != "Sun") + ("orbit",)
 HELIOCENTRIC_SOURCES = ("auto", "table", "computed")
-SPIRAL_PLANETS = tuple(spiral_fits())  # Table IV-3
-THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
+SPIRAL_PLANETS = tuple(k for k, v in _data_toml("table_iv3.toml").items()
+                       if isinstance(v, dict))  # Table IV-3
+THRUSTER_MASS_MODELS = _thruster_mass_models()  # Tables III-1, III-3
 
 
 @dataclass(frozen=True)
@@ -262,9 +288,10 @@ FIELDS: tuple[Field, ...] = (
                "constants below replace both.", reference="Table IV-1, issue 9"),
     Field("heliocentric", "thrust", "Heliocentric thrust program", kind="choice",
           default="constant", choices=("constant", "variable"),
-          help="constant: thrust on/off with optimum coast (Table IV-1's kind; sized at "
-               "αw = 5 kg/kW, d = 20 km/s as the table); variable: power-limited, "
-               "acceleration unbounded, T_HP = T_H.", reference="Sec. IV, issue 9"),
+          help="constant: thrust on/off with optimum coast (Table IV-1's kind; computed "
+               "at the mission's αw and d, the table at 5 kg/kW, 20 km/s); variable: "
+               "power-limited, acceleration unbounded, T_HP = T_H.",
+          reference="Sec. IV, issue 9"),
     Field("heliocentric", "J_ref", "Heliocentric reference J", symbol="Ĵ_H", unit="m²/s³",
           minimum=1e-3, maximum=1e5,
           help=_FIT_HELP + ": J_H = Ĵ_H (T_H/T̂_H)^m_H" + _J_RANGE, reference="Table IV-1"),
@@ -346,6 +373,8 @@ FIELDS: tuple[Field, ...] = (
 SECTIONS: tuple[str, ...] = tuple(dict.fromkeys(f.section for f in FIELDS))
 
 _PLANETS = TARGETS[:-1]  # every body of the planet table but the Sun
+#: the capture guidance's gain laws K(E) (engine.CAPTURE_GAINS; tests/test_schema.py checks)
+CAPTURE_GAINS = ("constant", "sqrt", "linear", "quadratic")
 
 #: Calculator inputs that describe the mission (issue 13 item 4): the approach correction at
 #: the target, the escape spiral and the capture guidance. Saved in the mission file (only
@@ -375,8 +404,9 @@ CALCULATOR_FIELDS: tuple[Field, ...] = (
           help="Radius of the target perigee (planet radius + altitude).",
           reference="TN D-255"),
     # --- escape spiral (Auelmann & Lane) ---------------------------------------------------
+    # from 1e-5 (the handbook's ion-propulsion values): the secular spiral below 2e-4
     Field("escape_spiral", "alpha", "Thrust acceleration", symbol="α", default=0.01,
-          minimum=1e-4, maximum=10.0,
+          minimum=1e-5, maximum=10.0,
           help="Thrust acceleration over the gravity of the circular orbit.",
           reference="Auelmann & Lane Eqs. 3-4 ... 3-7"),
     Field("escape_spiral", "steering", "Steering", kind="choice", default="tangential",
@@ -388,6 +418,7 @@ CALCULATOR_FIELDS: tuple[Field, ...] = (
           help="Thrust angle from the outward radial (fixed-angle steering only).",
           reference="Auelmann & Lane"),
     # --- capture guidance (Auelmann & Lane) ------------------------------------------------
+    # from 1e-4: the guidance is integrated over every revolution (no secular form)
     Field("capture_guidance", "alpha", "Thrust acceleration", symbol="α", default=0.01,
           minimum=1e-4, maximum=10.0,
           help="Thrust acceleration over the gravity of the final circular orbit.",
@@ -405,7 +436,7 @@ CALCULATOR_FIELDS: tuple[Field, ...] = (
           help="Gain coefficient of the steering law; 0 is negative-tangential thrust.",
           reference="Auelmann & Lane Eq. 4-14"),
     Field("capture_guidance", "gain", "Gain law", kind="choice", default="linear",
-          choices=tuple(CAPTURE_GAINS),
+          choices=CAPTURE_GAINS,
           help="K(E): constant (4-9), sqrt (4-11), linear (4-12, 4-14) or quadratic (4-13).",
           reference="Auelmann & Lane Eqs. 4-9 ... 4-14"),
 )

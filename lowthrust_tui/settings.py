@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import tempfile
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -117,6 +116,8 @@ def load(path: Path | None = None) -> tuple[Settings, str | None]:
 
 def save(settings: Settings, path: Path | None = None) -> str | None:
     """Write the settings atomically; a warning on failure (None when written). Never raises."""
+    import tempfile
+
     import tomli_w
 
     path = settings_path() if path is None else path

@@ -145,7 +145,41 @@ class _Layout:
 
 _IPOPT_OPTS = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
                "ipopt.tol": 1e-9, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 200}
+#: Built solvers, by structure, for the life of the process. The NLPs are written in CasADi
+#: MX (matrix operations kept whole): building one takes ~0.02 s, where the same NLP in SX
+#: took 0.3-0.6 s (its Jacobian through the dense LGL differentiation matrices needs ~200
+#: colours of symbolic sweeps); IPOPT's time per solve is the same.
 _SOLVERS: dict = {}
+
+
+def _sym(cs):
+    _one_blas_thread(cs)
+    return cs.MX.sym
+
+
+_BLAS_SET = []
+
+
+def _one_blas_thread(cs) -> None:
+    """Run CasADi's bundled OpenBLAS (under MUMPS) on one thread.
+
+    The KKT systems here are small (~1000 unknowns): BLAS threads gain nothing and, on a
+    loaded machine, spin against each other (IPOPT's linear solves took 0.37 s wall for
+    0.03 s of work in one measured case; 0.03 s with one thread). Only CasADi's private
+    copy of the library is touched, not numpy's.
+    """
+    if _BLAS_SET:
+        return
+    _BLAS_SET.append(True)
+    import ctypes
+    from pathlib import Path
+
+    # the wheel ships copies (.so, .so.0, .so.0.3), not links; IPOPT loads .so.0: set all
+    for lib in sorted(Path(cs.__file__).parent.glob("libcasadi-tp-openblas.so*")):
+        try:
+            ctypes.CDLL(str(lib)).openblas_set_num_threads(1)
+        except (OSError, AttributeError):
+            continue
 
 
 def _cs_rhs(cs, X, ar, at, g):
@@ -153,20 +187,21 @@ def _cs_rhs(cs, X, ar, at, g):
     return cs.vertcat(vr, vt / r, vt * vt / r - g / (r * r) + ar, -vr * vt / r + at)
 
 
-def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, warm=False):
+def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, warm=False,
+               tol=1e-9):
     """CasADi/IPOPT solver of the multi-phase F615 NLP (cached by structure).
 
     Parameters p = [T, x0 (4), x1 (4), κ, d, g, μ_min]; the variables follow :class:`_Layout`.
     Objective −μL = −1 + a0 T_HP/C + κ a0 (C² + d²)/C (μw = κ a0 C/η, η = C²/(C² + d²)).
     """
-    key = ("ct", pattern, nodes, final_rows, mu_init, warm)
+    key = ("ct", pattern, nodes, final_rows, mu_init, warm, tol)
     if key in _SOLVERS:
         return _SOLVERS[key]
     import casadi as cs
 
     L = _Layout(pattern, nodes)
-    z = cs.SX.sym("z", L.size)
-    p = cs.SX.sym("p", 15 + L.size)
+    z = _sym(cs)("z", L.size)
+    p = _sym(cs)("p", 15 + L.size)
     T, x0, x1, kappa, dn, g, mu_min = p[0], p[1:5], p[5:9], p[9], p[10], p[11], p[12]
     rho, z_ref = p[14], p[15:]
     a0, c = z[L.a0], z[L.c]
@@ -209,6 +244,7 @@ def _ct_solver(pattern: str, nodes: tuple, final_rows: tuple, mu_init: float, wa
     f = f + rho * cs.sumsqr(z - z_ref)  # proximal term: a first solve with ρ > 0 is well posed
     opts = dict(_IPOPT_OPTS)
     opts["ipopt.mu_init"] = mu_init
+    opts["ipopt.tol"] = tol
     if warm:
         opts["ipopt.warm_start_init_point"] = "yes"
         opts["ipopt.warm_start_bound_push"] = 1e-9
@@ -241,7 +277,8 @@ def _solve_nlp(case, pattern, nodes, z0, kappa, dn, mu_init=1e-4, stage1=False, 
     ``stage1``: arc durations and C held at their values in ``z0``, least a0 sought.
     """
     fr = tuple(case.final_rows())
-    solver, L, lbg, ubg, lbx, ubx = _ct_solver(pattern, tuple(nodes), fr, mu_init)
+    solver, L, lbg, ubg, lbx, ubx = _ct_solver(pattern, tuple(nodes), fr, mu_init,
+                                               tol=1e-9)
     if stage1:
         lbx, ubx = lbx.copy(), ubx.copy()
         fixed = [L.c] + [L.t + q for q in range(len(pattern))]
@@ -275,8 +312,8 @@ def _relaxed_solver(n_seg: int, final_rows: tuple):
 
     n = n_seg + 1
     nz = 8 * n + 2
-    z = cs.SX.sym("z", nz)
-    p = cs.SX.sym("p", 14)
+    z = _sym(cs)("z", nz)
+    p = _sym(cs)("p", 14)
     T, x0, x1, kappa, dn, g, mu_min, eps = (p[0], p[1:5], p[5:9], p[9], p[10], p[11], p[12],
                                             p[13])
     X = cs.reshape(z[:5 * n], n, 5).T
@@ -297,7 +334,7 @@ def _relaxed_solver(n_seg: int, final_rows: tuple):
     f = (-X[4, -1] + kappa * a0 * (c * c + dn * dn) / c
          + eps * h * cs.mtimes(sg * sg, cs.DM(wq)))
     solver = cs.nlpsol("relaxed", "ipopt", {"x": z, "p": p, "f": f, "g": cs.vertcat(*cons)},
-                       dict(_IPOPT_OPTS, **{"ipopt.mu_init": 1e-3}))
+                       dict(_IPOPT_OPTS, **{"ipopt.mu_init": 1e-3, "ipopt.tol": 1e-6}))
     lbg = np.zeros(n_eq + n + 1)
     ubg = np.concatenate((np.zeros(n_eq), np.full(n + 1, np.inf)))
     lbx = np.full(nz, -np.inf)
@@ -313,7 +350,7 @@ def _relaxed_solver(n_seg: int, final_rows: tuple):
     return out
 
 
-def _relaxed_solve(case, t_h, X_h, u_h, a0, c, kappa, dn, n_seg=120, eps_seq=(3e-2, 3e-3, 0.0)):
+def _relaxed_solve(case, t_h, X_h, u_h, a0, c, kappa, dn, n_seg=60, eps_seq=(3e-2, 0.0)):
     """Smoothed bang-bang continuation (ε → 0) from a variable-thrust history.
 
     Returns the last converged (t, X (5, n), u (2, n), σ, a0, C) or None.
@@ -384,8 +421,8 @@ def _vt_solver(n: int, final_rows: tuple):
     import casadi as cs
 
     tau, w, D = _lgl(n)
-    z = cs.SX.sym("z", 6 * n)
-    p = cs.SX.sym("p", 14)
+    z = _sym(cs)("z", 6 * n)
+    p = _sym(cs)("p", 14)
     T, x0, x1, g = p[0], p[1:5], p[5:9], p[11]
     X = cs.reshape(z[:4 * n], n, 4).T
     ar, at = z[4 * n:5 * n].T, z[5 * n:].T
