@@ -53,6 +53,10 @@ class Unsolvable(Message):
     message: str
 
 
+#: a solve slower than this (seconds) starts after the typed character is drawn
+SLOW_SOLVE_S = 0.015
+
+
 def _screen_bindings() -> list[Binding]:
     return [Binding(e.key, f"show_screen('{e.name}')", e.title, tooltip=e.description,
                     id=f"screen-{e.name}") for e in SCREENS]
@@ -64,6 +68,9 @@ class LowThrustApp(App):
     CSS_PATH = str(Path(__file__).with_name("app.tcss"))
     TITLE = "lowthrust"
     MODES = {e.name: (lambda e=e: e.load()()) for e in SCREENS}
+    #: start in the sizing view: built once, styled once (``switch_mode`` from the default
+    #: screen restyled the whole view twice more before the first frame, issue 10)
+    DEFAULT_MODE = "sizing"
 
     BINDINGS = [
         Binding("f1,ctrl+g", "help", "Help", tooltip="Describe this screen in handbook terms",
@@ -110,6 +117,11 @@ class LowThrustApp(App):
         self._startup_notes: list[tuple[str, str]] = []
         mission, saved = self._initial(mission_path)
         self.session = MissionSession(bridge.flatten(mission), saved=saved)
+        # no garbage collection while the first view is built (its collections cost ~0.1 s
+        # of the start for nothing to collect); on again with the first results painted
+        # (or after 5 s, or on exit), the heap then frozen (:meth:`freeze_heap`)
+        self._gc_was_enabled = gc.isenabled()
+        gc.disable()
 
     # the session's state, read-only views for the screens and tests
 
@@ -175,12 +187,21 @@ class LowThrustApp(App):
 
     def on_mount(self) -> None:
         self._update_title()
-        self.switch_mode("sizing")
         for severity, text in self._startup_notes:
             self.notify(text, severity=severity, timeout=10)
         # the sizing screen asks for the first solve once it has painted (first_solve);
         # the timer is a fallback should another view come first
         self.set_timer(1.0, self.first_solve)
+        self.set_timer(5.0, self._collect_again)
+
+    def _collect_again(self) -> None:
+        """Garbage collection back on (see ``__init__``), the start-up heap frozen."""
+        if self._gc_was_enabled and not gc.isenabled():
+            gc.freeze()
+            gc.enable()
+
+    def on_unmount(self) -> None:
+        self._collect_again()
 
     def first_solve(self) -> None:
         """Solve once the form is on screen (the first solve imports scipy: paint first)."""
@@ -210,9 +231,12 @@ class LowThrustApp(App):
             name = f"{self.preset_name} (preset, not saved)"
         else:
             name = "new mission (not saved)"
-        title = f"{name}{' ●' if self.dirty else ''}"
-        if self.sub_title != title:
-            self.sub_title = title
+        # typed edits drive the results and are what Save writes: they count as unsaved
+        unsaved = self.dirty or self.session.preview is not None
+        # in the title, not the sub-title: the views' own sub-titles (F7, F8) then keep it
+        title = f"{self.TITLE} — {name}{' ●' if unsaved else ''}"
+        if self.title != title:
+            self.title = title
 
     def mission(self) -> dict:
         """The committed mission as a nested dict (only validated values)."""
@@ -223,8 +247,13 @@ class LowThrustApp(App):
     def on_cell_edited(self, event: CellEdited) -> None:
         """A keystroke: validate once, show results for it without committing."""
         path = event.field.path
+        generation, refused = self.session.generation, dict(self.session.invalid)
         ok, _value, _why = self.session.edit(path, event.text)
-        self._changed()
+        if self.session.generation == generation:
+            return  # the same value again (a cell reports its text as it mounts)
+        self._update_title()  # a typed change is unsaved at once (issue 13)
+        if self.session.invalid != refused:
+            self._changed()  # a mark to set or clear; else nothing changed on screen yet
         if ok:
             self._schedule()
 
@@ -243,13 +272,16 @@ class LowThrustApp(App):
         """Make ``value`` (None: blank) the committed value of ``path`` and solve."""
         changed = self.session.commit(path, value)
         self._update_title()
-        if changed or self.problem is not None or self.report is None:
+        # nothing changed: solve only when nothing is shown or on its way (a choice cell
+        # reports its value as it mounts, while the first solve runs)
+        if changed or (self.report is None and not self.solving):
             self._changed()
             self._schedule()
 
     def revert(self, path: str) -> None:
         """Esc: forget the cell's edits, put its committed value back, solve."""
         self.session.revert(path)
+        self._update_title()
         self.cell_updates = (path,)
         self._changed()
         self._schedule()
@@ -301,7 +333,18 @@ class LowThrustApp(App):
         solver coalesce into one solve of the latest input, without a fixed delay."""
         if self._in_flight:
             self._pending = True
+        elif self.last_solve_seconds > SLOW_SOLVE_S:
+            # a slow solve (the iterative AM optimum, ~0.1 s) would hold the interpreter
+            # while the typed character is drawn: draw it first, then solve
+            self._pending = True
+            self._in_flight += 1
+            self.call_after_refresh(self._solve_after_refresh)
         else:
+            self.solve_now()
+
+    def _solve_after_refresh(self) -> None:
+        self._in_flight -= 1
+        if self._pending and not self._in_flight:
             self.solve_now()
 
     def solve_now(self) -> None:
@@ -339,6 +382,8 @@ class LowThrustApp(App):
         self._solve_ended()
         if self.session.accept(message.generation, message.report):
             self._changed()
+            if not gc.isenabled():
+                self.call_after_refresh(self._collect_again)
             self.freeze_heap("first-results")
 
     def on_curve_progress(self, message: curve_progress.CurveProgress) -> None:
@@ -402,8 +447,32 @@ class LowThrustApp(App):
 
     def action_show_screen(self, name: str) -> None:
         if self.current_mode != name:
-            self.switch_mode(name)
+            self._switching_to = name
+            try:
+                self.switch_mode(name)
+            finally:
+                self._switching_to = None
             self.freeze_heap(name)
+
+    _switching_to: str | None = None
+
+    def _css_key(self) -> tuple:
+        return (self.theme, self.ansi_color)
+
+    def refresh_css(self, animate: bool = True) -> None:
+        """Textual refreshes the CSS of every view (reparse and restyle every widget of
+        every screen) twice on the first visit to each view, though nothing changed: a
+        view is styled as it mounts. That was most of F6/F7/F8's first second (issue 10).
+        Switching views, the refresh runs only when the theme changed since the view was
+        last styled; every other refresh (a theme change, CSS reloaded) runs as ever."""
+        key = self._css_key()
+        styled = self.__dict__.setdefault("_view_css", {})
+        target = self._switching_to
+        if target is not None and styled.get(target, key) == key:
+            styled[target] = key
+            return
+        super().refresh_css(animate)
+        styled[target or self.current_mode] = key
 
     def action_help(self) -> None:
         from lowthrust_tui.app.screens.help import HelpScreen
