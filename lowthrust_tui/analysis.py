@@ -406,15 +406,55 @@ def _echo(m: dict) -> dict:
     return out
 
 
+#: the quantities :func:`sweep_variations` returns for every variation
+SWEEP_KEYS = ("C_km_s", "mu_w", "mu_L", "mu_1", "m_0_kg", "m_L_kg")
+
+
+def sweep_variations(mission: dict, path: str, values,
+                     on_point: Callable[[int], bool] | None = None) -> dict[str, dict]:
+    """Every variation's C [km/s], mu_w, mu_L, mu_1, m_0 and m_L [kg] as one field varies.
+
+    Returns ``{"trajectory": {"J": [m^2/s^3], "T_p_days": [days]}, "A": {...}, "B": ...}``,
+    arrays over ``values``, NaN where a point is infeasible or refused (inputs that
+    contradict each other), with a variation present when any point reports it. The time
+    split is solved once while only fields outside :data:`SPLIT_SECTIONS` vary.
+    ``on_point(i)`` is called after value ``i``; returning True stops (the rest stay NaN).
+    """
+    values = np.asarray(values, dtype=float)
+    section, key = path.split(".", 1)
+    nan = np.full(values.shape, np.nan)
+    out: dict[str, dict] = {"trajectory": {"J": nan.copy(), "T_p_days": nan.copy()}}
+    cache: dict = {}
+    for i, value in enumerate(values):
+        trial = {s: dict(v) for s, v in mission.items()}
+        trial.setdefault(section, {})[key] = float(value)
+        try:
+            report = solve(trial, split_cache=cache)
+        except MissionError:
+            report = None
+        if report is not None:
+            out["trajectory"]["J"][i] = report.trajectory["J"]
+            out["trajectory"]["T_p_days"][i] = report.trajectory["T_p_days"]
+            for variation, result in report.variations.items():
+                block = out.setdefault(variation, {k: nan.copy() for k in SWEEP_KEYS})
+                if result.get("feasible"):
+                    for name in SWEEP_KEYS:
+                        if result.get(name) is not None:
+                            block[name][i] = result[name]
+        if on_point is not None and on_point(i):
+            break
+    return {name: out[name] for name in ("trajectory", *VARIATION_TITLES) if name in out}
+
+
 def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
     """Variation A's C [km/s], mu_w, mu_L, mu_1 and J [m^2/s^3] as one field varies.
 
     ``path`` is a mission-file key path (e.g. ``powerplant.specific_mass_kg_per_kw`` for
     Figs. VI-3/VI-4, or ``mission.duration_days``). The time split does not depend on
-    alpha_w, so that sweep is one vectorised sizing call; other fields re-solve per value.
+    alpha_w, so that sweep is one vectorised sizing call; other fields re-solve per value
+    (:func:`sweep_variations`).
     """
     values = np.asarray(values, dtype=float)
-    section, key = path.split(".", 1)
     out = {name: np.full(values.shape, np.nan) for name in ("C_km_s", "mu_w", "mu_L", "mu_1", "J")}
     if path == "powerplant.specific_mass_kg_per_kw" and mission.get("mission", {}).get(
             "kind", "interplanetary") != "orbit-transfer":
@@ -427,16 +467,9 @@ def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
                    mu_L=np.asarray(r.mu_L, dtype=float), mu_1=np.asarray(r.mu_1, dtype=float),
                    J=np.full(values.shape, J))
         return out
-    for i, value in enumerate(values):
-        trial = {s: dict(v) for s, v in mission.items()}
-        trial.setdefault(section, {})[key] = float(value)
-        try:
-            report = solve(trial)
-        except MissionError:
-            continue
-        A = report.variations.get("A", {})
-        if A.get("feasible"):
-            for name in ("C_km_s", "mu_w", "mu_L", "mu_1"):
-                out[name][i] = A[name]
-        out["J"][i] = report.trajectory["J"]
+    every = sweep_variations(mission, path, values)
+    out["J"] = every["trajectory"]["J"]
+    for name in ("C_km_s", "mu_w", "mu_L", "mu_1"):
+        if "A" in every:
+            out[name] = every["A"][name]
     return out
