@@ -100,6 +100,13 @@ def sweep(mission: dict[str, dict[str, Any]], path: str, values) -> dict[str, An
     return analysis.sweep(mission, path, values)
 
 
+def sweep_variations(mission: dict[str, dict[str, Any]], path: str, values,
+                     on_point=None) -> dict[str, dict]:
+    """Every variation as one field varies (:func:`lowthrust_tui.analysis.sweep_variations`);
+    ``on_point(i)`` returning True stops."""
+    return analysis.sweep_variations(mission, path, values, on_point)
+
+
 # --------------------------------------------------------------------------------------
 # Exports
 

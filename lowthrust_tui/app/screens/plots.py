@@ -1,9 +1,10 @@
 """Plots: μL, μw and optimum C against αw (Figs. VI-3, VI-4) and against mission duration.
 
-The curves come from :func:`lowthrust_tui.analysis.sweep` in a thread worker, for the
-current mission, with the current point marked; they are redrawn when the mission changes
-(on returning to this view) and follow the app's theme. textual-plotext is imported only
-when this view is first shown.
+The curves come from :func:`lowthrust_tui.analysis.sweep_variations` in a thread worker, for
+the current mission and every system variation it allows (A-D; ``v`` or a click on the
+letter chooses the one shown), with the current point marked; they are redrawn when the
+mission changes (on returning to this view) and follow the app's theme. textual-plotext is
+imported only when this view is first shown.
 """
 
 from __future__ import annotations
@@ -27,12 +28,14 @@ from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.plot import Line, Mark, StablePlot, draw
-from lowthrust_tui.quantities import quantity
+from lowthrust_tui.quantities import VARIATION_TITLES, quantity
 
 HELP = """\
 ## Plots
 
-For the current mission (variation A, the given αw):
+For the current mission and the variation chosen (A-D: `v` / `V` or a click on the letter
+in the status line; a variation shows when the inputs allow it, B with a power-system mass,
+C with a gross mass, D with a net mass):
 
 * **Fig. VI-3 manner**: payload fraction μL and powerplant fraction μw against the
   powerplant specific mass αw, from small αw up to αw,max where the best payload vanishes.
@@ -40,7 +43,9 @@ For the current mission (variation A, the given αw):
 * The same three against the mission duration T (the time split re-optimised at each T).
 
 The current mission is marked ◆. The curves follow edits made on the sizing screen
-(recomputed when this view is shown) and the theme.
+(recomputed when this view is shown) and the theme. Ticks are round (1, 2, 5 x 10^k), the
+legend sits above each plot. For any other input against C, μw, μL and the masses, see the
+Sensitivity screen (F10).
 """
 
 ALPHA = "powerplant.specific_mass_kg_per_kw"
@@ -58,7 +63,7 @@ class SweepProgress(Message):
 
 @dataclass
 class SweepDone(Message):
-    """Curves for request ``seq``: {path: (x, {quantity: y})}."""
+    """Curves for request ``seq``: {path: (x, {variation: {quantity: y}})}."""
 
     seq: int
     curves: dict
@@ -81,8 +86,6 @@ def duration_values(duration: float) -> np.ndarray:
 
 #: a sweep taking longer than this (seconds) shows its progress and can be cancelled
 SHOW_PROGRESS_S = 0.3
-#: points solved between progress reports (and cancellation checks)
-CHUNK = 6
 
 
 class PlotsScreen(Screen):
@@ -90,13 +93,18 @@ class PlotsScreen(Screen):
 
     HELP = HELP
     BINDINGS = [Binding("escape", "cancel_sweep", "Cancel", id="cancel-sweep",
-                        tooltip="Stop computing the curves")]
+                        tooltip="Stop computing the curves"),
+                Binding("v", "variation(1)", "Variation", id="plots-variation",
+                        tooltip="Show the next system variation (A-D)"),
+                Binding("V", "variation(-1)", "Previous variation", show=False,
+                        id="plots-variation-previous")]
 
     def __init__(self) -> None:
         super().__init__()
         self._seq = 0
         self._drawn_for = None
-        self._curves: dict | None = None
+        self._sweeps: dict | None = None
+        self.variation = "A"
         self._progress: float | None = None  # fraction done while a sweep runs
         self._started = 0.0
         self._stale_text = ""
@@ -141,9 +149,46 @@ class PlotsScreen(Screen):
         self._sweep(self._seq, mission, alpha_values(report, alpha_w),
                     duration_values(duration))
 
+    @property
+    def _curves(self) -> dict | None:
+        """{path: (x, {quantity: y})} of the variation shown."""
+        if self._sweeps is None:
+            return None
+        return {path: (x, every.get(self.variation, {}))
+                for path, (x, every) in self._sweeps.items()}
+
+    def available(self) -> list[str]:
+        """The variations the mission reports (A always)."""
+        report = self._drawn_for or self.app.report or {}
+        return [v for v in VARIATION_TITLES if v in report] or ["A"]
+
     def _status(self, extra: str = "") -> None:
+        self._extra = extra
         name = self.app.report.get("mission", {}).get("name", "") if self.app.report else ""
-        self.query_one("#plots-status", Static).update(f"Variation A for {name}{extra}")
+        shown = self.available()
+        letters = []
+        for v in VARIATION_TITLES:
+            if v == self.variation:
+                letters.append(f"[reverse b] {v} [/]")
+            elif v in shown:
+                letters.append(f"[@click=screen.show_variation('{v}')] {v} [/]")
+            else:
+                letters.append(f"[dim] {v} [/]")
+        title = VARIATION_TITLES[self.variation].split(". ", 1)[1]
+        self.query_one("#plots-status", Static).update(
+            "Variation " + "".join(letters) + f"  {title} — {name}{extra}")
+
+    def action_variation(self, step: int) -> None:
+        """v / V: the next (previous) variation the mission allows."""
+        shown = self.available()
+        index = shown.index(self.variation) if self.variation in shown else 0
+        self.action_show_variation(shown[(index + step) % len(shown)])
+
+    def action_show_variation(self, variation: str) -> None:
+        if variation in self.available():
+            self.variation = variation
+            self._status(getattr(self, "_extra", ""))
+            self._draw()
 
     def _show_progress(self) -> None:
         """Past :data:`SHOW_PROGRESS_S`: say how far the sweep is and how to stop it."""
@@ -173,36 +218,30 @@ class PlotsScreen(Screen):
 
     @work(thread=True, exclusive=True, group="sweep")
     def _sweep(self, seq: int, mission: dict, alphas, durations) -> None:
+        """Both sweeps, every variation, point by point: progress after each point, and a
+        cancelled worker stops at the next one."""
         worker = get_current_worker()
         curves = {}
         total, done = len(alphas) + len(durations), 0
         for path, values in ((ALPHA, alphas), (DURATION, durations)):
-            # the αw sweep is one vectorised call; the duration sweep re-splits per point:
-            # in chunks, so it reports progress and stops when cancelled
-            chunks = [values] if path == ALPHA else \
-                [values[i:i + CHUNK] for i in range(0, len(values), CHUNK)]
-            parts: list[dict] = []
-            for chunk in chunks:
-                if worker.is_cancelled:
-                    return
-                try:
-                    parts.append(bridge.sweep(mission, path, chunk))
-                except bridge.MissionProblem:
-                    parts = []
-                    break
-                done += len(chunk)
-                self.post_message(SweepProgress(seq, done / total))
-            curves[path] = (values, {k: np.concatenate([p[k] for p in parts])
-                                     for k in parts[0]} if parts else {})
-        if not worker.is_cancelled:
-            self.post_message(SweepDone(seq, curves))
+            def point(i: int, offset=done) -> bool:
+                self.post_message(SweepProgress(seq, (offset + i + 1) / total))
+                return worker.is_cancelled
+
+            curves[path] = (values, bridge.sweep_variations(mission, path, values, point))
+            done += len(values)
+            if worker.is_cancelled:
+                return
+        self.post_message(SweepDone(seq, curves))
 
     def on_sweep_done(self, message: SweepDone) -> None:
         if message.seq != self._seq:
             return
         self._progress = None
         self.refresh_bindings()
-        self._curves = message.curves
+        self._sweeps = message.curves
+        if self.variation not in self.available():
+            self.variation = "A"
         self._draw()
         self._status(f" — STALE: {self.app.stale_why()}" if self.app.stale else "")
 
@@ -210,7 +249,7 @@ class PlotsScreen(Screen):
         if self._curves is None or self._drawn_for is None:
             return
         report = self._drawn_for
-        point = report.get("A", {})
+        point = report.get(self.variation, {})
         echo = report.get("mission", {})
         here = {ALPHA: echo.get(ALPHA), DURATION: echo.get(DURATION)}
         labels = {ALPHA: "αw [kg/kW]", DURATION: "T [days]"}
@@ -226,6 +265,6 @@ class PlotsScreen(Screen):
     def _plot(self, selector, x, ys, keys, xlabel, x0, point, title) -> None:
         items = []
         for key in keys:
-            items += [Line(quantity("A", key).symbol, x, ys.get(key, [])),
+            items += [Line(quantity(self.variation, key).symbol, x, ys.get(key, [])),
                       Mark(x0, point.get(key), marker="◆")]
         draw(self.query_one(selector, PlotextPlot), items, title=title, xlabel=xlabel)

@@ -1,9 +1,31 @@
-"""A Footer that rebuilds only when the keys it shows change."""
+"""A Footer that rebuilds only when the keys it shows change, and fits its width."""
 
 from __future__ import annotations
 
 from textual.screen import Screen
 from textual.widgets import Footer
+from textual.widgets._footer import FooterKey
+
+#: shorter descriptions a narrow footer uses (words, not cut-off letters)
+SHORT_DESCRIPTIONS = {
+    "Calculators": "Calc.",
+    "Sensitivity": "Sweep",
+    "Variation": "Var.",
+    "Next table": "Next",
+    "Previous table": "Prev.",
+    "Use as departure": "Departure",
+    "Use as arrival": "Arrival",
+    "Cancel": "Stop",
+}
+#: actions a footer too narrow for all its keys leaves out first, in this order (every
+#: one stays in the command palette, ctrl+p, and in the F1 help)
+DROP_FIRST = ("copy_results", "export", "open", "save", "help")
+
+
+def _width(key: FooterKey, compact: bool) -> int:
+    """The cells ``key`` takes (Textual's FooterKey padding and margins)."""
+    text = len(key.key_display) + (1 + len(key.description) if key.description else 0)
+    return text + (1 if compact else 3 if key.description else 2)
 
 
 class QuietFooter(Footer):
@@ -11,9 +33,14 @@ class QuietFooter(Footer):
     (Input and Select cells have different hidden bindings), and its remount asks for a
     layout of the whole screen: ~3 layouts per Tab here. Moving between cells then lags
     and keys typed right after Tab can reach the previous cell. Skip the rebuild when the
-    shown keys are the same."""
+    shown keys are the same.
+
+    Never cut off (issue 13): when the keys don't fit the width it goes compact, then uses
+    :data:`SHORT_DESCRIPTIONS`, then leaves out the keys of :data:`DROP_FIRST` (and at last
+    the rightmost ones) until they fit."""
 
     _shown: tuple | None = None
+    _fitted_width = 0
 
     def _signature(self, screen: Screen) -> tuple:
         return tuple((b.key, b.description, b.action, enabled, tooltip)
@@ -28,3 +55,37 @@ class QuietFooter(Footer):
                 return
             self._shown = shown
         super().bindings_changed(screen)
+
+    def compose(self):
+        widgets = list(super().compose())
+        keys = [w for w in widgets if isinstance(w, FooterKey)
+                and not w.has_class("-command-palette")]
+        palette = sum(_width(w, True) + 1 for w in widgets
+                      if isinstance(w, FooterKey) and w.has_class("-command-palette"))
+        room = (self.app.size.width if self.is_attached else 80) - palette
+        self._fitted_width = self.app.size.width if self.is_attached else 0
+
+        def need(compact: bool) -> int:
+            return sum(_width(k, compact) for k in keys)
+
+        compact = need(False) > room
+        if compact:
+            for key in keys:
+                if need(True) <= room:
+                    break
+                key.description = SHORT_DESCRIPTIONS.get(key.description, key.description)
+            for action in DROP_FIRST:
+                if need(True) <= room:
+                    break
+                keys = [k for k in keys if k.action.rpartition(".")[2] != action]
+            while len(keys) > 1 and need(True) > room:
+                keys.pop()
+        self.set_reactive(Footer.compact, compact)
+        self.set_class(compact, "-compact")
+        kept = set(map(id, keys))
+        yield from (w for w in widgets if not isinstance(w, FooterKey) or id(w) in kept
+                    or w.has_class("-command-palette"))
+
+    def on_resize(self, event) -> None:
+        if self.app.size.width != self._fitted_width and self._bindings_ready:
+            self.call_after_refresh(self.recompose)
