@@ -39,4 +39,7 @@ SCREENS: tuple[ScreenEntry, ...] = (
     ScreenEntry("calculators", "f8", "Calculators",
                 "lowthrust_tui.app.screens.calculators:CalculatorsScreen",
                 "Spirals, orbit transfer, hyperbolic offsets, approach, escape, capture"),
+    ScreenEntry("sensitivity", "f10", "Sensitivity",
+                "lowthrust_tui.app.screens.sensitivity:SensitivityScreen",
+                "Any input swept against C, μw, μL and the masses (lowthrust sweep)"),
 )
