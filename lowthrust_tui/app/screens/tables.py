@@ -56,6 +56,14 @@ TABLE_IDS = {
     "tab-planets": "table-planets",
 }
 
+#: the tab labels when the strip is too narrow for the full ones (every tab stays in sight)
+SHORT_TAB_LABELS = {
+    "tab-iv1": "IV-1 Helio", "tab-iv3": "IV-3 Spiral", "tab-iv4": "IV-4 Orbit",
+    "tab-iii1": "III-1 Fits", "tab-iii3": "III-3 Poly", "tab-planets": "Planets",
+}
+#: below this width the tabs take their short labels
+SHORT_TABS_BELOW = 108
+
 # The mission schema's choices (kept in step with lowthrust_tui.schema).
 _HELIOCENTRIC_TARGETS = ("mercury", "jupiter", "saturn", "uranus")
 _NODES_KM_S = (20.0, 60.0, 100.0)
@@ -145,21 +153,24 @@ tables.
                     "T_HP = T̂_HP (T_H/T̂_H)^m_HP. Constant thrust and power, optimal coast, "
                     "fitted at αw = 5 kg/kW, d = 20 km/s. No data for Uranus rendezvous. "
                     "Enter: use target and mode.", classes="table-caption")
-                yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True)
+                yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
             with TabPane("IV-3 Spirals", id="tab-iv3"):
                 yield Static(
                     "Table IV-3, NASA CR-121086 (1968), Sec. IV: planetocentric spiral J = Ĵ "
                     "(T/T̂)^m, Breakwell-Rauch, optimal steering (three Ĵ corrected, see "
                     "docs/trajectories.md). Enter: use planet and r_p (d departure, "
                     "a arrival).", classes="table-caption")
-                yield DataTable(id="table-iv3", cursor_type="row", zebra_stripes=True)
+                yield DataTable(id="table-iv3", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
             with TabPane("IV-4 Orbit transfer", id="tab-iv4"):
                 yield Static(
                     "Table IV-4, NASA CR-121086 (1968), Sec. IV: required J for Earth-centred "
                     "orbit transfers from ρ₀ = 1.05 Earth radii, tangential steering (Eqs. "
                     "10-11). 'Avg.' rows are the printed averages over C. Enter: use as an "
                     "orbit-transfer mission.", classes="table-caption")
-                yield DataTable(id="table-iv4", cursor_type="row", zebra_stripes=True)
+                yield DataTable(id="table-iv4", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
             with TabPane("III-1 Thruster fits", id="tab-iii1"):
                 yield Static(
                     "Table III-1, NASA CR-121086 (1968), Sec. III: thruster specific mass "
@@ -182,7 +193,8 @@ tables.
                     "Planet constants: μ from JPL DE440, equatorial radii IAU WGCCRE 2015, mean "
                     "distances JPL J2000 elements (engine/data/planets.csv). Enter/d: departure "
                     "planet; a: target planet.", classes="table-caption")
-                yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True)
+                yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True,
+                                header_height=2)
         yield QuietFooter()
 
     def on_mount(self) -> None:
@@ -194,20 +206,42 @@ tables.
         self._fill_iii3()
         self._fill_planets()
         self._table(TABLE_IDS.get(self.initial, "table-iv1")).focus()
+        self._full_labels = {pane: str(self.query_one(TabbedContent).get_tab(pane).label)
+                             for pane in TABLE_IDS}
+        self._fit_tabs()
+
+    def on_resize(self) -> None:
+        self._fit_tabs()
+
+    def _fit_tabs(self) -> None:
+        """Short tab labels when the full ones would run off the screen."""
+        labels = getattr(self, "_full_labels", None)
+        if not labels:
+            return
+        short = self.size.width < SHORT_TABS_BELOW
+        tabs = self.query_one(TabbedContent)
+        for pane, full in labels.items():
+            tab = tabs.get_tab(pane)
+            wanted = SHORT_TAB_LABELS[pane] if short else full
+            if str(tab.label) != wanted:
+                tab.label = wanted
 
     # ------------------------------------------------------------------ filling
     def _table(self, table_id: str) -> DataTable:
         return self.query_one(f"#{table_id}", DataTable)
 
     def _columns(self, table_id: str, *labels: str) -> None:
-        """Header labels as plain text (the units' brackets are not markup)."""
-        self._table(table_id).add_columns(*(Text(label) for label in labels))
+        """Header labels as plain text (the units' brackets are not markup), the unit on a
+        second line so the columns stay as narrow as their numbers."""
+        self._table(table_id).add_columns(
+            *(Text(label if "\n" in label else label.replace(" [", "\n[", 1))
+              for label in labels))
 
     def _add(self, table_id: str, cells: list, key: str, departure: dict | None,
-             arrival: dict | None = None) -> None:
+             arrival: dict | None = None, height: int | None = 1) -> None:
         shown = [Text(c, justify="right") if _numeric(c) or c == "—" else Text(str(c))
                  for c in cells]
-        self._table(table_id).add_row(*shown, key=key)
+        self._table(table_id).add_row(*shown, key=key, height=height)
         self._rows.setdefault(table_id, {})[key] = (departure, arrival)
 
     def _fill_iv1(self) -> None:
@@ -288,7 +322,9 @@ tables.
 
     def _fill_planets(self) -> None:
         self._columns("table-planets", "Planet", "μ [km³/s²]", "Radius [km]", "Distance [AU]",
-                          "Mass ratio [-]", "V_c surface [km/s]", "Source of μ")
+                      "Mass ratio [-]", "V_c surface [km/s]")
+        # the sources are long: a column of its own width, wrapped (rows grow to fit)
+        self._table("table-planets").add_column(Text("Source of μ"), width=26)
         spiral_planets = set(spiral_fits())
         for name, planet in PLANETS.items():
             key = name.casefold()
@@ -299,7 +335,7 @@ tables.
                 _fmt(planet.distance_au, ".8g") if planet.distance_au else "—",
                 _fmt(planet.mass_ratio, ".5g"), _fmt(planet.surface_circular_speed, ".5g"),
                 planet.source,
-            ], key, departure, arrival)
+            ], key, departure, arrival, height=None)
 
     # ------------------------------------------------------------------ choosing
     def _current(self) -> tuple[str, str] | None:

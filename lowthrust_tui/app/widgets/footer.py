@@ -13,13 +13,14 @@ SHORT_DESCRIPTIONS = {
     "Variation": "Var.",
     "Next table": "Next",
     "Previous table": "Prev.",
-    "Use as departure": "Departure",
-    "Use as arrival": "Arrival",
+    "Use as departure": "Dep.",
+    "Use as arrival": "Arr.",
     "Cancel": "Stop",
 }
 #: actions a footer too narrow for all its keys leaves out first, in this order (every
 #: one stays in the command palette, ctrl+p, and in the F1 help)
-DROP_FIRST = ("copy_results", "export", "open", "save", "help")
+DROP_FIRST = ("copy_results", "export", "open", "save", "switch_tab(-1)", "variation(-1)",
+              "help")
 
 
 def _width(key: FooterKey, compact: bool) -> int:
@@ -60,7 +61,7 @@ class QuietFooter(Footer):
         widgets = list(super().compose())
         keys = [w for w in widgets if isinstance(w, FooterKey)
                 and not w.has_class("-command-palette")]
-        palette = sum(_width(w, True) + 1 for w in widgets
+        palette = sum(_width(w, True) for w in widgets  # docked right, a bar before it
                       if isinstance(w, FooterKey) and w.has_class("-command-palette"))
         room = (self.app.size.width if self.is_attached else 80) - palette
         self._fitted_width = self.app.size.width if self.is_attached else 0
@@ -78,8 +79,9 @@ class QuietFooter(Footer):
                 if need(True) <= room:
                     break
                 keys = [k for k in keys if k.action.rpartition(".")[2] != action]
-            while len(keys) > 1 and need(True) > room:
-                keys.pop()
+            while len(keys) > 1 and need(True) > room:  # the views' keys go last
+                local = [k for k in keys if "show_screen" not in k.action]
+                keys.remove(local[-1] if local else keys[-1])
         self.set_reactive(Footer.compact, compact)
         self.set_class(compact, "-compact")
         kept = set(map(id, keys))
