@@ -6,9 +6,9 @@
 
 * **round ticks**: 1, 2 or 5 x 10^k steps (:func:`nice_ticks`; decades on a log axis), as
   many as the plot's size allows, the linear axes widened to the ticks around the data;
-* **the legend off the curves**: a line above the data area with the title and each
-  labelled curve's swatch in its colour (plotext's own legend, drawn over the data, is not
-  used);
+* **the legend off the curves**: a line above the data area with the title, the y label
+  and each labelled curve's swatch in its colour (plotext's own legend, drawn over the
+  data, is not used; its y label, drawn in the bottom-left corner, neither);
 * optionally **equal scale** (``equal=True``): x and y the same length per cell, counting
   a terminal cell as twice as tall as wide (:data:`CELL_ASPECT`), for paths in a plane;
 * optionally fixed axis ranges (``xlim``, ``ylim``): data outside is clipped.
@@ -135,6 +135,7 @@ class _Layout:
     """What :class:`StablePlot` needs to place ticks and the legend at render time."""
 
     title: str = ""
+    ylabel: str = ""
     legend: list[tuple[str, str, tuple[int, int, int]]] = field(default_factory=list)
     extent: tuple[float, float, float, float] | None = None  # data x0, x1, y0, y1
     xlog: bool = False
@@ -152,9 +153,9 @@ class StablePlot(PlotextPlot):
 
     def _header(self, width: int) -> list[Text]:
         spec = self.layout_spec
-        if spec is None or (not spec.title and not spec.legend):
+        if spec is None or (not spec.title and not spec.legend and not spec.ylabel):
             return []
-        legend = Text()
+        legend = Text(f"↑ {spec.ylabel}", style="italic") if spec.ylabel else Text()
         for label, swatch, colour in spec.legend:
             if legend:
                 legend.append("  ")
@@ -162,13 +163,14 @@ class StablePlot(PlotextPlot):
                                         bold=True))
             legend.append(f" {label}")
         title = Text(spec.title, style="bold")
-        if not legend:
-            return [title]
-        if not spec.title:
-            return [legend]
-        if len(title) + 3 + len(legend) <= width:
-            return [Text.assemble(title, "   ", legend)]
-        return [title, legend]
+        if spec.title and legend and len(title) + 3 + len(legend) <= width:
+            lines = [Text.assemble(title, "   ", legend)]
+        else:
+            lines = [line for line in (title, legend) if line]
+        for line in lines:  # one row each: the plot below is sized for them
+            line.truncate(max(width, 1), overflow="ellipsis")
+            line.no_wrap = True
+        return lines
 
     def _axes(self, figure, width: int, height: int) -> None:
         """Round ticks (and the ranges they span) on the copy being drawn."""
@@ -300,12 +302,13 @@ def draw(widget, items: Iterable[Line | Mark], *, title: str = "", xlabel: str =
         allx, ally = np.concatenate(xs), np.concatenate(ys)
         spec.extent = (float(allx.min()), float(allx.max()), float(ally.min()),
                        float(ally.max()))
-    if stable:
+    if stable:  # the title and the y label above the plot, beside the legend
+        spec.ylabel = ylabel
         widget.layout_spec = spec
     else:
         plt.title(title)
+        plt.ylabel(ylabel)
     plt.xlabel(xlabel)
-    plt.ylabel(ylabel)
     widget.refresh()
 
 

@@ -137,17 +137,20 @@ class CalculatorScreen(Screen):
         border-title-color: $text-primary; padding: 0 1;
     }
     CalculatorScreen #calc-results.-stale { border: round $warning; opacity: 70%; }
-    CalculatorScreen #calc-grid { height: auto; grid-rows: 1; grid-gutter: 0 1; }
+    CalculatorScreen #calc-grid { height: auto; grid-rows: 1; grid-gutter: 0 2; }
     CalculatorScreen .calc-head { text-style: bold; color: $text-primary; }
     CalculatorScreen .calc-heading { text-style: bold; color: $text-secondary; }
     CalculatorScreen .calc-sym { color: $text-accent; }
     CalculatorScreen .calc-cell { width: 100%; height: 1; text-align: right; }
-    CalculatorScreen .calc-unitcell { color: $text-muted; }
+    CalculatorScreen .calc-unitcell { color: $text-muted; text-wrap: nowrap;
+                                      text-overflow: ellipsis; }
+    CalculatorScreen .calc-unitcell.-remark { color: $text-warning; }
     CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
-    CalculatorScreen .calc-plot { height: 1fr; min-height: 12; }
+    CalculatorScreen .calc-plot { height: 1fr; min-height: 12; padding: 0 0 0 1; }
     /* under 100 columns the results would be cut off beside the form: stack them */
     CalculatorScreen.-narrow #calc-body { layout: vertical; }
     CalculatorScreen.-narrow #calc-form { width: 100%; height: 2fr; }
+    CalculatorScreen.-narrow .calc-field { margin-bottom: 0; }
     CalculatorScreen.-narrow #calc-right { height: 3fr; }
     CalculatorScreen.-narrow .calc-plot { min-height: 8; }
     """
@@ -272,7 +275,8 @@ class CalculatorScreen(Screen):
             cells.append(Label(row.label))
             for column, _ in self.COLUMNS:
                 cells.append(Label("", id=self.cell_id(row.key, column), classes="calc-cell"))
-            cells.append(Label(row.unit, classes="calc-unitcell"))
+            cells.append(Label(row.unit, id=f"calc-{self.NAME}-unit-{row.key}",
+                               classes="calc-unitcell"))
         return cells
 
     def compose_extra(self) -> ComposeResult:
@@ -283,8 +287,13 @@ class CalculatorScreen(Screen):
         grid = self.query_one("#calc-grid", Grid)
         n_cols = len(self.COLUMNS)
         grid.styles.grid_size_columns = n_cols + 3
-        widths = ([str(self.SYMBOL_WIDTH), str(self.LABEL_WIDTH)]
-                  + [str(self.COLUMN_WIDTH)] * n_cols + [str(self.UNIT_WIDTH)])
+        # a label column as wide as the longest label, the numbers in their own columns
+        # (2 cells apart), then the unit and any remark on the value in the rest
+        rows = [q for q in self.QUANTITIES if isinstance(q, Quantity)]
+        label = max([self.LABEL_WIDTH, len("Quantity"), *(len(q.label) for q in rows)])
+        symbol = max([self.SYMBOL_WIDTH - 1, *(len(q.symbol) for q in rows)])
+        column = max([self.COLUMN_WIDTH, *(len(t) for _, t in self.COLUMNS)])
+        widths = [str(symbol), str(label)] + [str(column)] * n_cols + ["1fr"]
         grid.styles.grid_columns = " ".join(widths)
         self.sub_title = self.TITLE_TEXT
         for key in self.errors:  # constructor values out of range: mark them at once
@@ -411,6 +420,13 @@ class CalculatorScreen(Screen):
                 if str(cell.content) != text:
                     # the grid fixes the cell's size: repaint it without a layout pass
                     cell.update(text, layout=False)
+            # a remark on the value (why it is n/a, what its sign means) beside its unit
+            remark = result.cells.get(f"remark-{row.key}")
+            unit = self.query_one(f"#calc-{self.NAME}-unit-{row.key}", Label)
+            text = row.unit + (f"  {remark}" if remark and row.unit else remark or "")
+            if str(unit.content) != text:
+                unit.update(text)
+                unit.set_class(bool(remark), "-remark")
         message = self.query_one(f"#calc-{self.NAME}-message", Static)
         message.update("\n".join(result.notes))
         results = self.query_one("#calc-results")
@@ -421,7 +437,8 @@ class CalculatorScreen(Screen):
     def draw_plots(self, result: CalcResult) -> None:
         """Redraw the plot from ``result.plot``: a dict with ``x`` (or ``xs`` {label: x}),
         ``series`` {label: y}, optional ``point`` (x, y) marked "current", ``title``,
-        ``xlabel``, ``ylabel``, ``xlog``, ``ylog``; or ``None`` (nothing to plot)."""
+        ``xlabel``, ``ylabel``, ``xlog``, ``ylog``, ``equal`` (a path: the same scale on
+        both axes), ``ylim`` (a fixed y range); or ``None`` (nothing to plot)."""
         if not self.PLOT:
             return
         from textual_plotext import PlotextPlot
@@ -439,7 +456,8 @@ class CalculatorScreen(Screen):
             items.append(Mark(point[0], point[1], "current"))
         draw(plot, items, title=data.get("title", ""), xlabel=data.get("xlabel", ""),
              ylabel=data.get("ylabel", ""), xlog=data.get("xlog", False),
-             ylog=data.get("ylog", False))
+             ylog=data.get("ylog", False), equal=data.get("equal", False),
+             ylim=data.get("ylim"))
 
     def cell_text(self, quantity: str, column: str | None = None) -> str:
         """The text shown in a result cell (for tests and copying)."""

@@ -67,5 +67,5 @@ class CaptureScreen(CalculatorScreen):
             series[name] = getattr(trace, yf)
             xs[name] = getattr(trace, xf)
         plot = {"x": None, "xs": xs, "series": series, "xlabel": xl, "ylabel": yl,
-                "title": f"Capture: {label}"}
+                "title": f"Capture: {label}", "equal": values["plot_y"] == "path"}
         return CalcResult(cells=cells, notes=notes, plot=plot)

@@ -91,8 +91,15 @@ class EscapeScreen(CalculatorScreen):
             })
             notes.append("Errors: ατ in circular speeds; Zee radius as a relative error. "
                          "Lawden's series is for optimum steering.")
-            if abs(cmp.series_error) > 0.1 * cmp.char_velocity:
-                notes.append("The series are expansions in 1/α² for large α: far off here.")
+            for key, value in (("series", cmp.series), ("lawden_optimum", cmp.lawden_optimum)):
+                # a series far off the integration (a negative ατ, say) is not an answer
+                if not (value > 0 and abs(value - cmp.char_velocity) <= cmp.char_velocity):
+                    cells[f"value-{key}"] = cells[f"error-{key}"] = "n/a"
+                    cells[f"remark-{key}"] = (f"series invalid for α = {alpha:g} "
+                                              f"(gives {value:.5g})")
+            if cells.get("value-series") == "n/a":
+                notes.append("n/a: the series (3-16/3-17, 3-18) are expansions for large α "
+                             f"(in 1/α²); at α = {alpha:g} they give no usable ατ.")
         elif steering == "fixed-angle":
             notes.append("The approximations and sensitivities are for tangential or "
                          "circumferential thrust.")
@@ -106,5 +113,6 @@ class EscapeScreen(CalculatorScreen):
                 label, xf, yf, xl, yl = PLOT_CHOICES[values["plot_y"]]
                 plot = {"x": getattr(trace, xf), "series": {label: getattr(trace, yf)},
                         "xlabel": xl, "ylabel": yl,
-                        "title": f"Escape spiral, α = {alpha:g}, {steering}"}
+                        "title": f"Escape spiral, α = {alpha:g}, {steering}",
+                        "equal": values["plot_y"] == "path"}
         return CalcResult(cells=cells, notes=notes, plot=plot)

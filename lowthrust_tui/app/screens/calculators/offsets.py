@@ -22,6 +22,9 @@ from .base import CalculatorScreen
 
 __all__ = ["OffsetsScreen"]
 
+#: the error plot's y axis [%] when the fits' errors run further (they leave the frame)
+OFFSET_ERROR_AXIS = 4.0
+
 
 
 
@@ -75,6 +78,11 @@ class OffsetsScreen(CalculatorScreen):
         for key in ("D", "C", "dV", "dR", "G"):
             cells[f"error-{key}"] = _error_percent(cells[f"fit-{key}"], cells[f"exact-{key}"])
         notes = [] if ex.feasible else [ex.reason]
+        if ex.feasible and math.isfinite(ex.t_1) and ex.t_1 < 0:
+            # G = lim (τ - y) < 0: faster than thrust from rest would be (Appendix B)
+            cells["remark-G"] = "< 0: ahead, see t₁"
+            cells["remark-t_1"] = (f"< 0: as fast as thrusting from rest "
+                                   f"{-ex.t_1:.3g} d earlier")
         for exact, column in ((True, "exact"), (False, "fit")):
             dep = hyperbolic_departure_mass_fraction(values["v_inf"], f, mu, values["C"],
                                                      exact=exact)
@@ -102,4 +110,11 @@ class OffsetsScreen(CalculatorScreen):
                                           "-1 %": np.full_like(grid, -1.0)},
                     "point": (ex.x, cells["error-D"]), "xlabel": "x = V∞ (fμ)^-¼",
                     "title": "Error of the printed fits against the exact D and C [%]"}
+            # the fits are claimed to 1 %: an axis to ±OFFSET_ERROR_AXIS % keeps the ±1 %
+            # guides in sight; the curves beyond it leave the frame
+            worst = float(np.nanmax(np.abs(np.concatenate([d_err, c_err]))))
+            if worst > OFFSET_ERROR_AXIS:
+                plot["ylim"] = (-OFFSET_ERROR_AXIS, OFFSET_ERROR_AXIS)
+                plot["title"] = (f"Error of the printed fits D, C [%], axis to "
+                                 f"±{OFFSET_ERROR_AXIS:g} %")
         return CalcResult(cells=cells, notes=notes, plot=plot)
