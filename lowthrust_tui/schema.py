@@ -29,6 +29,13 @@ HELIOCENTRIC_TARGETS = tuple(dict.fromkeys(
 TARGETS = tuple(name.casefold() for name in PLANETS if name != "Sun") + ("orbit",)
 HELIOCENTRIC_SOURCES = ("auto", "table", "computed")
 SPIRAL_PLANETS = tuple(spiral_fits())  # Table IV-3
+_PLANET_NAMES = {name.casefold(): name for name in PLANETS}
+
+
+def choice_label(choice: str) -> str:
+    """A choice as the app shows it: planet names as names (``saturn`` -> ``Saturn``), the
+    others as written; the file keeps the value (``saturn``)."""
+    return _PLANET_NAMES.get(str(choice).casefold(), str(choice))
 THRUSTER_MASS_MODELS = THRUSTER_MASS_MODEL_NAMES  # Tables III-1, III-3
 
 
