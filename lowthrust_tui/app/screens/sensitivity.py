@@ -350,7 +350,7 @@ class SensitivityScreen(Screen):
         self.query_one("#sens-status", Static).update(
             f"Variation {variation}: {feasible} of {len(result.values)} points feasible "
             f"({field.symbol or field.key} = {result.values[0]:g}…{result.values[-1]:g}"
-            + (f" {field.unit}" if field.unit else "") + "; — infeasible)")
+            + (f" {field.unit}" if field.unit else "") + "; — = infeasible)")
 
     def _plot(self, field, variation: str, result: SensitivityDone, block: dict) -> None:
         choice = str(self.query_one("#sens-plot-choice", Select).value)

@@ -115,8 +115,9 @@ class CellSelect(OrderedSelect):
     """A choice cell; picking an option commits it."""
 
     def __init__(self, field: schema.Field, value: Any) -> None:
-        super().__init__([(schema.choice_label(c), c) for c in field.choices], value=value or field.default,
-                         id=field.widget_id, allow_blank=False, compact=True)
+        super().__init__([(schema.choice_label(c), c) for c in field.choices],
+                         value=value or field.default, id=field.widget_id,
+                         allow_blank=False, compact=True)
         self.field = field
         self.tooltip = field.help
 

@@ -147,12 +147,15 @@ class CalculatorScreen(Screen):
     CalculatorScreen .calc-unitcell.-remark { color: $text-warning; }
     CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
     CalculatorScreen .calc-plot { height: 1fr; min-height: 12; padding: 0 0 0 1; }
-    /* under 100 columns the results would be cut off beside the form: stack them */
-    CalculatorScreen.-narrow #calc-body { layout: vertical; }
-    CalculatorScreen.-narrow #calc-form { width: 100%; height: 2fr; }
+    /* under 100 columns the results would be cut off beside the form: stack the form,
+       the results and the plot in one scrolling column (Tab reaches each, and scrolls) */
+    CalculatorScreen.-narrow #calc-body { layout: vertical; overflow-y: auto; }
+    CalculatorScreen.-narrow #calc-form { width: 100%; height: auto; }
     CalculatorScreen.-narrow .calc-field { margin-bottom: 0; }
-    CalculatorScreen.-narrow #calc-right { height: 3fr; }
-    CalculatorScreen.-narrow .calc-plot { min-height: 8; }
+    CalculatorScreen.-narrow #calc-right { height: auto; }
+    CalculatorScreen.-narrow #calc-results { max-height: 1000; }
+    CalculatorScreen.-narrow .calc-plot { height: 20; }
+    CalculatorScreen .calc-plot:focus { background: $boost; }
     """
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-wide")]
 
@@ -231,7 +234,9 @@ class CalculatorScreen(Screen):
                 if self.PLOT:
                     from lowthrust_tui.app.widgets.plot import StablePlot
 
-                    yield StablePlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
+                    plot = StablePlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
+                    plot.can_focus = True  # Tab reaches it (and scrolls it into sight)
+                    yield plot
                 yield from self.compose_extra()
         yield QuietFooter()
 

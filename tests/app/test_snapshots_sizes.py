@@ -1,0 +1,40 @@
+"""SVG snapshots of the plots, tables, calculators and sensitivity screens at 80x24, 120x40
+and 200x60 (issue 13 item 1: nothing cut at the default terminal size, the width used on a
+large one). Same conventions as test_snapshots.py: the fixed Saturn test mission, no clock,
+no notifications; update with ``--snapshot-update`` and read the SVGs before committing.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.screens.calculators import CALCULATORS
+
+from .harness import SATURN
+from .test_snapshots import settle
+
+SIZES = {"80x24": (80, 24), "120x40": (120, 40), "200x60": (200, 60)}
+
+#: screen -> the keys that show it from the start
+SCREENS = {
+    "plots": ("f6",),
+    "tables": ("f7",),
+    "planets": ("f7", "6"),
+    "calculators": ("f8",),
+    "sensitivity": ("f10",),
+    **{entry.name: ("f8", str(i + 1)) for i, entry in enumerate(CALCULATORS)
+       if entry.name != "transfers"},  # its own snapshot (a computed sweep) elsewhere
+}
+
+
+@pytest.mark.parametrize("size", list(SIZES))
+@pytest.mark.parametrize("screen", list(SCREENS))
+def test_screen_at_size(snap_compare, screen, size):
+    async def run_before(pilot):
+        await settle(pilot)
+        for key in SCREENS[screen]:
+            await pilot.press(key)
+            await settle(pilot)
+
+    assert snap_compare(LowThrustApp(SATURN), terminal_size=SIZES[size], run_before=run_before)
