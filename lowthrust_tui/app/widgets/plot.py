@@ -76,7 +76,7 @@ def log_ticks(lo: float, hi: float, most: int) -> np.ndarray:
     if not (lo > 0 and math.isfinite(hi)) or hi <= lo:
         return np.array([])
     k0, k1 = math.floor(math.log10(lo)), math.ceil(math.log10(hi))
-    for mantissas in ((1.0, 2.0, 5.0), (1.0, 3.0), (1.0,)):
+    for mantissas in ((1.0, 2.0, 5.0), (1.0,)):
         ticks = [m * 10.0 ** k for k in range(k0, k1 + 1) for m in mantissas]
         ticks = [t for t in ticks if lo * (1 - 1e-9) <= t <= hi * (1 + 1e-9)]
         if len(ticks) <= most:
@@ -152,21 +152,27 @@ class StablePlot(PlotextPlot):
     layout_spec: _Layout | None = None
 
     def _header(self, width: int) -> list[Text]:
+        """The title, the y label and the legend: on one line when they fit, else the
+        legend's entries packed into as few lines as they need (at most three)."""
         spec = self.layout_spec
         if spec is None or (not spec.title and not spec.legend and not spec.ylabel):
             return []
-        legend = Text(f"↑ {spec.ylabel}", style="italic") if spec.ylabel else Text()
+        entries = [Text(f"↑ {spec.ylabel}", style="italic")] if spec.ylabel else []
         for label, swatch, colour in spec.legend:
-            if legend:
-                legend.append("  ")
-            legend.append(swatch, Style(color=f"rgb({colour[0]},{colour[1]},{colour[2]})",
-                                        bold=True))
-            legend.append(f" {label}")
-        title = Text(spec.title, style="bold")
-        if spec.title and legend and len(title) + 3 + len(legend) <= width:
-            lines = [Text.assemble(title, "   ", legend)]
-        else:
-            lines = [line for line in (title, legend) if line]
+            entries.append(Text.assemble(
+                (swatch, Style(color=f"rgb({colour[0]},{colour[1]},{colour[2]})", bold=True)),
+                f" {label}"))
+        lines: list[Text] = []
+        line = Text(spec.title, style="bold")
+        for entry in entries:
+            gap = "   " if line and not lines and spec.title and len(line) == len(spec.title) \
+                else "  "
+            if line and len(line) + len(gap) + len(entry) > width and len(lines) < 2:
+                lines.append(line)
+                line = entry.copy()
+            else:
+                line = Text.assemble(line, gap, entry) if line else entry.copy()
+        lines.append(line)
         for line in lines:  # one row each: the plot below is sized for them
             line.truncate(max(width, 1), overflow="ellipsis")
             line.no_wrap = True
