@@ -572,3 +572,5 @@ class LowThrustApp(App):
             yield SystemCommand(f"Show {entry.title}", entry.description
                                 + self._keys(f"screen-{entry.name}"),
                                 lambda name=entry.name: self.action_show_screen(name))
+        # a screen's own commands (the plots' variations, ...)
+        yield from getattr(screen, "system_commands", lambda: ())()

@@ -272,3 +272,20 @@ def test_escape_series_far_off_is_na_with_the_reason_beside_it():
     cells = EscapeScreen.compute(None, values).cells
     assert cells["value-series"] == pytest.approx(cells["value-char_velocity"], rel=0.01)
     assert "remark-series" not in cells
+
+
+@pilot_test
+async def test_variations_and_sensitivity_are_in_the_command_palette(tmp_path):
+    app = LowThrustApp(_all_variations(tmp_path))
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        await pilot.press("f6")
+        await settle(pilot)
+        commands = {c.title: c for c in app.get_system_commands(app.screen)}
+        assert {"Plot variation A", "Plot variation D", "Show Sensitivity"} <= set(commands)
+        commands["Plot variation C"].callback()
+        assert app.screen.variation == "C"
+        commands["Show Sensitivity"].callback()
+        await settle(pilot)
+        assert app.current_mode == "sensitivity"
+        assert "all.toml" in app.sub_title and not app.screen.sub_title

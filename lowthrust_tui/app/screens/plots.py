@@ -178,6 +178,14 @@ class PlotsScreen(Screen):
         self.query_one("#plots-status", Static).update(
             "Variation " + "".join(letters) + f"  {title} — {name}{extra}")
 
+    def system_commands(self):
+        """The command palette's entries for this screen: each variation to show."""
+        from textual.app import SystemCommand
+
+        for v in self.available():
+            yield SystemCommand(f"Plot variation {v}", VARIATION_TITLES[v] + " (v, V)",
+                                lambda v=v: self.action_show_variation(v))
+
     def action_variation(self, step: int) -> None:
         """v / V: the next (previous) variation the mission allows."""
         shown = self.available()

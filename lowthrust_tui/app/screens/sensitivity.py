@@ -171,7 +171,6 @@ class SensitivityScreen(Screen):
         yield QuietFooter()
 
     def on_mount(self) -> None:
-        self.sub_title = "Sensitivity"
         self.watch(self.app, "revision", self._mission_changed, init=False)
         self._set_range(DEFAULT_FIELD)
         self._mission_changed()

@@ -198,7 +198,6 @@ tables.
         yield QuietFooter()
 
     def on_mount(self) -> None:
-        self.sub_title = "Handbook tables"
         self._fill_iv1()
         self._fill_iv3()
         self._fill_iv4()

@@ -78,8 +78,7 @@ class CalculatorsScreen(Screen):
         menu.highlighted = next((i for i, o in enumerate(menu.options)
                                  if o.id == highlighted), 0)
 
-    def on_mount(self) -> None:
-        self.sub_title = "Calculators"
+    def on_mount(self) -> None:  # the header keeps the file's name and ● (no sub-title)
         self._fit()
 
     def on_resize(self) -> None:
