@@ -152,6 +152,7 @@ class CalculatorScreen(Screen):
     CalculatorScreen.-narrow #calc-body { layout: vertical; overflow-y: auto; }
     CalculatorScreen.-narrow #calc-form { width: 100%; height: auto; }
     CalculatorScreen.-narrow .calc-field { margin-bottom: 0; }
+    CalculatorScreen.-narrow .calc-source { display: none; }  /* in the F1 help */
     CalculatorScreen.-narrow #calc-right { height: auto; }
     CalculatorScreen.-narrow #calc-results { max-height: 1000; }
     CalculatorScreen.-narrow .calc-plot { height: 20; }
