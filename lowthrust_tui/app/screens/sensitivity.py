@@ -23,12 +23,13 @@ from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import DataTable, Header, Input, Label, Select, Static
+from textual.widgets import DataTable, Input, Label, Select, Static
 from textual.worker import get_current_worker
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import bridge
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.header import Header
 from lowthrust_tui.app.widgets.plot import Line, Mark, StablePlot, draw
 from lowthrust_tui.errors import LowThrustError
 from lowthrust_tui.quantities import VARIATION_TITLES, format_value, quantity

@@ -150,6 +150,9 @@ class StablePlot(PlotextPlot):
     for its size and the title and legend on a line above the data area."""
 
     layout_spec: _Layout | None = None
+    #: set by :func:`draw`: until then there is nothing to plot, and plotext's empty
+    #: canvas would cost the view's first paint ~0.1 s a plot (issue 10)
+    drawn = False
 
     def _header(self, width: int) -> list[Text]:
         """The title, the y label and the legend: on one line when they fit, else the
@@ -211,6 +214,8 @@ class StablePlot(PlotextPlot):
             figure.ylim(float(y0), float(y1))
 
     def render(self):
+        if not self.drawn:
+            return ""
         figure = self._plot
         width, height = self.size.width, self.size.height
         header = self._header(width)
@@ -258,6 +263,7 @@ def draw(widget, items: Iterable[Line | Mark], *, title: str = "", xlabel: str =
     the ticks are round and the title and legend sit above the data area.
     """
     plt = widget.plt
+    widget.drawn = True
     plt.clear_data()
     plt.clear_figure()
     stable = isinstance(widget, StablePlot)

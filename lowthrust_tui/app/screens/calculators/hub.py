@@ -10,10 +10,11 @@ from rich.markup import escape
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.screen import Screen
-from textual.widgets import Header, OptionList, Static
+from textual.widgets import OptionList, Static
 from textual.widgets.option_list import Option
 
 from lowthrust_tui.app.widgets.footer import QuietFooter
+from lowthrust_tui.app.widgets.header import Header
 
 from . import CALCULATORS
 
