@@ -64,11 +64,19 @@ SPIRAL_PLANETS = tuple(k for k, v in _data_toml("table_iv3.toml").items()
 THRUSTER_MASS_MODELS = _thruster_mass_models()  # Tables III-1, III-3
 
 
+@functools.cache
+def _planet_labels() -> dict[str, str]:
+    return {name.casefold(): name for name in _planet_names()}
+
+
 def choice_label(choice: str) -> str:
     """A choice as the app shows it: planet names as names (``saturn`` -> ``Saturn``), the
-    others as written; the file keeps the value (``saturn``)."""
-    names = {name.casefold(): name for name in _planet_names()}
-    return names.get(str(choice).casefold(), str(choice))
+    others as written; the file keeps the value (``saturn``).
+
+    >>> choice_label("saturn"), choice_label("flyby")
+    ('Saturn', 'flyby')
+    """
+    return _planet_labels().get(str(choice).casefold(), str(choice))
 
 
 @dataclass(frozen=True)

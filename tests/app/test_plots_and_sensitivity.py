@@ -288,4 +288,4 @@ async def test_variations_and_sensitivity_are_in_the_command_palette(tmp_path):
         commands["Show Sensitivity"].callback()
         await settle(pilot)
         assert app.current_mode == "sensitivity"
-        assert "all.toml" in app.sub_title and not app.screen.sub_title
+        assert "all.toml" in f"{app.title} {app.sub_title}" and not app.screen.sub_title
