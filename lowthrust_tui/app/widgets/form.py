@@ -201,9 +201,9 @@ class CellSelect(OrderedSelect):
     compact = reactive(True, toggle_class=COMPACT)  # as CellInput's
 
     def __init__(self, field: schema.Field, value: Any) -> None:
-        super().__init__([(c, c) for c in field.choices], value=value or field.default,
-                         id=field.widget_id, allow_blank=False, compact=True,
-                         classes=COMPACT)
+        super().__init__([(schema.choice_label(c), c) for c in field.choices],
+                         value=value or field.default, id=field.widget_id,
+                         allow_blank=False, compact=True, classes=COMPACT)
         self.field = field
         self.tooltip = field.help
 
