@@ -29,6 +29,7 @@ from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
 from textual.widgets import Input, Label, Select, Static
 
+from lowthrust_tui.app.screens.calculators.inputs import MissionInputs
 from lowthrust_tui.app.widgets.editing import OrderedInput
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.header import Header
@@ -92,7 +93,7 @@ def calculator_help(cls: type[CalculatorScreen]) -> str:
     return "\n".join(lines)
 
 
-class CalculatorScreen(Screen):
+class CalculatorScreen(MissionInputs, Screen):
     """A handbook-style form on the left, live results (and plots) on the right."""
 
     NAME: ClassVar[str] = "calc"
@@ -176,7 +177,8 @@ class CalculatorScreen(Screen):
             raise UsageError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
         self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
         self.errors: dict[str, str] = {}
-        for key, value in values.items():
+        # kept from an earlier visit or held by the mission (.inputs), then the arguments
+        for key, value in {**self._remembered(self._params), **values}.items():
             self._set_initial(self._params[key], value)
         self.result: CalcResult | None = None
         self._computing: dict[str, Any] | None = None
@@ -308,6 +310,7 @@ class CalculatorScreen(Screen):
         for key in self.errors:  # constructor values out of range: mark them at once
             widget = self.query_one("#" + self.input_id(key), Input)
             widget.validate(widget.value)
+        self._watch_mission()
         self.recompute()
 
     # ------------------------------------------------------------------ editing
@@ -323,6 +326,7 @@ class CalculatorScreen(Screen):
             self.errors[param.key] = str(error)
         else:
             self.errors.pop(param.key, None)
+        self._edited(param.key, event.value, param.key not in self.errors)
         self.recompute()
 
     @on(Select.Changed)
@@ -332,6 +336,7 @@ class CalculatorScreen(Screen):
             return
         event.stop()
         self.values[param.key] = event.value
+        self._edited(param.key, event.value, True)
         self.recompute()
 
     def on_descendant_focus(self, event) -> None:
