@@ -135,7 +135,8 @@ def _input_rows(report: dict, catalog: Catalog | None = None
             continue
         if catalog and ("mission", path) in catalog:
             q = catalog[("mission", path)]
-            text = format_value(schema.choice_label(value), ".10g")
+            text = format_value(schema.choice_label(value) if isinstance(value, str) else value,
+                                ".10g")
             rows.append((q.label, q.symbol, text, q.unit, value))
             continue
         field = _field_for(path)

@@ -71,8 +71,9 @@ def test_markdown_and_text_list_every_input_by_label(solved):
         line = f"| {f.label} | {f.symbol} | {shown} | {unit} |"
         assert line in inputs, line
         assert shown in text
-    if mission["mission"].get("target") in schema.PLANET_NAMES:
-        assert schema.PLANET_NAMES[mission["mission"]["target"]] in inputs
+    target = mission["mission"].get("target")
+    if target and target != "orbit":
+        assert f"| {target.capitalize()} |" in inputs
 
 
 def test_markdown_of_the_handbook_case():

@@ -202,9 +202,8 @@ class CellSelect(OrderedSelect):
 
     def __init__(self, field: schema.Field, value: Any) -> None:
         super().__init__([(schema.choice_label(c), c) for c in field.choices],
-                         value=value or field.default,
-                         id=field.widget_id, allow_blank=False, compact=True,
-                         classes=COMPACT)
+                         value=value or field.default, id=field.widget_id,
+                         allow_blank=False, compact=True, classes=COMPACT)
         self.field = field
         self.tooltip = field.help
 
