@@ -182,7 +182,7 @@ ORBIT_TRANSFER_PARAMS = (
           maximum=1000.0, help="Thruster exhaust velocity."),
     Param("d", "d", "Efficiency param.", "km/s", 20.0, minimum=0.0, maximum=500.0,
           help="η = 1/(1 + (d/C)²), enters the zero-payload limit."),
-    Param("alpha_w", "αw", "Powerplant αw", "kg/kW", 15.0, minimum=0.0,
+    Param("alpha_w", "α_w", "Powerplant α_w", "kg/kW", 15.0, minimum=0.0,
           min_exclusive=True, maximum=1000.0, optional=True,
           help="For the least thrusting time at zero payload (blank: skip)."),
 )
@@ -223,22 +223,22 @@ APPROACH_DIMENSIONAL_PARAMS = (
     # a 1-km asteroid to the Sun (696,000 km)
     Param("radius_km", "r_planet", "Planet radius", "km", minimum=1.0, maximum=1e6,
           help="planet radius [km] (with --mu-km3-s2)"),
-    Param("perigee_altitude_km", "h_p2", "Target perigee altitude", "km", minimum=0.0,
+    Param("perigee_altitude_km", "h_p₂", "Target perigee altitude", "km", minimum=0.0,
           maximum=1e9, help="target perigee altitude [km]"),
-    Param("perigee_radius_km", "r_p2", "Target perigee radius", "km", minimum=1.0,
+    Param("perigee_radius_km", "r_p₂", "Target perigee radius", "km", minimum=1.0,
           maximum=1e9, help="target perigee radius [km]"),
     # checked in km/s after the unit conversion (VINF_KM_S_RANGE)
     Param("v_inf", "V∞", "Hyperbolic excess speed", "", minimum=0.0,
           help="hyperbolic excess speed [--speed-unit]"),
-    Param("initial_perigee_altitude_km", "h_p1", "Initial perigee altitude", "km",
+    Param("initial_perigee_altitude_km", "h_p₁", "Initial perigee altitude", "km",
           minimum=0.0, maximum=1e9, help="perigee altitude of the initial trajectory [km]"),
     # 0: a collision course
-    Param("initial_perigee_radius_km", "r_p1", "Initial perigee radius", "km", minimum=0.0,
+    Param("initial_perigee_radius_km", "r_p₁", "Initial perigee radius", "km", minimum=0.0,
           maximum=1e9, help="perigee radius of the initial trajectory [km]"),
     # beyond any planet's sphere of influence (Jupiter's: 4.8e7 km) by a factor of 20
     Param("range_km", "r", "Correction range", "km", minimum=1.0, maximum=1e9,
           help="distance from the planet's centre where the impulse is applied [km]"),
-    Param("R_entry", "R_e", "Entry radius", "÷ r_p2", maximum=1e4,  # >= 1: _entry says why
+    Param("R_entry", "R_e", "Entry radius", "÷ r_p₂", maximum=1e4,  # >= 1: _entry says why
           help="entry radius / target perigee (>= 1)"),
     Param("entry_altitude_km", "h_e", "Entry altitude", "km", minimum=0.0, maximum=1e4,
           help="altitude of the top of the atmosphere [km] (dimensional inputs)"),

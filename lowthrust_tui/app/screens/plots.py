@@ -1,4 +1,4 @@
-"""Plots: μL, μw and optimum C against αw (Figs. VI-3, VI-4) and against mission duration.
+"""Plots: μ_L, μ_w and optimum C against α_w (Figs. VI-3, VI-4) and against mission duration.
 
 The curves come from :func:`lowthrust_tui.analysis.sweep_variations` in a thread worker, for
 the current mission and every system variation it allows (A-D; ``v`` or a click on the
@@ -38,14 +38,14 @@ For the current mission and the variation chosen (A-D: `v` / `V` or a click on t
 in the status line; a variation shows when the inputs allow it, B with a power-system mass,
 C with a gross mass, D with a net mass):
 
-* **Fig. VI-3 manner**: payload fraction μL and powerplant fraction μw against the
-  powerplant specific mass αw, from small αw up to αw,max where the best payload vanishes.
-* **Fig. VI-4 manner**: the optimum exhaust velocity C [km/s] against αw.
+* **Fig. VI-3 manner**: payload fraction μ_L and powerplant fraction μ_w against the
+  powerplant specific mass α_w, from small α_w up to α_w,max where the best payload vanishes.
+* **Fig. VI-4 manner**: the optimum exhaust velocity C [km/s] against α_w.
 * The same three against the mission duration T (the time split re-optimised at each T).
 
 The current mission is marked ◆. The curves follow edits made on the sizing screen
 (recomputed when this view is shown) and the theme. Ticks are round (1, 2, 5 x 10^k), the
-legend sits above each plot. For any other input against C, μw, μL and the masses, see the
+legend sits above each plot. For any other input against C, μ_w, μ_L and the masses, see the
 Sensitivity screen (F10).
 """
 
@@ -71,7 +71,7 @@ class SweepDone(Message):
 
 
 def alpha_values(report: dict, alpha_w: float) -> np.ndarray:
-    """αw from a small value to αw,max (or past the current point)."""
+    """α_w from a small value to α_w,max (or past the current point)."""
     top = report.get("A", {}).get("alpha_w_max")
     top = float(top) if top is not None and math.isfinite(top) else 2.0 * alpha_w
     top = max(top, 1.1 * alpha_w)
@@ -262,11 +262,11 @@ class PlotsScreen(Screen):
         point = report.get(self.variation, {})
         echo = report.get("mission", {})
         here = {ALPHA: echo.get(ALPHA), DURATION: echo.get(DURATION)}
-        labels = {ALPHA: "αw [kg/kW]", DURATION: "T [days]"}
+        labels = {ALPHA: "α_w [kg/kW]", DURATION: "T [days]"}
         for path, name in ((ALPHA, "alpha"), (DURATION, "duration")):
             x, ys = self._curves.get(path, (np.array([]), {}))
             self._plot(f"#plot-{name}-mu", x, ys, ("mu_L", "mu_w"), labels[path], here[path],
-                       point, "μL, μw vs " + labels[path].split()[0]
+                       point, "μ_L, μ_w vs " + labels[path].split()[0]
                        + (" (Fig. VI-3)" if path == ALPHA else ""))
             self._plot(f"#plot-{name}-C", x, ys, ("C_km_s",), labels[path], here[path],
                        point, "optimum C [km/s] vs " + labels[path].split()[0]
