@@ -400,4 +400,5 @@ def _stopped(scope, reason):
         tau=np.concatenate(taus), xi=y[0], eta=y[1], H=jacobi_energy(*y, m),
         phase=np.concatenate(phases), xi_massless=scope["ref_xy"][0],
         eta_massless=scope["ref_xy"][1], locus_xi=lx, locus_eta=ly,
+        state_capture=np.asarray(scope.get("y_c", ()), dtype=float),
     )

@@ -270,3 +270,141 @@ async def test_coast_linked_transfer_is_shown_with_its_path(cache, monkeypatch):
 
             assert f"{coast_linked_transfer(rho2, 0.1).char_velocity:.5f}" in text
         assert screen._al is not None
+
+
+async def wait_group(pilot, group, timeout=60.0):
+    start = time.monotonic()
+    while time.monotonic() - start < timeout:
+        await pilot.pause(0.05)
+        if not any(w.group == group and not w.is_finished for w in pilot.app.workers):
+            break
+    await pilot.pause()
+
+
+@pilot_test
+async def test_transition_arrival_shows_the_engines_numbers_and_draws(cache):
+    from lowthrust_tui.app.widgets.plot import StablePlot
+    from lowthrust_tui.engine.transition import transition_arrival
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        assert screen.query_one("#transfers-tr-alpha", Input).value == "0.225"
+        await set_inputs(pilot, **{"tr-planet": "mars", "tr-alpha": "0.25", "tr-K1": "30",
+                                   "tr-eta": "0.012", "tr-tau": "0.6",
+                                   "tr-alpha-final": "0.01"})
+        screen.transition()
+        await wait_group(pilot, "transition")
+        text = str(screen.query_one("#transfers-tr", Static).render())
+        direct = transition_arrival("mars", 0.25, K1=30.0, eta_guidance=0.012,
+                                    tau_approach=0.6, alpha_final=0.01)
+        assert direct.converged and screen._tr is not None
+        for shown in (f"ρ_c = {direct.rho_capture_km:.6g} km",
+                      f"capture ατ = {direct.capture_char_velocity:.5f}",
+                      f"two-body {direct.capture_char_velocity_two_body:.5f}",
+                      f"e = {direct.final_eccentricity:.4f}",
+                      f"H capture {direct.H_capture:.4e}",
+                      f"ξ {direct.state_capture[0]:.4e}",
+                      f"τ = {direct.tau_capture:.4f}"):
+            assert shown in text, shown
+        assert screen.has_class("-transition")
+        path = screen.query_one("#transfers-tr-plot-path", StablePlot)
+        energy = screen.query_one("#transfers-tr-plot-H", StablePlot)
+        assert path.drawn and energy.drawn and path.display and energy.display
+        labels = [entry[0] for entry in energy.layout_spec.legend]
+        assert labels[:3] == ["approach ψ*=90°", "guidance β=180°", "capture law"]
+        assert energy.layout_spec.extent[2] == pytest.approx(float(np.min(direct.H)),
+                                                             rel=1e-6)
+        assert "capture law" in str(energy.render())
+
+
+@pilot_test
+async def test_transition_refuses_bad_input_and_reports_a_stop(cache):
+    from lowthrust_tui.engine.transition import transition_arrival
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, **{"tr-alpha-final": "1.5"})
+        screen.transition()
+        await pilot.pause()
+        assert "Refused" in str(screen.query_one("#transfers-tr", Static).render())
+        await set_inputs(pilot, **{"tr-alpha-final": "0.01", "tr-eta": "0.0005",
+                                   "tr-planet": "mars"})
+        screen.transition()
+        await wait_group(pilot, "transition")
+        text = str(screen.query_one("#transfers-tr", Static).render())
+        late = transition_arrival("mars", eta_guidance=0.0005)
+        assert not late.converged and late.reason in text and "stopped" in text
+
+
+@pilot_test
+async def test_transition_run_can_be_cancelled(cache, monkeypatch):
+    from lowthrust_tui.engine import transition as engine_transition
+
+    release = threading.Event()
+    real = engine_transition.transition_arrival
+
+    def slow(*args, **kwargs):
+        release.wait(10.0)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(engine_transition, "transition_arrival", slow)
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        screen.transition()
+        await pilot.pause()
+        assert not screen.query_one("#transfers-stop").disabled
+        await pilot.press("ctrl+x")
+        await pilot.pause()
+        assert "cancelled" in str(screen.query_one("#transfers-tr", Static).render())
+        release.set()
+        await wait_group(pilot, "transition")
+        assert screen._tr is None  # the late result is dropped
+        assert "cancelled" in str(screen.query_one("#transfers-tr", Static).render())
+
+
+@pilot_test
+async def test_transfers_inputs_are_kept_across_visits(cache):
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        first = await open_transfers(pilot)
+        typed = {"from": "333", "to": "4444", "points": "7", "alpha": "0.2",
+                 "thrust": "constant", "tr-planet": "jupiter", "tr-alpha": "0.3",
+                 "tr-K1": "25", "tr-eta": "oops", "tr-tau": "0.7", "tr-alpha-final": "0.02"}
+        await set_inputs(pilot, **typed)
+        app.screen.set_focus(None)
+        await pilot.press("escape")  # back to the hub: the screen is gone
+        await pilot.pause()
+        assert not isinstance(app.screen, TransfersScreen)
+        await pilot.press("f5")  # another view, then back
+        await settle(pilot)
+        screen = await open_transfers(pilot)
+        assert screen is not first  # a new screen, the same inputs
+        for key, value in typed.items():
+            assert screen.query_one(f"#transfers-{key}").value == value, key
+        # the mission's own fields still come from the mission
+        assert screen.query_one("#transfers-target").value == app.values["mission.target"]
+        assert screen.query_one("#transfers-kind").value == app.values["mission.heliocentric"]
+    fresh = LowThrustApp(SATURN)  # a new run starts from the defaults
+    async with fresh.run_test(size=SIZE) as pilot:
+        screen = await open_transfers(pilot)
+        assert screen.query_one("#transfers-points", Input).value == "12"
+        assert screen.query_one("#transfers-tr-alpha", Input).value == "0.225"
+
+
+def test_transfers_transition_snapshot(snap_compare, monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+
+    async def run_before(pilot):
+        screen = await open_transfers(pilot)
+        for widget in screen.query(Input):
+            widget.cursor_blink = False
+        screen.transition()
+        await wait_group(pilot, "transition")
+        screen.query_one("#transfers-tr-go").focus()
+        screen.query_one("#transfers-tr").scroll_visible(animate=False)
+        await pilot.pause()
+
+    assert snap_compare(LowThrustApp(SATURN), terminal_size=SIZE, run_before=run_before)

@@ -7,6 +7,13 @@ J against T (log-log) with Table IV-1's fit overlaid where it has one, the power
 the sweep with its largest error, one row per trip time, and the trajectory of the chosen
 point in the ecliptic plane with both orbits (equal scale). "Use fit" / "Use computed" put
 the result into the sizing form (the fit constants, or ``source = "computed"``).
+
+Beside them, the companion report's methods (Auelmann & Lane): the coast-linked two-burn
+transfer (Section 2) and the Sun-planet transition region on arrival (Section 5,
+:func:`lowthrust_tui.engine.transition.transition_arrival`): the path in the rotating frame
+and the Jacobi energy along it (Fig. 5-1), the capture state and characteristic velocity
+beside the two-body capture. The form's own inputs are kept while the app runs
+(:func:`~.inputs.kept_inputs`); origin, target, kind and r_T come from the mission.
 """
 
 from __future__ import annotations
@@ -26,8 +33,10 @@ from textual.screen import Screen
 from textual.widgets import Button, Input, Label, ProgressBar, Select, Static
 
 from lowthrust_tui import schema
+from lowthrust_tui.app.screens.calculators.inputs import kept_inputs
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.header import Header
+from lowthrust_tui.app.widgets.plot import Line, Mark, StablePlot, draw
 from lowthrust_tui.engine import PLANETS, heliocentric_fits, heliocentric_requirement
 
 __all__ = ["SCREEN_INFO", "TransfersScreen", "SweepRequest", "parse_request"]
@@ -58,6 +67,16 @@ point's path (●) in the ecliptic plane with the departure and target orbits, e
 **Use fit** puts Ĵ_H, T̂_H, m_H, T̂_HP, m_HP into the mission's [heliocentric] section;
 **Use computed** sets source = "computed" with this target (the split then solves and caches
 the curve itself).
+
+**Transition** (Auelmann & Lane, Section 5): an arrival at the planet integrated through the
+Sun-planet transition region in the rotating frame (Eqs. 5-1, 5-2), thrust along the planet's
+motion, then against the velocity from η_g, then the capture guidance law (K₁) down to the
+circular orbit where thrust/gravity = α_f. α is the thrust over the Sun's gravity at the
+planet, τ_app the approach time to a massless planet [1/n]. The plots show the path about the
+planet [r_i] and the Jacobi energy H along it (Fig. 5-1); ctrl+x cancels.
+
+The form's inputs are kept while the app runs; origin, target, kind and r_T come from the
+mission each time the screen opens.
 """
 
 _PLANETS = tuple(name.casefold() for name in PLANETS if name != "Sun")
@@ -67,6 +86,18 @@ _DAYS = schema.NumberRange(10.0, 20000.0)
 _POINTS = schema.NumberRange(2, 60)
 _RADIUS = schema.NumberRange(0.05, 100.0)
 _ALPHA = schema.NumberRange(0.0, 10.0, min_exclusive=True)
+#: the transition inputs (Sec. 5): id, label, range, default (the engine's, the report's case)
+_TRANSITION = (
+    ("tr-alpha", "α  f/g☉", schema.NumberRange(0.0, 10.0, min_exclusive=True), "0.225"),
+    ("tr-K1", "K₁", schema.NumberRange(0.0, 1000.0, min_exclusive=True), "30"),
+    ("tr-eta", "η_g  r_i", schema.NumberRange(0.0, 1.0, min_exclusive=True), "0.012"),
+    ("tr-tau", "τ_app  1/n", schema.NumberRange(0.0, 10.0, min_exclusive=True), "0.6"),
+    ("tr-alpha-final", "α_f  f/g", schema.NumberRange(0.0, 1.0, min_exclusive=True,
+                                                      max_exclusive=True), "0.01"),
+)
+#: inputs the mission sets each time the screen opens (not kept)
+_FROM_MISSION = frozenset({"transfers-origin", "transfers-target", "transfers-radius",
+                           "transfers-kind"})
 _FIT_PATHS = tuple(f"heliocentric.{k}" for k in schema.FIT_GROUPS["heliocentric"])
 
 
@@ -140,6 +171,8 @@ class TransfersScreen(Screen):
         # priority over the inputs' cut, only while a sweep runs (check_action)
         Binding("ctrl+x", "cancel", "Cancel", tooltip="Cancel the sweep", priority=True,
                 id="transfers-cancel"),
+        Binding("escape", "close", "Back", tooltip="Cancel what runs, else close",
+                id="transfers-close"),
         Binding("left_square_bracket", "step(-1)", "Prev point", show=False),
         Binding("right_square_bracket", "step(1)", "Next point", show=False),
     ]
@@ -157,6 +190,12 @@ class TransfersScreen(Screen):
     TransfersScreen #transfers-plots { width: 1fr; }
     TransfersScreen #transfers-plot-J { height: 1fr; min-height: 8; }
     TransfersScreen #transfers-plot-path { height: 1fr; min-height: 8; }
+    TransfersScreen #transfers-tr-plots { width: 1fr; display: none; }
+    TransfersScreen.-transition #transfers-tr-plots { display: block; }
+    TransfersScreen.-transition #transfers-plots { display: none; }
+    TransfersScreen #transfers-tr-plot-path { height: 1fr; min-height: 8; }
+    TransfersScreen #transfers-tr-plot-H { height: 1fr; min-height: 8; }
+    TransfersScreen #transfers-tr-title { padding: 0 1; text-style: bold; }
     TransfersScreen.-narrow #transfers-left { width: 40; }
     """
 
@@ -168,6 +207,10 @@ class TransfersScreen(Screen):
         self._request: SweepRequest | None = None
         self._point = 0
         self._al = None  # the last Auelmann-Lane transfer shown (drawn instead of a point)
+        self._tr = None  # the last transition arrival shown (Sec. 5)
+        self._tr_seq = 0
+        self._tr_cancel = threading.Event()
+        self._kept: dict = {}
 
     # --- layout --------------------------------------------------------------------------
 
@@ -179,6 +222,23 @@ class TransfersScreen(Screen):
         target = mission.get("mission.target", "mars")
         if target == origin:
             target = "mars" if origin != "mars" else "earth"
+        self._kept = kept = kept_inputs(self.app, SCREEN_INFO["name"])
+        if kept.get("days-target") != target:  # T range typed for another target: defaults
+            for key in ("transfers-from", "transfers-to"):
+                kept.pop(key, None)
+        kept["days-target"] = target
+        self._days_target = target
+        lo, hi = self._default_days(target)
+
+        def text(wid: str, default: str) -> str:
+            value = kept.get(f"transfers-{wid}")
+            return value if isinstance(value, str) else default
+
+        def choice(wid: str, default: str, options) -> str:
+            value = kept.get(f"transfers-{wid}")
+            return value if value in {v for _, v in options} else default
+
+        thrusts = (("Variable", "variable"), ("Constant", "constant"))
         yield Header()
         with Horizontal(id="transfers-body"):
             with VerticalScroll(id="transfers-left"):
@@ -193,30 +253,45 @@ class TransfersScreen(Screen):
                     value=mission.get("mission.heliocentric", "rendezvous"),
                     compact=True, id="transfers-kind"))
                 yield from self._row("Thrust", Select(
-                    (("Variable", "variable"), ("Constant", "constant")), value="variable",
+                    thrusts, value=choice("thrust", "variable", thrusts),
                     allow_blank=False, compact=True, id="transfers-thrust"))
-                lo, hi = self._default_days(target)
-                yield from self._row("T from  d", Input(f"{lo:g}", compact=True,
+                yield from self._row("T from  d", Input(text("from", f"{lo:g}"), compact=True,
                                                          id="transfers-from"))
-                yield from self._row("T to  d", Input(f"{hi:g}", compact=True, id="transfers-to"))
-                yield from self._row("Points", Input("12", compact=True, id="transfers-points"))
+                yield from self._row("T to  d", Input(text("to", f"{hi:g}"), compact=True,
+                                                       id="transfers-to"))
+                yield from self._row("Points", Input(text("points", "12"), compact=True,
+                                                      id="transfers-points"))
                 with Horizontal(classes="transfers-buttons"):
                     yield Button("Sweep", id="transfers-go", variant="primary", compact=True)
                     yield Button("Cancel", id="transfers-stop", disabled=True, compact=True)
                 with Horizontal(classes="transfers-buttons"):
                     yield Button("Use fit", id="transfers-use-fit", disabled=True, compact=True)
                     yield Button("Use computed", id="transfers-use-computed", compact=True)
-                yield from self._row("A-L α", Input("0.1", compact=True, id="transfers-alpha"))
+                yield from self._row("A-L α", Input(text("alpha", "0.1"), compact=True,
+                                                     id="transfers-alpha"))
                 with Horizontal(classes="transfers-buttons"):
                     yield Button("Coast-linked (Auelmann-Lane)", id="transfers-al-go",
                                  compact=True)
+                yield Static("Transition region (A-L Sec. 5)", id="transfers-tr-title")
+                yield from self._row("Planet", Select(
+                    _ORIGINS, value=choice("tr-planet", "mars", _ORIGINS),  # the report's case
+                    allow_blank=False, compact=True, id="transfers-tr-planet"))
+                for wid, label, _rng, default in _TRANSITION:
+                    yield from self._row(label, Input(text(wid, default), compact=True,
+                                                      id=f"transfers-{wid}"))
+                with Horizontal(classes="transfers-buttons"):
+                    yield Button("Transition arrival", id="transfers-tr-go", compact=True)
                 yield ProgressBar(total=1, show_eta=False, id="transfers-progress")
                 yield Static("Set the case and press Sweep (ctrl+t).", id="transfers-status")
                 yield Static("", id="transfers-table")
                 yield Static("", id="transfers-al")
+                yield Static("", id="transfers-tr")
             with Vertical(id="transfers-plots"):
                 yield PlotextPlot(id="transfers-plot-J")
                 yield PlotextPlot(id="transfers-plot-path")
+            with Vertical(id="transfers-tr-plots"):
+                yield StablePlot(id="transfers-tr-plot-path")
+                yield StablePlot(id="transfers-tr-plot-H")
         yield QuietFooter()
 
     @staticmethod
@@ -254,9 +329,21 @@ class TransfersScreen(Screen):
     def _radius_shown(self) -> None:
         self.query_one("#transfers-radius").parent.display = self._value("target") == "orbit"
 
+    @on(Input.Changed)
+    @on(Select.Changed)
+    def _keep(self, event) -> None:
+        """Keep what was typed or chosen (the mission's own fields excepted)."""
+        wid = event.control.id or ""
+        if wid.startswith("transfers-") and wid not in _FROM_MISSION:
+            self._kept[wid] = event.value
+
     @on(Select.Changed, "#transfers-target")
     def _target_changed(self, event: Select.Changed) -> None:
         self._radius_shown()
+        if event.value == self._days_target:  # the opening value: keep the kept T range
+            return
+        self._days_target = event.value
+        self._kept["days-target"] = event.value
         if isinstance(event.value, str) and event.value != "orbit":
             lo, hi = self._default_days(event.value)
             self.query_one("#transfers-from", Input).value = f"{lo:g}"
@@ -292,15 +379,31 @@ class TransfersScreen(Screen):
 
     @on(Button.Pressed, "#transfers-stop")
     def action_cancel(self) -> None:
-        self._cancel.set()
-        self.say("Cancelling after the current point…")
+        if self.sweeping():
+            self._cancel.set()
+            self.say("Cancelling after the current point…")
+        if self.busy("transition"):
+            self._tr_cancel.set()
+            self._tr_seq += 1  # its result, when it comes, is dropped
+            self._tr_stopped("[b]Transition arrival cancelled[/]"
+                             + ("; the last result stays." if self._tr is not None else "."))
+
+    def action_close(self) -> None:
+        """Esc: cancel a sweep or transition under way; else back to the calculators."""
+        if self.check_action("cancel", ()):
+            self.action_cancel()
+        elif self.is_current and len(self.app.screen_stack) > 1:
+            self.dismiss()
+
+    def busy(self, group: str) -> bool:
+        return any(w.group == group and not w.is_finished for w in self.workers)
 
     def sweeping(self) -> bool:
-        return any(w.group == "transfers" and not w.is_finished for w in self.workers)
+        return self.busy("transfers")
 
     def check_action(self, action: str, parameters) -> bool | None:
         if action == "cancel":
-            return self.sweeping()
+            return self.sweeping() or (self.busy("transition") and not self._tr_cancel.is_set())
         return True
 
     @work(thread=True, exclusive=True, group="transfers")
@@ -337,7 +440,8 @@ class TransfersScreen(Screen):
     def on_sweep_finished(self, message: SweepFinished) -> None:
         if message.seq != self._seq:
             return
-        self.query_one("#transfers-stop", Button).disabled = True
+        self.query_one("#transfers-stop", Button).disabled = not (
+            self.busy("transition") and not self._tr_cancel.is_set())
         self.call_after_refresh(self.refresh_bindings)
         if message.table is None:
             self.say(f"[b]Sweep {escape(message.why)}[/]"
@@ -345,6 +449,7 @@ class TransfersScreen(Screen):
             return
         self._table, self._request = message.table, message.request
         self._al = None
+        self.remove_class("-transition")
         good = np.flatnonzero(np.asarray(self._table.converged))
         self._point = int(good[len(good) // 2]) if good.size else 0
         fit = self._table.fit
@@ -353,11 +458,13 @@ class TransfersScreen(Screen):
 
     def on_unmount(self) -> None:
         self._cancel.set()
+        self._tr_cancel.set()
 
     def action_step(self, step: int) -> None:
         if self._table is not None:
             self._point = (self._point + step) % len(self._table.T_days)
             self._al = None
+            self.remove_class("-transition")
             self._show()
 
     # --- results -------------------------------------------------------------------------
@@ -528,7 +635,97 @@ class TransfersScreen(Screen):
                 f"E_ab {res.E_ab:.5f}  h_ab {res.h_ab:.5f}  ρ_a {res.rho_a:.4f}  "
                 f"ρ_b {res.rho_b:.4f}\n[dim]units of the origin orbit: r_0, 1/n_0, μ/r_0[/]")
             self._al = (res, r0)
+        self.remove_class("-transition")
         self._draw_path()
+
+    # --- Sun-planet transition region on arrival (companion report, Section 5) -------------
+
+    def transition_inputs(self) -> dict:
+        """The transition inputs as keyword arguments of ``transition_arrival`` (ValueError
+        with a one-line reason)."""
+        names = {"tr-alpha": "alpha", "tr-K1": "K1", "tr-eta": "eta_guidance",
+                 "tr-tau": "tau_approach", "tr-alpha-final": "alpha_final"}
+        kwargs = {"planet": self._value("tr-planet")}
+        for wid, label, rng, _default in _TRANSITION:
+            try:
+                kwargs[names[wid]] = rng.parse(self._value(wid))
+            except ValueError as exc:
+                raise ValueError(f"{label.split()[0]}: {exc}") from None
+        return kwargs
+
+    @on(Button.Pressed, "#transfers-tr-go")
+    def transition(self) -> None:
+        """Integrate the arrival through the transition region (0.5-2 s: a worker)."""
+        out = self.query_one("#transfers-tr", Static)
+        try:
+            kwargs = self.transition_inputs()
+        except ValueError as exc:
+            out.update(f"[b]Refused[/]: {escape(str(exc))}")
+            return
+        self._tr_cancel.set()
+        self._tr_cancel = threading.Event()
+        self._tr_seq += 1
+        self.query_one("#transfers-progress", ProgressBar).update(total=None)
+        self.query_one("#transfers-stop", Button).disabled = False
+        out.update(f"Transition arrival at {escape(kwargs['planet'].capitalize())}, "
+                   f"α = {kwargs['alpha']:g}: integrating… (ctrl+x cancels)")
+        self._transition(self._tr_seq, kwargs)
+        self.call_after_refresh(self.refresh_bindings)
+
+    @work(thread=True, exclusive=True, group="transition")
+    def _transition(self, seq: int, kwargs: dict) -> None:
+        from lowthrust_tui.engine.transition import transition_arrival
+
+        try:
+            res = transition_arrival(**kwargs)
+        except (ValueError, ArithmeticError) as exc:  # an answer, not a traceback
+            res = str(exc)
+        if seq == self._tr_seq:
+            self.app.call_from_thread(self._show_transition, seq, res, kwargs)
+
+    def _tr_stopped(self, text: str) -> None:
+        self.query_one("#transfers-tr", Static).update(text)
+        self.query_one("#transfers-progress", ProgressBar).update(total=1, progress=0)
+        self.query_one("#transfers-stop", Button).disabled = not self.sweeping()
+        self.call_after_refresh(self.refresh_bindings)
+
+    def _show_transition(self, seq: int, res, kwargs: dict) -> None:
+        if seq != self._tr_seq:
+            return
+        if isinstance(res, str):
+            self._tr_stopped(f"[b]Transition refused[/]: {escape(res)}")
+            return
+        self._tr_stopped(transition_text(res))
+        self.query_one("#transfers-progress", ProgressBar).update(total=1, progress=1)
+        self._tr = res
+        self.add_class("-transition")
+        self._draw_transition()
+
+    def _draw_transition(self) -> None:
+        res = self._tr
+        if res is None:
+            return
+        names = ("approach ψ*=90°", "guidance β=180°", "capture law")
+        path, energy = [], []
+        phase = np.asarray(res.phase)
+        for code, label in enumerate(names):
+            part = phase == code
+            if part.any():
+                path.append(Line(label, res.xi[part], res.eta[part]))
+                energy.append(Line(label, res.tau[part], res.H[part]))
+        path += [Line("massless planet", res.xi_massless, res.eta_massless),
+                 Line("3n²x = μ/ρ²", res.locus_xi, res.locus_eta),
+                 Mark(0.0, 0.0, res.planet, marker="◉")]
+        if res.state_capture.size:
+            path.append(Mark(float(res.state_capture[0]), float(res.state_capture[1]),
+                             "capture", marker="×"))
+        energy += [Mark(res.tau_guidance, res.H_guidance, "guidance", marker="○"),
+                   Mark(res.tau_capture, res.H_capture, "capture", marker="×")]
+        draw(self.query_one("#transfers-tr-plot-path", StablePlot), path,
+             title="path, rotating frame", xlabel="ξ = x/r_i (from the Sun →)",
+             ylabel="η [r_i]", equal=True)
+        draw(self.query_one("#transfers-tr-plot-H", StablePlot), energy,
+             title="Jacobi energy (Eq. 5-2)", xlabel="τ = n t", ylabel="H [n² r_i²]")
 
     # --- into the mission ----------------------------------------------------------------
 
@@ -577,6 +774,41 @@ class TransfersScreen(Screen):
         clear = _FIT_PATHS + (() if isinstance(req.target, float)
                               else ("mission.target_radius_au",))
         self._send(values, clear)
+
+
+def transition_text(res) -> str:
+    """The transition arrival's main quantities with their units (markup)."""
+    head = (f"[b]Transition[/] {escape(res.planet)}, α = {res.alpha:g}, K₁ = {res.K1:g}, "
+            f"α_f = {res.alpha_final:g} (m = {res.mass_ratio:.4g}, r_i = {res.r_i_km:.5g} km)")
+    lines = [head]
+    if not res.converged:
+        lines.append(f"[b]stopped[/]: {escape(res.reason)}")
+    if math.isfinite(res.tau_capture):
+        lines += [
+            f"capture at τ = {res.tau_capture:.4f} (massless arrival {res.tau_massless_arrival:g},"
+            f" guidance {res.tau_guidance:.4f})",
+            f"ρ_c = {res.rho_capture_km:.6g} km ({res.rho_capture:.4e} r_i; thrust = gravity "
+            f"at {res.rho_equal_accel:.4e})",
+        ]
+        if np.size(res.state_capture) == 4:
+            xi, eta, dxi, deta = (float(v) for v in res.state_capture)
+            lines.append(f"state ξ {xi:.4e} η {eta:.4e} ξ' {dxi:.4e} η' {deta:.4e} "
+                         "[r_i, n r_i]")
+        lines.append(f"φ_c = {res.phi_capture_deg:.2f}°"
+                     + (f"  tide/gravity {res.tide_ratio_at_capture:.4g}"
+                        if math.isfinite(res.tide_ratio_at_capture) else ""))
+    if math.isfinite(res.H_guidance):
+        lines.append(f"H guidance {res.H_guidance:.4e}  H capture {res.H_capture:.4e} "
+                     "[n² r_i²]")
+    if res.converged:
+        lines += [
+            f"capture ατ = {res.capture_char_velocity:.5f} in Eq. 5-1 (two-body "
+            f"{res.capture_char_velocity_two_body:.5f}) [final circular speed]",
+            f"final orbit ρ = {res.rho_final_km:.6g} km, e = {res.final_eccentricity:.4f}; "
+            f"end τ = {res.tau_end:.4f}",
+        ]
+    lines.append("[dim]τ = n t (n the planet's mean motion); r_i its distance from the Sun[/]")
+    return "\n".join(lines)
 
 
 def _fit_ok(fit) -> bool:
