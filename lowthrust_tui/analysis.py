@@ -64,6 +64,14 @@ def _origin_target(m: dict):
     return m["departure"]["planet"], target
 
 
+def _computed_sizing(m: dict) -> dict:
+    """Constant thrust is sized at the mission's own αw [kg/kW] and d [km/s] (issue 9)."""
+    if m["heliocentric"]["thrust"] != "constant":
+        return {}
+    return {"alpha_w": float(m["powerplant"]["specific_mass_kg_per_kw"]),
+            "d": float(_efficiency_parameter(m))}
+
+
 def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool):
     """The computed (cached) curve over the range the split needs, and its T_H bounds."""
     from .computed import computed_curve
@@ -72,7 +80,7 @@ def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool):
     origin, target = _origin_target(m)
     lo = lo_fraction * T if planetocentric else T
     curve = computed_curve(origin, target, m["mission"]["heliocentric"], lo, T,
-                           thrust=m["heliocentric"]["thrust"])
+                           thrust=m["heliocentric"]["thrust"], **_computed_sizing(m))
     return curve, (max(lo, curve.T_min_days), min(T, curve.T_max_days))
 
 
@@ -150,7 +158,9 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
     planetocentric = J_D is not None or J_C is not None
     origin, target = _origin_target(m)
     kind, thrust = m["mission"]["heliocentric"], m["heliocentric"]["thrust"]
-    sized = " sized at αw = 5 kg/kW, d = 20 km/s" if thrust == "constant" else ""
+    sizing = _computed_sizing(m)
+    sized = (f" sized at α_w = {sizing['alpha_w']:g} kg/kW, d = {sizing['d']:.4g} km/s"
+             if sizing else "")
     sources["J_H"] = f"computed: {describe(origin, target, kind, thrust)}{sized}, free phase"
     for fraction in _COMPUTED_RANGES:
         try:
@@ -173,8 +183,10 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
         warnings.append(f"the optimum T_H = {split.T_H_days:.1f} d is at the shortest "
                         "converged computed trip time")
     if curve.failed:
-        warnings.append(f"computed transfer: {len(curve.failed)} trip times did not converge "
-                        f"(used {curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
+        first_T, first_why = curve.failed[0]  # e.g. "no payload at this trip time"
+        warnings.append(f"computed transfer: no answer at {len(curve.failed)} trip times "
+                        f"(at {first_T:.0f} d: {first_why.split(':')[0]}; used "
+                        f"{curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
     if kind == "flyby":
         extra["v_inf_km_s"] = float(curve.v_inf(split.T_H_days))
     return split
@@ -292,8 +304,11 @@ SPLIT_SECTIONS = ("mission", "departure", "arrival", "heliocentric")
 
 
 def _split_key(m: dict):
-    return repr([sorted((k, v) for k, v in m.get(s, {}).items() if (s, k) != ("mission", "name"))
-                 for s in SPLIT_SECTIONS])
+    key = [sorted((k, v) for k, v in m.get(s, {}).items() if (s, k) != ("mission", "name"))
+           for s in SPLIT_SECTIONS]
+    if heliocentric_source(m) == "computed":  # a constant-thrust curve depends on αw and d
+        key.append(sorted(_computed_sizing(m).items()))
+    return repr(key)
 
 
 def _cached_interplanetary(m: dict, warnings: list[str], cache: dict | None) -> dict:
@@ -349,7 +364,7 @@ def solve(mission: dict, split_cache: dict | None = None) -> Report:
     if power.get("mass_kg") is not None and power.get("power_kw") is not None:
         ratio = power["mass_kg"] / power["power_kw"]
         if abs(ratio - alpha_w) > 0.005 * alpha_w:
-            warnings.append(f"αw = {alpha_w:g} kg/kW is used; the power system's mass/power "
+            warnings.append(f"α_w = {alpha_w:g} kg/kW is used; the power system's mass/power "
                             f"is {ratio:.3g} kg/kW")
 
     a = _variation_a(m, J, T_p)
@@ -383,6 +398,7 @@ def solve(mission: dict, split_cache: dict | None = None) -> Report:
     if net is not None:
         dd = engine.given_powerplant_and_net_mass(alpha_w, J, m_w, net, d, mean=mean, **timing)
         report.variations["D"] = _system_dict(dd, VARIATION_QUANTITIES["D"], mean)
+        report.variations["D"]["m_L_kg"] = float(net)  # given: shown beside the m_0 it needs
     return report
 
 
@@ -398,12 +414,57 @@ def _am_average(m: dict, J: float, T_p: float) -> float:
 
 
 def _echo(m: dict) -> dict:
-    out = {"name": m["mission"].get("name", ""), "kind": m["mission"]["kind"]}
-    for section, values in m.items():
-        for key, value in values.items():
-            if f"{section}.{key}" not in ("mission.name", "mission.kind"):
-                out[f"{section}.{key}"] = value
-    return out
+    """The inputs as solved (defaults filled in), flat by mission-file key path
+    (``{"mission.name": ..., "powerplant.specific_mass_kg_per_kw": ...}``): one shape for
+    the JSON, CSV and Markdown exports (:mod:`lowthrust_tui.report`)."""
+    return {f"{section}.{key}": value for section, values in m.items()
+            for key, value in values.items()}
+
+
+#: the quantities :func:`sweep_variations` returns for every variation
+SWEEP_KEYS = ("C_km_s", "mu_w", "mu_L", "mu_1", "m_0_kg", "m_L_kg")
+
+
+def sweep_variations(mission: dict, path: str, values,
+                     on_point: Callable[[int], bool] | None = None) -> dict[str, dict]:
+    """Every variation's C [km/s], mu_w, mu_L, mu_1, m_0 and m_L [kg] as one field varies.
+
+    Returns ``{"trajectory": {"J": [m^2/s^3], "T_p_days": [days]}, "A": {...}, "B": ...}``,
+    arrays over ``values``, NaN where a point is infeasible or refused (inputs that
+    contradict each other), with a variation present when any point reports it. The time
+    split is solved once while only fields outside :data:`SPLIT_SECTIONS` vary.
+    ``on_point(i)`` is called after value ``i``; returning True stops (the rest stay NaN).
+    """
+    values = np.asarray(values, dtype=float)
+    section, key = path.split(".", 1)
+    nan = np.full(values.shape, np.nan)
+    out: dict[str, dict] = {"trajectory": {"J": nan.copy(), "T_p_days": nan.copy()}}
+    cache: dict = {}
+    for i, value in enumerate(values):
+        trial = {s: dict(v) for s, v in mission.items()}
+        trial.setdefault(section, {})[key] = float(value)
+        try:
+            report = solve(trial, split_cache=cache)
+        except MissionError:
+            report = None
+        if report is not None:
+            out["trajectory"]["J"][i] = report.trajectory["J"]
+            out["trajectory"]["T_p_days"][i] = report.trajectory["T_p_days"]
+            for variation, result in report.variations.items():
+                block = out.setdefault(variation, {k: nan.copy() for k in SWEEP_KEYS})
+                if result.get("feasible"):
+                    for name in SWEEP_KEYS:
+                        if result.get(name) is not None:
+                            block[name][i] = result[name]
+        if on_point is not None and on_point(i):
+            break
+    return {name: out[name] for name in ("trajectory", *VARIATION_TITLES) if name in out}
+
+
+def _sized_by_alpha_w(mission: dict) -> bool:
+    """A computed constant-thrust J_H(T_H) is sized at αw: the split then depends on it."""
+    m = _merged(mission)
+    return heliocentric_source(m) == "computed" and m["heliocentric"]["thrust"] == "constant"
 
 
 def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
@@ -411,13 +472,13 @@ def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
 
     ``path`` is a mission-file key path (e.g. ``powerplant.specific_mass_kg_per_kw`` for
     Figs. VI-3/VI-4, or ``mission.duration_days``). The time split does not depend on
-    alpha_w, so that sweep is one vectorised sizing call; other fields re-solve per value.
+    alpha_w (unless a computed constant-thrust J_H is sized at it), so that sweep is one
+    vectorised sizing call; other fields re-solve per value (:func:`sweep_variations`).
     """
     values = np.asarray(values, dtype=float)
-    section, key = path.split(".", 1)
     out = {name: np.full(values.shape, np.nan) for name in ("C_km_s", "mu_w", "mu_L", "mu_1", "J")}
     if path == "powerplant.specific_mass_kg_per_kw" and mission.get("mission", {}).get(
-            "kind", "interplanetary") != "orbit-transfer":
+            "kind", "interplanetary") != "orbit-transfer" and not _sized_by_alpha_w(mission):
         base = solve(mission)
         J, T_p = base.trajectory["J"], base.trajectory["T_p_days"]
         m = _merged(mission)
@@ -427,16 +488,9 @@ def sweep(mission: dict, path: str, values) -> dict[str, np.ndarray]:
                    mu_L=np.asarray(r.mu_L, dtype=float), mu_1=np.asarray(r.mu_1, dtype=float),
                    J=np.full(values.shape, J))
         return out
-    for i, value in enumerate(values):
-        trial = {s: dict(v) for s, v in mission.items()}
-        trial.setdefault(section, {})[key] = float(value)
-        try:
-            report = solve(trial)
-        except MissionError:
-            continue
-        A = report.variations.get("A", {})
-        if A.get("feasible"):
-            for name in ("C_km_s", "mu_w", "mu_L", "mu_1"):
-                out[name][i] = A[name]
-        out["J"][i] = report.trajectory["J"]
+    every = sweep_variations(mission, path, values)
+    out["J"] = every["trajectory"]["J"]
+    for name in ("C_km_s", "mu_w", "mu_L", "mu_1"):
+        if "A" in every:
+            out[name] = every["A"][name]
     return out

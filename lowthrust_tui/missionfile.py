@@ -137,7 +137,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
     if not isinstance(data, dict):
         raise MissionFileError(source, message="a mission must be a table of sections")
     for section, body in data.items():
-        if section not in schema.SECTIONS:
+        if section not in schema.FILE_SECTIONS:
             problems.append(_unknown_top_level(source, section, body))
             continue
         if not isinstance(body, dict):
@@ -159,7 +159,7 @@ def validate(data: dict, source: str = "<mission>") -> dict[str, dict[str, Any]]
                 given[section][key] = _check_value(field, value)
             except schema.FieldError as exc:
                 problems.append(_field_problem(source, field, value, exc.message))
-    for field in schema.FIELDS:
+    for field in schema.FILE_FIELDS:
         if field.required and field.path not in present:
             example = f" (e.g. {field.key} = {_toml_repr(field.default)})" \
                 if field.default is not None else ""
@@ -226,7 +226,7 @@ def _field_problem(source, field: schema.Field, value, message: str) -> MissionF
 
 def _suggest_key(section: str, key: str) -> str:
     hint = schema.suggest(key, [f.key for f in schema.section_fields(section)])
-    elsewhere = [f.path for f in schema.FIELDS if f.key == key]
+    elsewhere = [f.path for f in schema.FILE_FIELDS if f.key == key]
     if elsewhere and not hint:
         return f" (did you mean {elsewhere[0]!r}?)"
     if elsewhere:
@@ -238,12 +238,12 @@ def _suggest_key(section: str, key: str) -> str:
 
 def _unknown_top_level(source, name: str, body: Any) -> MissionFileError:
     if not isinstance(body, dict):
-        homes = [f.path for f in schema.FIELDS if f.key == name]
+        homes = [f.path for f in schema.FILE_FIELDS if f.key == name]
         hint = f" (did you mean {homes[0]!r}?)" if homes else ""
         return MissionFileError(source, name, body,
                                 f"keys belong in a section such as [mission]{hint}")
-    hint = schema.suggest(name, schema.SECTIONS) or \
-        "; sections are: " + ", ".join(schema.SECTIONS)
+    hint = schema.suggest(name, schema.FILE_SECTIONS) or \
+        "; sections are: " + ", ".join(schema.FILE_SECTIONS)
     return MissionFileError(source, name, message="unknown section" + hint, section=True)
 
 
@@ -252,7 +252,7 @@ def _unknown_top_level(source, name: str, body: Any) -> MissionFileError:
 def given_values(mission: dict) -> dict[str, dict[str, Any]]:
     """The part of a complete mission worth writing: required fields and non-defaults."""
     out: dict[str, dict[str, Any]] = {}
-    for field in schema.FIELDS:
+    for field in schema.FILE_FIELDS:
         if field.key not in mission.get(field.section, {}):
             continue
         value = mission[field.section][field.key]
@@ -299,20 +299,24 @@ def header_of(text: str) -> str:
     return "\n".join(lines).strip("\n")
 
 
-def save(mission: dict, path, header: str | None = None) -> None:
+def save(mission: dict, path, header: str | None = None, template: str | None = None) -> None:
     """Write a mission to ``path`` atomically (temp file + ``os.replace``).
 
-    The mission is validated first, so an invalid mission never reaches the disk. If ``path``
-    is an existing TOML file its comments and layout are kept (tomlkit): known keys are
-    updated in place, keys the mission no longer has are removed, new non-default values are
-    added. Otherwise a new file is written with ``header`` (or the old file's comment header)
-    as leading comments. The written text is re-read and must give the same mission.
+    The mission is validated first, so an invalid mission never reaches the disk. The
+    layout comes from ``template`` (the text of the file the mission came from, e.g. a
+    preset saved under a new name) or else from the existing file at ``path``: every
+    comment, blank line and section is kept byte for byte (tomlkit round trip); only values
+    that changed are rewritten (their inline comments kept), keys the mission no longer has
+    are removed and new non-default values are added to their section. With neither, a new
+    file is written with ``header`` (or the old file's comment header) as leading comments.
+    The written text is re-read and must give the same mission.
     """
     mission = validate(mission, str(path))
     target = Path(os.path.realpath(path))
-    old_text = None
-    with contextlib.suppress(OSError, UnicodeDecodeError):
-        old_text = target.read_text(encoding="utf-8")
+    old_text = template
+    if old_text is None:
+        with contextlib.suppress(OSError, UnicodeDecodeError):
+            old_text = target.read_text(encoding="utf-8")
     text = None
     if old_text is not None and header is None:
         text = _update_existing(old_text, mission)
@@ -331,33 +335,27 @@ def _update_existing(old_text: str, mission: dict) -> str | None:
         wanted = given_values(mission)
         for section in list(doc.keys()):
             body = doc[section]
-            if section not in schema.SECTIONS or not isinstance(body, dict):
-                del doc[section]
-                continue
+            if section not in schema.FILE_SECTIONS or not isinstance(body, dict):
+                continue  # the re-read below refuses it: then the file is written afresh
             for key in list(body.keys()):
                 field = schema.FIELDS_BY_PATH.get(f"{section}.{key}")
                 if field is None or key not in mission.get(section, {}):
-                    del body[key]
-                    if not body and not _has_comments(body):
-                        del doc[section]
+                    del body[key]  # the section itself stays, with its comments
                 elif _current(body[key]) != mission[section][key]:
-                    body[key] = mission[section][key]
-        for section in schema.SECTIONS:
+                    body[key] = mission[section][key]  # tomlkit keeps the inline comment
+        for section in schema.FILE_SECTIONS:
             for key, value in wanted.get(section, {}).items():
                 if section not in doc:
                     doc.add(section, tomlkit.table())
                 if key not in doc[section]:
                     doc[section][key] = value
-        text = _tidy(tomlkit.dumps(doc))
+        text = tomlkit.dumps(doc)
+        text = text if text.endswith("\n") else text + "\n"
         if validate(tomllib.loads(text)) != mission:
             return None
         return text
     except Exception:  # noqa: BLE001 - any oddity of the old layout: write afresh instead
         return None
-
-
-def _has_comments(table: Any) -> bool:
-    return "#" in (table.as_string() if hasattr(table, "as_string") else "")
 
 
 def _current(item: Any) -> Any:

@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from lowthrust_tui import analysis, missionfile, schema, session
+from lowthrust_tui import missionfile, schema, session
 from lowthrust_tui.errors import FileError, MissionError
 from lowthrust_tui.quantities import VARIATION_TITLES, VARIATIONS  # noqa: F401 (re-exported)
 
@@ -70,10 +70,25 @@ def load_mission(path: str | Path) -> dict[str, dict[str, Any]]:
         raise FileError(path, message=error.strerror or str(error)) from error
 
 
-def save_mission(mission: dict[str, dict[str, Any]], path: str | Path) -> None:
-    """Write a mission file (:func:`lowthrust_tui.missionfile.save`; keeps its comments)."""
+def presets() -> list[missionfile.Preset]:
+    """The shipped presets (name, path, title), sorted by name."""
+    return missionfile.presets()
+
+
+def read_text(path: str | Path) -> str | None:
+    """A file's text (the layout Save As keeps), or None when it can't be read."""
     try:
-        missionfile.save(mission, path)
+        return Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
+def save_mission(mission: dict[str, dict[str, Any]], path: str | Path,
+                 template: str | None = None) -> None:
+    """Write a mission file (:func:`lowthrust_tui.missionfile.save`): the layout and
+    comments of ``template`` (the text the mission came from) or of the file at ``path``."""
+    try:
+        missionfile.save(mission, path, template=template)
     except OSError as error:
         raise FileError(path, message=error.strerror or str(error)) from error
 
@@ -90,6 +105,8 @@ def solve(mission: dict[str, dict[str, Any]], split_cache: dict | None = None
     (the analysis runs :func:`~lowthrust_tui.schema.cross_check` once, itself).
     ``split_cache``: see :func:`lowthrust_tui.analysis.solve`.
     """
+    from lowthrust_tui import analysis  # numpy and the engine: off the first frame's path
+
     report = analysis.solve(mission, split_cache=split_cache)
     return report.to_dict() if hasattr(report, "to_dict") else dict(report)
 
@@ -97,7 +114,18 @@ def solve(mission: dict[str, dict[str, Any]], split_cache: dict | None = None
 def sweep(mission: dict[str, dict[str, Any]], path: str, values) -> dict[str, Any]:
     """Variation A as one field varies (:func:`lowthrust_tui.analysis.sweep`); a
     :class:`~lowthrust_tui.errors.MissionError` when the mission can't be analysed."""
+    from lowthrust_tui import analysis
+
     return analysis.sweep(mission, path, values)
+
+
+def sweep_variations(mission: dict[str, dict[str, Any]], path: str, values,
+                     on_point=None) -> dict[str, dict]:
+    """Every variation as one field varies (:func:`lowthrust_tui.analysis.sweep_variations`);
+    ``on_point(i)`` returning True stops."""
+    from lowthrust_tui import analysis
+
+    return analysis.sweep_variations(mission, path, values, on_point)
 
 
 # --------------------------------------------------------------------------------------
@@ -106,9 +134,9 @@ def sweep(mission: dict[str, dict[str, Any]], path: str, values) -> dict[str, An
 EXPORT_FORMATS = {"markdown": ".md", "csv": ".csv", "json": ".json"}
 
 
-def export_text(report: dict[str, Any], fmt: str) -> str:
-    """The results as Markdown, CSV or JSON text (:mod:`lowthrust_tui.report`)."""
+def export_text(report: dict[str, Any], fmt: str, catalog: dict | None = None) -> str:
+    """The results as Markdown, CSV or JSON text (:mod:`lowthrust_tui.report`); ``catalog``
+    describes cells the result schema does not know (a calculator's)."""
     from lowthrust_tui import report as report_module
 
-    return {"markdown": report_module.to_markdown, "csv": report_module.to_csv,
-            "json": report_module.to_json}[fmt](report)
+    return report_module.render(report, fmt, catalog)

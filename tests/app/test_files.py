@@ -169,11 +169,11 @@ async def test_export_and_copy(tmp_path):
         assert data["A"]["mu_L"] == app.report["A"]["mu_L"]
         assert app.export_to(tmp_path / "r.csv")
         assert "mu_L" in (tmp_path / "r.csv").read_text() or \
-            "μL" in (tmp_path / "r.csv").read_text()
+            "μ_L" in (tmp_path / "r.csv").read_text()
         assert app.export_to(tmp_path / "r.md")
         assert cell_text(app, "result-A-mu_L") in (tmp_path / "r.md").read_text()
         assert not app.export_to(tmp_path / "r.xls")
-        await pilot.press("ctrl+y")
+        await pilot.press("ctrl+k")
         await pilot.pause()
         assert copied and cell_text(app, "result-A-mu_L") in copied[0]
 
@@ -205,7 +205,7 @@ async def test_opens_on_the_saturn_preset_and_presets_by_name():
         assert app.mission() == {s: v for s, v in preset.items() if v}
         for widget_id, text in expected_cells(preset).items():
             assert cell_text(app, widget_id) == text, widget_id
-        assert missionfile.DEFAULT_PRESET in app.sub_title
+        assert missionfile.DEFAULT_PRESET in app.title
     named = LowThrustApp("jupiter-orbiter")
     async with named.run_test(size=SIZE) as pilot:
         await settle(pilot)

@@ -29,6 +29,7 @@ from textual.validation import ValidationResult, Validator
 from textual.widget import Widget
 from textual.widgets import Input, Label, Select, Static
 
+from lowthrust_tui.app.screens.calculators.inputs import MissionInputs
 from lowthrust_tui.app.widgets.editing import OrderedInput
 from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.header import Header
@@ -92,7 +93,7 @@ def calculator_help(cls: type[CalculatorScreen]) -> str:
     return "\n".join(lines)
 
 
-class CalculatorScreen(Screen):
+class CalculatorScreen(MissionInputs, Screen):
     """A handbook-style form on the left, live results (and plots) on the right."""
 
     NAME: ClassVar[str] = "calc"
@@ -138,19 +139,26 @@ class CalculatorScreen(Screen):
         border-title-color: $text-primary; padding: 0 1;
     }
     CalculatorScreen #calc-results.-stale { border: round $warning; opacity: 70%; }
-    CalculatorScreen #calc-grid { height: auto; grid-rows: 1; grid-gutter: 0 1; }
+    CalculatorScreen #calc-grid { height: auto; grid-rows: 1; grid-gutter: 0 2; }
     CalculatorScreen .calc-head { text-style: bold; color: $text-primary; }
     CalculatorScreen .calc-heading { text-style: bold; color: $text-secondary; }
     CalculatorScreen .calc-sym { color: $text-accent; }
     CalculatorScreen .calc-cell { width: 100%; height: 1; text-align: right; }
-    CalculatorScreen .calc-unitcell { color: $text-muted; }
+    CalculatorScreen .calc-unitcell { color: $text-muted; text-wrap: nowrap;
+                                      text-overflow: ellipsis; }
+    CalculatorScreen .calc-unitcell.-remark { color: $text-warning; }
     CalculatorScreen .calc-source { color: $text-muted; height: auto; margin-top: 1; }
-    CalculatorScreen .calc-plot { height: 1fr; min-height: 12; }
-    /* under 100 columns the results would be cut off beside the form: stack them */
-    CalculatorScreen.-narrow #calc-body { layout: vertical; }
-    CalculatorScreen.-narrow #calc-form { width: 100%; height: 2fr; }
-    CalculatorScreen.-narrow #calc-right { height: 3fr; }
-    CalculatorScreen.-narrow .calc-plot { min-height: 8; }
+    CalculatorScreen .calc-plot { height: 1fr; min-height: 12; padding: 0 0 0 1; }
+    /* under 100 columns the results would be cut off beside the form: stack the form,
+       the results and the plot in one scrolling column (Tab reaches each, and scrolls) */
+    CalculatorScreen.-narrow #calc-body { layout: vertical; overflow-y: auto; }
+    CalculatorScreen.-narrow #calc-form { width: 100%; height: auto; }
+    CalculatorScreen.-narrow .calc-field { margin-bottom: 0; }
+    CalculatorScreen.-narrow .calc-source { display: none; }  /* in the F1 help */
+    CalculatorScreen.-narrow #calc-right { height: auto; }
+    CalculatorScreen.-narrow #calc-results { max-height: 1000; }
+    CalculatorScreen.-narrow .calc-plot { height: 20; }
+    CalculatorScreen .calc-plot:focus { background: $boost; }
     """
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-wide")]
 
@@ -169,7 +177,8 @@ class CalculatorScreen(Screen):
             raise UsageError(f"unknown parameter(s) for {self.NAME}: {', '.join(sorted(unknown))}")
         self.values: dict[str, Any] = {p.key: p.default for p in self.PARAMS}
         self.errors: dict[str, str] = {}
-        for key, value in values.items():
+        # kept from an earlier visit or held by the mission (.inputs), then the arguments
+        for key, value in {**self._remembered(self._params), **values}.items():
             self._set_initial(self._params[key], value)
         self.result: CalcResult | None = None
         self._computing: dict[str, Any] | None = None
@@ -229,7 +238,9 @@ class CalculatorScreen(Screen):
                 if self.PLOT:
                     from lowthrust_tui.app.widgets.plot import StablePlot
 
-                    yield StablePlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
+                    plot = StablePlot(id=f"calc-{self.NAME}-chart", classes="calc-plot")
+                    plot.can_focus = True  # Tab reaches it (and scrolls it into sight)
+                    yield plot
                 yield from self.compose_extra()
         yield QuietFooter()
 
@@ -273,7 +284,8 @@ class CalculatorScreen(Screen):
             cells.append(Label(row.label))
             for column, _ in self.COLUMNS:
                 cells.append(Label("", id=self.cell_id(row.key, column), classes="calc-cell"))
-            cells.append(Label(row.unit, classes="calc-unitcell"))
+            cells.append(Label(row.unit, id=f"calc-{self.NAME}-unit-{row.key}",
+                               classes="calc-unitcell"))
         return cells
 
     def compose_extra(self) -> ComposeResult:
@@ -286,13 +298,19 @@ class CalculatorScreen(Screen):
         grid = self.query_one("#calc-grid", Grid)
         n_cols = len(self.COLUMNS)
         grid.styles.grid_size_columns = n_cols + 3
-        widths = ([str(self.SYMBOL_WIDTH), str(self.LABEL_WIDTH)]
-                  + [str(self.COLUMN_WIDTH)] * n_cols + [str(self.UNIT_WIDTH)])
+        # a label column as wide as the longest label, the numbers in their own columns
+        # (2 cells apart), then the unit and any remark on the value in the rest
+        rows = [q for q in self.QUANTITIES if isinstance(q, Quantity)]
+        label = max([self.LABEL_WIDTH, len("Quantity"), *(len(q.label) for q in rows)])
+        symbol = max([self.SYMBOL_WIDTH - 1, *(len(q.symbol) for q in rows)])
+        column = max([self.COLUMN_WIDTH, *(len(t) for _, t in self.COLUMNS)])
+        widths = [str(symbol), str(label)] + [str(column)] * n_cols + ["1fr"]
         grid.styles.grid_columns = " ".join(widths)
         self.sub_title = self.TITLE_TEXT
         for key in self.errors:  # constructor values out of range: mark them at once
             widget = self.query_one("#" + self.input_id(key), Input)
             widget.validate(widget.value)
+        self._watch_mission()
         self.recompute()
 
     # ------------------------------------------------------------------ editing
@@ -308,6 +326,7 @@ class CalculatorScreen(Screen):
             self.errors[param.key] = str(error)
         else:
             self.errors.pop(param.key, None)
+        self._edited(param.key, event.value, param.key not in self.errors)
         self.recompute()
 
     @on(Select.Changed)
@@ -317,6 +336,7 @@ class CalculatorScreen(Screen):
             return
         event.stop()
         self.values[param.key] = event.value
+        self._edited(param.key, event.value, True)
         self.recompute()
 
     def on_descendant_focus(self, event) -> None:
@@ -327,9 +347,24 @@ class CalculatorScreen(Screen):
             if not param.is_choice:
                 text += f"\nAllowed: {param.range_text()}"
             self.query_one(f"#calc-{self.NAME}-help", Static).update(text)
+            self._entered = (widget_id, getattr(event.widget, "value", None))
+
+    def _revertable(self) -> Input | None:
+        """The focused input when its text differs from what it held on arrival (Esc)."""
+        focused = self.focused
+        entered = getattr(self, "_entered", None)
+        if isinstance(focused, Input) and entered and entered[0] == focused.id \
+                and focused.value != entered[1]:
+            return focused
+        return None
 
     def action_close(self) -> None:
-        """Esc: cancel a computation under way; else back to where it was opened from."""
+        """Esc: put back the text a cell held on arrival when it was edited; else cancel a
+        computation under way; else back to where it was opened from."""
+        cell = self._revertable()
+        if cell is not None:
+            cell.value = self._entered[1]
+            return
         if self._computing is not None:
             self.cancel_computing()
             return
@@ -343,8 +378,9 @@ class CalculatorScreen(Screen):
         self.query_one("#calc-results").border_title = "Results (cancelled: edit to recompute)"
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action == "close":  # only when pushed or while computing
-            return len(self.app.screen_stack) > 1 or self._computing is not None
+        if action == "close":  # only when pushed, while computing, or to revert a cell
+            return len(self.app.screen_stack) > 1 or self._computing is not None \
+                or self._revertable() is not None
         return True
 
     # ------------------------------------------------------------------ computing
@@ -414,6 +450,13 @@ class CalculatorScreen(Screen):
                 if str(cell.content) != text:
                     # the grid fixes the cell's size: repaint it without a layout pass
                     cell.update(text, layout=False)
+            # a remark on the value (why it is n/a, what its sign means) beside its unit
+            remark = result.cells.get(f"remark-{row.key}")
+            unit = self.query_one(f"#calc-{self.NAME}-unit-{row.key}", Label)
+            text = row.unit + (f"  {remark}" if remark and row.unit else remark or "")
+            if str(unit.content) != text:
+                unit.update(text)
+                unit.set_class(bool(remark), "-remark")
         message = self.query_one(f"#calc-{self.NAME}-message", Static)
         message.update("\n".join(result.notes))
         results = self.query_one("#calc-results")
@@ -424,7 +467,8 @@ class CalculatorScreen(Screen):
     def draw_plots(self, result: CalcResult) -> None:
         """Redraw the plot from ``result.plot``: a dict with ``x`` (or ``xs`` {label: x}),
         ``series`` {label: y}, optional ``point`` (x, y) marked "current", ``title``,
-        ``xlabel``, ``ylabel``, ``xlog``, ``ylog``; or ``None`` (nothing to plot)."""
+        ``xlabel``, ``ylabel``, ``xlog``, ``ylog``, ``equal`` (a path: the same scale on
+        both axes), ``ylim`` (a fixed y range); or ``None`` (nothing to plot)."""
         if not self.PLOT:
             return
         from textual_plotext import PlotextPlot
@@ -442,8 +486,33 @@ class CalculatorScreen(Screen):
             items.append(Mark(point[0], point[1], "current"))
         draw(plot, items, title=data.get("title", ""), xlabel=data.get("xlabel", ""),
              ylabel=data.get("ylabel", ""), xlog=data.get("xlog", False),
-             ylog=data.get("ylog", False))
+             ylog=data.get("ylog", False), equal=data.get("equal", False),
+             ylim=data.get("ylim"))
 
     def cell_text(self, quantity: str, column: str | None = None) -> str:
         """The text shown in a result cell (for tests and copying)."""
         return str(self.query_one("#" + self.cell_id(quantity, column), Label).content)
+
+    def export_report(self) -> tuple[dict, dict] | None:
+        """This calculator's inputs and results in the report layout of
+        :mod:`lowthrust_tui.report` with a catalog of their labels: what copy (ctrl+k) and
+        export (ctrl+r) write on this screen. None before the first result."""
+        from lowthrust_tui.quantities import Quantity as Described
+
+        if self.result is None:
+            return None
+        report: dict[str, Any] = {"mission": {"calculator": self.TITLE_TEXT, **self.values}}
+        catalog = {("mission", p.key): Described(p.key, p.symbol, p.label, p.unit)
+                   for p in self.PARAMS}
+        for column, title in self.COLUMNS:
+            body: dict[str, Any] = {"title": title if len(self.COLUMNS) > 1 else "Results"}
+            for q in self.QUANTITIES:
+                value = None if isinstance(q, Heading) else self.result.cells.get(
+                    self._cell_key(q.key, column))
+                if value is not None:
+                    body[q.key] = value
+                    catalog[(column, q.key)] = Described(q.key, q.symbol, q.label, q.unit,
+                                                         f".{q.digits}g")
+            report[column] = body
+        report["warnings"] = list(self.result.notes)
+        return report, catalog

@@ -1,5 +1,5 @@
 """Capture-guidance calculator (Auelmann & Lane, Section 4.2-4.3): the terminal steering law
-(4-14) with its constraint (4-10) flown from the capture conditions (ρc, φc) to the circular
+(4-14) with its constraint (4-10) flown from the capture conditions (ρ_c, φ_c) to the circular
 orbit, beside pure negative-tangential thrust from the same point; the capture path plotted.
 
 The integrations run in a worker thread.
@@ -67,5 +67,5 @@ class CaptureScreen(CalculatorScreen):
             series[name] = getattr(trace, yf)
             xs[name] = getattr(trace, xf)
         plot = {"x": None, "xs": xs, "series": series, "xlabel": xl, "ylabel": yl,
-                "title": f"Capture: {label}"}
+                "title": f"Capture: {label}", "equal": values["plot_y"] == "path"}
         return CalcResult(cells=cells, notes=notes, plot=plot)
