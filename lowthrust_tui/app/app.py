@@ -528,6 +528,11 @@ class LowThrustApp(App):
     # --- screens -----------------------------------------------------------------------
 
     def action_show_screen(self, name: str) -> None:
+        if isinstance(self.screen, CommandPalette):
+            # the palette is modal: once mounted, Textual's binding chain holds the view keys
+            # until it closes; before, a switch made it read its calling screen from the new
+            # view's one-screen stack (``screen_stack[-2]``: IndexError, issue 11)
+            return
         if self.current_mode != name:
             self._switching_to = name
             try:

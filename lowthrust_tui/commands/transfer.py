@@ -5,7 +5,10 @@
     lowthrust transfer --from earth --to mars --kind rendezvous --days 150:400:10
                        [--thrust variable|constant] [--phase-deg 40] [--json | --csv | --toml]
 
-``--days`` takes START:STOP:STEP (STOP included), a comma list or one value [days]. Prints
+``--days`` takes START:STOP:STEP (STOP included), a comma list or one value [days], each
+5-40000 days and at most :data:`MAX_POINTS` of them (a solve is 0.1-0.2 s of CPU; 400 points
+to 100 AU took 83 s); ``--progress`` reports each point on stderr. Every option is checked
+before any solve (exit 2, one line naming its range). Prints
 per trip time J [m²/s³], the powered time T_HP [days], the departure phase and the transfer
 angle [deg], the arrival V∞ [km/s], the forward-integration miss [km, m/s], and the
 Table IV-1 power-law fit of the sweep (with the table's own J beside it where it has the
@@ -24,7 +27,10 @@ import sys
 from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.quantities import format_value, json_safe
 
-MAX_POINTS = 400
+#: most trip times per run (200 points to 100 AU: about 40 s of CPU)
+MAX_POINTS = 200
+#: the departure phase [deg] accepted by ``--phase-deg``
+PHASE_RANGE_DEG = (-360.0, 360.0)
 
 
 InputError = UsageError  #: the one error family's usage error, under this command's name
@@ -49,6 +55,8 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                    help="departure phase, target minus spacecraft [deg] (default: optimum)")
     p.add_argument("--alpha-w", default="5", help="constant thrust: alpha_w [kg/kW]")
     p.add_argument("--d", default="20", help="constant thrust: efficiency parameter d [km/s]")
+    p.add_argument("--progress", action="store_true",
+                   help="report each trip time solved on stderr (for long sweeps)")
     out = p.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="one JSON object")
     out.add_argument("--csv", action="store_true", help="one CSV row per trip time")
@@ -78,7 +86,11 @@ def parse_days(text: str) -> list[float]:
         start, stop, step = (_number("--days", part) for part in parts)
         if step <= 0 or stop < start:
             raise InputError(f"--days needs STOP >= START and STEP > 0, got {text!r}")
-        n = int(math.floor((stop - start) / step + 1e-9)) + 1
+        count = (stop - start) / step
+        if not count < MAX_POINTS:  # also a count that overflows to inf
+            raise InputError(f"--days gives {_count_text(count + 1)} trip times; "
+                             f"at most {MAX_POINTS}")
+        n = int(math.floor(count + 1e-9)) + 1
         if n > MAX_POINTS:
             raise InputError(f"--days gives {n} trip times; at most {MAX_POINTS}")
         return [start + i * step for i in range(n)]
@@ -90,23 +102,68 @@ def parse_days(text: str) -> list[float]:
     return values
 
 
+def _count_text(count: float) -> str:
+    return f"{int(count)}" if count < 1e15 else f"{count:.3g}"
+
+
+def _ranged(name: str, text: str, field_path: str) -> float:
+    """A number inside the schema field's range (the mission file's own), else InputError."""
+    from lowthrust_tui import schema
+
+    value = _number(name, text)
+    f = schema.FIELDS_BY_PATH[field_path]
+    if not f.minimum <= value <= f.maximum:
+        raise InputError(f"{name} must be between {f.minimum:g} and {f.maximum:g} {f.unit}, "
+                         f"got {value:g}")
+    return value
+
+
+def validate(args) -> dict:
+    """Every option of ``transfer`` checked before any solve; the solve's keyword arguments.
+    Raises :class:`UsageError` (or ValueError from the engine's own checks) naming the range."""
+    from lowthrust_tui.engine import transfers as tr
+
+    tr.resolve_radius_au(args.origin)
+    tr.resolve_radius_au(args.target)
+    kind, thrust = tr._check_kind_thrust(args.kind, args.thrust)
+    days = [tr._check_days(T) for T in parse_days(args.days)]
+    phase = None
+    if args.phase_deg is not None:
+        phase = _number("--phase-deg", args.phase_deg)
+        low, high = PHASE_RANGE_DEG
+        if not low <= phase <= high:
+            raise InputError(f"--phase-deg must be between {low:g} and {high:g} deg, "
+                             f"got {phase:g}")
+    return {"days": days, "kind": kind, "thrust": thrust, "phase_deg": phase,
+            "alpha_w": _ranged("--alpha-w", args.alpha_w, "powerplant.specific_mass_kg_per_kw"),
+            "d": _ranged("--d", args.d, "thruster.efficiency_parameter_km_s")}
+
+
+def _progress(i: int, n: int) -> None:
+    print(f"lowthrust transfer: {i}/{n} trip times", file=sys.stderr, flush=True)
+
+
 def _compute(args):
     from lowthrust_tui.engine import transfers as tr
     from lowthrust_tui.engine.heliocentric import heliocentric_fits, heliocentric_requirement
 
-    days = parse_days(args.days)
-    alpha_w = _number("--alpha-w", args.alpha_w)
-    d = _number("--d", args.d)
-    if args.phase_deg is None:
-        table = tr.heliocentric_table(args.origin, args.target, args.kind, days,
-                                      thrust=args.thrust, alpha_w=alpha_w, d=d)
+    v = validate(args)
+    days, alpha_w, d = v["days"], v["alpha_w"], v["d"]
+    progress = _progress if getattr(args, "progress", False) else None
+    if v["phase_deg"] is None:
+        extra = {"progress": progress} if progress is not None else {}
+        table = tr.heliocentric_table(args.origin, args.target, v["kind"], days,
+                                      thrust=v["thrust"], alpha_w=alpha_w, d=d, **extra)
         rows, fit = table.rows(), table.fit
         r0, r1, kind, thrust = table.r0_au, table.r1_au, table.kind, table.thrust
     else:
-        phase = _number("--phase-deg", args.phase_deg)
-        results = [tr.min_J_transfer(args.origin, args.target, T, kind=args.kind,
-                                     thrust=args.thrust, phase_deg=phase, alpha_w=alpha_w, d=d)
-                   for T in days]
+        results = []
+        for i, T in enumerate(days):
+            results.append(tr.min_J_transfer(args.origin, args.target, T, kind=v["kind"],
+                                             thrust=v["thrust"], phase_deg=v["phase_deg"],
+                                             alpha_w=alpha_w, d=d))
+            if progress is not None:
+                progress(i + 1, len(days))
         keys = ("T_days", "J", "T_powered_days", "v_inf_km_s", "phase_deg",
                 "transfer_angle_deg", "miss_km", "miss_m_s", "converged", "reason")
         rows = [{k: getattr(r, k) for k in keys} for r in results]

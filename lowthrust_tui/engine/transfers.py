@@ -166,7 +166,7 @@ def resolve_radius_au(body) -> float:
             raise ValueError(
                 f"body must be a planet name or a radius in AU, got {body!r}") from None
     if not math.isfinite(value) or not 0.05 <= value <= 200.0:
-        raise ValueError(f"orbit radius must be between 0.05 and 200 AU, got {value!r}")
+        raise ValueError(f"orbit radius must be between 0.05 and 200 AU, got {value:g}")
     return value
 
 
@@ -186,7 +186,7 @@ def _check_days(T_days) -> float:
     except (TypeError, ValueError):
         raise ValueError(f"trip time must be a number of days, got {T_days!r}") from None
     if not math.isfinite(T) or not 5.0 <= T <= 40000.0:
-        raise ValueError(f"trip time must be between 5 and 40000 days, got {T_days!r}")
+        raise ValueError(f"trip time must be between 5 and 40000 days, got {T:g}")
     return T
 
 

@@ -430,3 +430,154 @@ def test_extrapolated_thruster_mass_fit_never_goes_negative(tmp_path):
     for block in analysis.solve(missionfile.load(path)).to_dict().values():
         if isinstance(block, dict) and block.get("feasible"):
             assert block["mu_L"] + block["mu_w"] <= block["mu_1"] * (1 + 1e-12)
+
+
+# --- issue 11 round 3: `transfer` / `constants` arguments and the palette burst ------------
+
+@pytest.mark.parametrize("argv", [["--to", "1e308", "--days", "300"],
+                                  ["--to", "mars", "--days", "1e308"],
+                                  ["--to", "mars", "--days", "100,1e308"]])
+def test_transfer_range_errors_print_plain_numbers(capsys, argv):
+    """A range error printed `got np.float64(1e+308)`: numbers read as numbers."""
+    assert main(["transfer", *argv]) == 2
+    err = one_line_error(capsys)
+    assert "np." not in err and "float64" not in err and "1e+308" in err, err
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--alpha-w", "-1"], "--alpha-w must be between 0.1 and 1000 kg/kW"),
+    (["--alpha-w", "1e9"], "--alpha-w must be between 0.1 and 1000 kg/kW"),
+    (["--d", "-3"], "--d must be between 0 and 200 km/s"),
+    (["--d", "1e6"], "--d must be between 0 and 200 km/s"),
+    (["--phase-deg", "inf"], "--phase-deg must be finite"),
+    (["--phase-deg", "1e9"], "--phase-deg must be between -360 and 360 deg"),
+    (["--kind", "orbit"], "kind must be 'rendezvous' or 'flyby'"),
+    (["--thrust", "pulsed"], "thrust must be 'variable' or 'constant'"),
+    (["--from", "pluto2"], "unknown body"),
+    (["--days", "300,2"], "trip time must be between 5 and 40000 days, got 2"),
+])
+def test_transfer_refuses_every_bad_option_before_any_solve(monkeypatch, capsys, argv, words):
+    """`--alpha-w -1` was refused only after a 2-s solve: each option is checked first."""
+    from lowthrust_tui.engine import transfers as tr
+
+    def no_solve(*args, **kwargs):
+        raise AssertionError("solved before the options were checked")
+
+    monkeypatch.setattr(tr, "heliocentric_table", no_solve)
+    monkeypatch.setattr(tr, "min_J_transfer", no_solve)
+    base = {"--to": "mars", "--days": "300", "--thrust": "constant"}
+    base.update(dict(zip(argv[::2], argv[1::2], strict=True)))
+    assert main(["transfer", *[x for kv in base.items() for x in kv]]) == 2
+    assert words in one_line_error(capsys)
+
+
+@pytest.mark.parametrize("value", ["-1", "20", "nan", "x"])
+def test_constants_refuses_its_bad_option_before_any_integration(monkeypatch, capsys, value):
+    import lowthrust_tui.engine as engine
+
+    def no_solve(*args, **kwargs):
+        raise AssertionError("integrated before the option was checked")
+
+    monkeypatch.setattr(engine, "spiral_constants_report", no_solve)
+    monkeypatch.setattr(engine, "melbourne_gamma_fit", no_solve)
+    assert main(["constants", "--vc-over-c", value]) == 2
+    assert "--vc-over-c must be a number in [0, 20)" in one_line_error(capsys)
+
+
+@pytest.mark.parametrize("days, n", [("5:40000:1", 39996), ("10:2010:10", 201),
+                                     (",".join(["300"] * 201), 201), ("5:40000:5e-324", "inf")])
+def test_transfer_refuses_more_than_200_trip_times_before_any_solve(monkeypatch, capsys,
+                                                                   days, n):
+    """400 points to 100 AU took 83 s of CPU: at most 200 trip times per run."""
+    from lowthrust_tui.engine import transfers as tr
+
+    monkeypatch.setattr(tr, "heliocentric_table", None)  # any solve would raise TypeError
+    assert main(["transfer", "--to", "100", "--days", days]) == 2
+    assert f"--days gives {n} trip times; at most 200" in one_line_error(capsys)
+
+
+@pytest.mark.parametrize("phase", [[], ["--phase-deg", "40"]])
+def test_transfer_progress_only_when_asked(monkeypatch, capsys, phase):
+    """A long sweep is allowed; it reports progress on stderr only with --progress."""
+    from .conftest import REAL_SOLVER
+
+    if not REAL_SOLVER:
+        from .test_fuzz_cli import fast_solves
+
+        fast_solves.__wrapped__(monkeypatch)
+    argv = ["transfer", "--to", "mars", "--days", "300,310,320", "--json", *phase]
+    assert main(argv) == 0
+    assert capsys.readouterr().err == ""
+    assert main([*argv, "--progress"]) == 0
+    err = capsys.readouterr().err
+    assert err.splitlines() == [f"lowthrust transfer: {i}/3 trip times" for i in (1, 2, 3)]
+
+
+@pytest.mark.parametrize("keys", [["ctrl+p", "f6"], ["f6", "ctrl+p"], ["ctrl+p", "f7", "f5"],
+                                  ["f8", "ctrl+p", "f10"], ["ctrl+p", "f5", "ctrl+p", "f6"],
+                                  ["f7", "ctrl+p", "f6", "ctrl+p"]])
+def test_palette_and_a_mode_key_in_one_burst_do_not_crash(keys):
+    """Found by the app fuzz: ctrl+p with a mode key in the same burst crashed the app with
+    IndexError in CommandPalette._on_mount (``screen_stack[-2]`` of a one-screen stack)."""
+    pytest.importorskip("textual")
+    import asyncio
+
+    from textual.command import CommandPalette
+
+    from lowthrust_tui.app import LowThrustApp
+
+    from .test_fuzz_app import SIZE, _send_burst
+
+    async def run():
+        app = LowThrustApp(SATURN)
+        async with app.run_test(size=SIZE) as pilot:
+            await pilot.pause()
+            _send_burst(app, keys)
+            for _ in range(8):
+                await pilot.pause()
+            assert app.is_running
+            # every palette left open sits on top of a screen of its own mode
+            for stack in app._screen_stacks.values():
+                for i, screen in enumerate(stack):
+                    if isinstance(screen, CommandPalette):
+                        assert i >= 1 and screen.is_mounted
+            assert app.return_code is None
+
+    asyncio.run(run())
+
+
+@pytest.mark.parametrize("steps, mode", [
+    (["palette", "plots"], "sizing"), (["palette", "tables", "sizing"], "sizing"),
+    (["palette", "plots", "palette", "tables"], "sizing"),
+    (["plots", "palette", "tables"], "plots")])
+def test_palette_and_a_view_switch_in_one_turn_do_not_crash(steps, mode):
+    """The same race made certain: the palette is pushed and the view switched in one turn
+    of the event loop, before the palette mounts (the burst above hits it by timing)."""
+    pytest.importorskip("textual")
+    import asyncio
+
+    from textual.command import CommandPalette
+
+    from lowthrust_tui.app import LowThrustApp
+
+    from .test_fuzz_app import SIZE
+
+    async def run():
+        app = LowThrustApp(SATURN)
+        async with app.run_test(size=SIZE) as pilot:
+            await pilot.pause()
+            for step in steps:
+                if step == "palette":
+                    app.action_command_palette()
+                else:
+                    app.action_show_screen(step)
+            for _ in range(8):
+                await pilot.pause()
+            assert app.is_running and app.return_code is None
+            # the view keys wait while the palette is open, as Textual's modal binding
+            # chain makes them once it has mounted; the palette sits on the view it opened on
+            assert app.current_mode == mode
+            assert isinstance(app.screen, CommandPalette) and app.screen.is_mounted
+            assert len(app.screen_stack) == 2
+
+    asyncio.run(run())
