@@ -12,6 +12,7 @@ import collections
 import contextlib
 import io
 import os
+import re
 import resource
 import subprocess
 import sys
@@ -64,13 +65,17 @@ class Run:
     def problems(self) -> list[str]:
         """What breaks the rule, in words (empty when the run is good)."""
         bad = []
+        err = self.err
+        if "--progress" in self.argv:  # the progress lines asked for (``transfer``)
+            err = "".join(line for line in err.splitlines(keepends=True)
+                          if not re.fullmatch(r"lowthrust \w+: \d+/\d+ trip times\n", line))
         if self.code not in (0, 2):
             bad.append(f"exit status {self.code}")
-        if "Traceback" in self.err:
+        if "Traceback" in err:
             bad.append("a traceback on stderr")
-        if self.code == 2 and self.err.count("\n") != 1:
-            bad.append(f"{self.err.count(chr(10))} lines on stderr for exit 2")
-        if self.code == 0 and self.err:
+        if self.code == 2 and err.count("\n") != 1:
+            bad.append(f"{err.count(chr(10))} lines on stderr for exit 2")
+        if self.code == 0 and err:
             bad.append("stderr on exit 0")
         if self.seconds > MAX_SECONDS:
             bad.append(f"{self.seconds:.1f} s of CPU")
