@@ -106,7 +106,7 @@ async def test_mission_inputs_of_a_calculator_are_saved_in_the_mission_file(tmp_
         screen.query_one("#calc-approach-planet", Select).value = "saturn"
         screen.query_one("#calc-approach-plot_x", Select).value = "alpha_2"  # a view choice
         await settle(pilot)
-        assert app.values["approach.E1"] == 0.25 and app.dirty and "●" in app.sub_title
+        assert app.values["approach.E1"] == 0.25 and app.dirty and "●" in app.title
         await pilot.press("ctrl+s")
         await settle(pilot)
         assert not app.dirty

@@ -114,7 +114,7 @@ async def test_open_takes_a_preset_name_and_lists_presets_when_not_found():
         jupiter = missionfile.load(missionfile.preset_path("jupiter-orbiter"))
         assert app.values["mission.target"] == "jupiter" == jupiter["mission"]["target"]
         assert app.path is None and app.preset_name == "jupiter-orbiter"
-        assert "jupiter-orbiter (preset" in app.sub_title
+        assert "jupiter-orbiter (preset" in app.title
 
 
 @pilot_test

@@ -42,6 +42,10 @@ async def test_at_80x24_every_name_is_whole_and_every_unit_shows():
             assert "…" not in line[:row.columns.value_x], (f.path, line)
             if f.unit:
                 assert f.unit in line, (f.path, line)
+            # the row lies whole inside its section (a section of fixed height cut rows off)
+            section = app.screen.query_one(f"#section-{f.section}")
+            assert row.region.height >= 1
+            assert section.region.contains_region(row.region), f.path
             cell = app.screen.query_one(f"#{f.widget_id}")
             assert cell.styles.width.value >= 12, f.path
             # the cell sits in the value column, inside the form

@@ -234,7 +234,6 @@ class FieldRow(Widget):
     """
 
     DEFAULT_CSS = """
-    .form-section { height: auto; }
     FieldRow { height: 1; width: 100%; }
     FieldRow > CellInput, FieldRow > CellSelect { height: 1; }
     """
@@ -302,6 +301,10 @@ class FieldRow(Widget):
 
 class MissionForm(VerticalScroll, can_focus=False):
     """Every schema section with its rows, in schema order."""
+
+    DEFAULT_CSS = """
+    MissionForm .form-section { height: auto; }
+    """
 
     def __init__(self, values: dict[str, Any], width: int = 80, help: bool = False,
                  **kwargs) -> None:
