@@ -86,7 +86,7 @@ async def test_export_onto_an_existing_file_asks(tmp_path):
         await pilot.pause()
         await pilot.click("#confirm-yes")
         await settle(pilot)
-        assert "μL" in target.read_text() or "mu_L" in target.read_text()
+        assert "μ_L" in target.read_text() or "mu_L" in target.read_text()
         assert not isinstance(app.screen, PathDialog)
         # a new file is written without a question
         dialog = await _dialog(pilot, "ctrl+r")
