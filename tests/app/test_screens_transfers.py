@@ -374,7 +374,14 @@ async def test_transfers_inputs_are_kept_across_visits(cache):
                  "thrust": "constant", "tr-planet": "jupiter", "tr-alpha": "0.3",
                  "tr-K1": "25", "tr-eta": "oops", "tr-tau": "0.7", "tr-alpha-final": "0.02"}
         await set_inputs(pilot, **typed)
-        app.screen.set_focus(None)
+        cell = first.query_one("#transfers-points", Input)
+        cell.focus()
+        await pilot.pause()
+        await pilot.press("end", "9")
+        assert cell.value == "79"
+        await pilot.press("escape")  # Esc first puts back the edited cell
+        await pilot.pause()
+        assert cell.value == "7" and app.screen is first
         await pilot.press("escape")  # back to the hub: the screen is gone
         await pilot.pause()
         assert not isinstance(app.screen, TransfersScreen)

@@ -388,8 +388,17 @@ class TransfersScreen(Screen):
             self._tr_stopped("[b]Transition arrival cancelled[/]"
                              + ("; the last result stays." if self._tr is not None else "."))
 
+    def on_descendant_focus(self, event) -> None:
+        if isinstance(event.widget, Input):  # what Esc puts back (as the calculators do)
+            self._entered = (event.widget, event.widget.value)
+
     def action_close(self) -> None:
-        """Esc: cancel a sweep or transition under way; else back to the calculators."""
+        """Esc: put back the text a cell held on arrival when it was edited; else cancel a
+        sweep or transition under way; else back to the calculators."""
+        cell, text = getattr(self, "_entered", (None, None))
+        if cell is not None and self.app.focused is cell and cell.value != text:
+            cell.value = text
+            return
         if self.check_action("cancel", ()):
             self.action_cancel()
         elif self.is_current and len(self.app.screen_stack) > 1:
