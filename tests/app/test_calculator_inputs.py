@@ -30,9 +30,10 @@ async def test_spirals_keep_their_inputs_across_visits_and_views():
         assert field.value == "30"  # the default
         field.focus()
         field.value = ""
-        await pilot.press("6", "0")
+        await pilot.press("6", "0", "enter")  # Enter commits: Esc then goes back
         screen.query_one("#calc-spirals-planet", Select).value = "mars"
         await settle(pilot)
+        shown = screen.cell_text("J", "melbourne")
         shown = screen.cell_text("J", "melbourne")
         await pilot.press("escape")  # back to the hub
         await pilot.pause()
@@ -48,7 +49,7 @@ async def test_spirals_keep_their_inputs_across_visits_and_views():
         bad = again.query_one("#calc-spirals-C", Input)
         bad.focus()
         bad.value = ""
-        await pilot.press("x")
+        await pilot.press("x", "enter")
         await settle(pilot)
         await pilot.press("escape")
         await pilot.pause()
@@ -77,7 +78,9 @@ async def test_every_calculator_keeps_an_edited_number():
             param = next(p for p in screen.PARAMS if not p.is_choice)
             field = screen.query_one(f"#calc-{screen.NAME}-{param.key}", Input)
             typed = f"{param.parse(field.value) * 1.5:g}" if field.value else "1"
+            field.focus()
             field.value = typed
+            await pilot.press("enter")  # committed, so Esc goes back and keeps it
             await settle(pilot)
             await pilot.press("escape")
             await pilot.pause()

@@ -349,6 +349,12 @@ class CalculatorScreen(MissionInputs, Screen):
             self.query_one(f"#calc-{self.NAME}-help", Static).update(text)
             self._entered = (widget_id, getattr(event.widget, "value", None))
 
+    @on(Input.Submitted)
+    def _committed(self, event: Input.Submitted) -> None:
+        """Enter commits the cell: Esc then goes back instead of putting the old text back."""
+        if event.input.id in self._by_widget_id:
+            self._entered = (event.input.id, event.input.value)
+
     def _revertable(self) -> Input | None:
         """The focused input when its text differs from what it held on arrival (Esc)."""
         focused = self.focused
