@@ -162,6 +162,12 @@ class _Cancelled(Exception):
     pass
 
 
+def _orbits(radii) -> list[Line]:
+    """Circles of radius r [AU] about the Sun, one Line each ((r, label) pairs)."""
+    phi = np.linspace(0.0, 2.0 * np.pi, 181)
+    return [Line(label, r * np.cos(phi), r * np.sin(phi)) for r, label in radii]
+
+
 class TransfersScreen(Screen):
     """Form and sweep on the left, J(T) and the trajectory on the right."""
 
@@ -215,7 +221,6 @@ class TransfersScreen(Screen):
     # --- layout --------------------------------------------------------------------------
 
     def compose(self) -> ComposeResult:
-        from textual_plotext import PlotextPlot
 
         mission = getattr(self.app, "values", {}) or {}
         origin = mission.get("departure.planet", "earth")
@@ -287,8 +292,8 @@ class TransfersScreen(Screen):
                 yield Static("", id="transfers-al")
                 yield Static("", id="transfers-tr")
             with Vertical(id="transfers-plots"):
-                yield PlotextPlot(id="transfers-plot-J")
-                yield PlotextPlot(id="transfers-plot-path")
+                yield StablePlot(id="transfers-plot-J")
+                yield StablePlot(id="transfers-plot-path")
             with Vertical(id="transfers-tr-plots"):
                 yield StablePlot(id="transfers-tr-plot-path")
                 yield StablePlot(id="transfers-tr-plot-H")
@@ -506,88 +511,65 @@ class TransfersScreen(Screen):
         self._draw()
 
     def _draw(self) -> None:
-        from textual_plotext import PlotextPlot
-
-        plot = self.query_one("#transfers-plot-J", PlotextPlot)
-        plt = plot.plt
-        plt.clear_data()
-        plt.clear_figure()
-        plt.title("J_H [m²/s³] against T_H [days] (log-log)")
+        """J_H against T_H (log-log, round ticks): the computed sweep, the point shown and,
+        where it has the case, Table IV-1's fit."""
         t, req = self._table, self._request
         self.series: list[str] = []  # what the J plot shows (for tests and help)
+        items: list[Line | Mark] = []
         if t is not None:
-            plt.xscale("log")  # plotext's log axes need data
-            plt.yscale("log")
             ok = np.asarray(t.converged) & np.isfinite(t.J) & (np.asarray(t.J) > 0)
             if ok.any():
-                plt.plot(t.T_days[ok].tolist(), t.J[ok].tolist(), label="computed",
-                         marker="braille")
+                items.append(Line("computed", t.T_days[ok], t.J[ok]))
                 self.series.append("computed")
                 i = self._point
                 if ok[i]:
-                    plt.scatter([float(t.T_days[i])], [float(t.J[i])], marker="●")
+                    items.append(Mark(float(t.T_days[i]), float(t.J[i])))
             table = _table_iv1(req)
             if table is not None:
                 T = np.geomspace(table.T_min, table.T_max, 24)
                 J = heliocentric_requirement(req.target, req.kind, T).J_H
-                plt.plot(T.tolist(), np.asarray(J).tolist(), label="Table IV-1 fit",
-                         marker="dot")
+                items.append(Line("Table IV-1 fit", T, np.asarray(J)))
                 self.series.append("Table IV-1 fit")
-        plot.refresh()
+        draw(self.query_one("#transfers-plot-J", StablePlot), items,
+             title="J_H against T_H (log-log)", xlabel="T_H [days]", ylabel="J_H [m²/s³]",
+             xlog=t is not None, ylog=t is not None)
         self._draw_path()
 
     def _draw_path(self) -> None:
-        from textual_plotext import PlotextPlot
-
-        plot = self.query_one("#transfers-plot-path", PlotextPlot)
-        plt = plot.plt
-        plt.clear_data()
-        plt.clear_figure()
+        """The transfer in the ecliptic plane at equal scale, with both circular orbits."""
         t = self._table
-        plt.title("path in the ecliptic plane [AU] (equal scale)")
         if self._al is not None:
-            self._draw_coast_linked(plt, plot)
+            self._draw_coast_linked()
             return
-        if t is None:
-            plot.refresh()
-            return
-        phi = np.linspace(0.0, 2.0 * np.pi, 181)
-        for r, label in ((t.r0_au, "origin orbit"), (t.r1_au, "target orbit")):
-            plt.plot((r * np.cos(phi)).tolist(), (r * np.sin(phi)).tolist(), label=label,
-                     marker="dot")
-        res = t.results[self._point]
-        if res.converged and np.size(res.r_au):
-            x = res.r_au * np.cos(res.theta_rad)
-            y = res.r_au * np.sin(res.theta_rad)
-            plt.plot(x.tolist(), y.tolist(), label=f"T_H = {t.T_days[self._point]:.0f} d",
-                     marker="braille")
-            plt.scatter([float(x[-1])], [float(y[-1])], marker="●")
-        self._finish_path(plt, plot, max(t.r0_au, t.r1_au))
+        items: list[Line | Mark] = []
+        if t is not None:
+            items += _orbits(((t.r0_au, "origin orbit"), (t.r1_au, "target orbit")))
+            res = t.results[self._point]
+            if res.converged and np.size(res.r_au):
+                x = res.r_au * np.cos(res.theta_rad)
+                y = res.r_au * np.sin(res.theta_rad)
+                items += [Line(f"T_H = {t.T_days[self._point]:.0f} d", x, y),
+                          Mark(float(x[-1]), float(y[-1]))]
+            items.append(Mark(0.0, 0.0, "Sun", marker="☉"))
+        self._finish_path(items)
 
-    def _draw_coast_linked(self, plt, plot) -> None:
+    def _draw_coast_linked(self) -> None:
         res, r0 = self._al
-        phi = np.linspace(0.0, 2.0 * np.pi, 181)
-        for r, label in ((r0, "origin orbit"), (r0 * res.rho2, "target orbit")):
-            plt.plot((r * np.cos(phi)).tolist(), (r * np.sin(phi)).tolist(), label=label,
-                     marker="dot")
+        items = _orbits(((r0, "origin orbit"), (r0 * res.rho2, "target orbit")))
         seg = np.asarray(res.segment)
         x = r0 * np.asarray(res.rho) * np.cos(res.theta_rad)
         y = r0 * np.asarray(res.rho) * np.sin(res.theta_rad)
         for code, label in ((1, "burn 1"), (0, "coast"), (2, "burn 2")):
             part = seg == code
             if part.any():
-                plt.plot(x[part].tolist(), y[part].tolist(), label=label, marker="braille")
-        self._finish_path(plt, plot, r0 * max(1.0, res.rho2))
+                items.append(Line(label, x[part], y[part]))
+        items.append(Mark(0.0, 0.0, "Sun", marker="☉"))
+        self._finish_path(items)
 
-    def _finish_path(self, plt, plot, r_max: float) -> None:
-        plt.scatter([0.0], [0.0], marker="☉")
-        # equal scale: braille dots are about square, a cell is 2 dots wide and 4 tall
-        r = 1.1 * r_max
-        w, h = max(plot.size.width - 8, 10), max(plot.size.height - 4, 4)
-        aspect = (2.0 * w) / (4.0 * h)
-        plt.xlim(-r * max(aspect, 1.0), r * max(aspect, 1.0))
-        plt.ylim(-r * max(1.0 / aspect, 1.0), r * max(1.0 / aspect, 1.0))
-        plot.refresh()
+    def _finish_path(self, items: list) -> None:
+        draw(self.query_one("#transfers-plot-path", StablePlot), items,
+             title="path in the ecliptic plane (equal scale)", xlabel="x [AU]",
+             ylabel="y [AU]", equal=True)
 
     # --- Auelmann-Lane coast-linked transfer (companion report, Section 2) ------------------
 
