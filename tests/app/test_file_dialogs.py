@@ -86,7 +86,7 @@ async def test_export_onto_an_existing_file_asks(tmp_path):
         await pilot.pause()
         await pilot.click("#confirm-yes")
         await settle(pilot)
-        assert "μL" in target.read_text() or "mu_L" in target.read_text()
+        assert "μ_L" in target.read_text() or "mu_L" in target.read_text()
         assert not isinstance(app.screen, PathDialog)
         # a new file is written without a question
         dialog = await _dialog(pilot, "ctrl+r")
@@ -114,7 +114,7 @@ async def test_open_takes_a_preset_name_and_lists_presets_when_not_found():
         jupiter = missionfile.load(missionfile.preset_path("jupiter-orbiter"))
         assert app.values["mission.target"] == "jupiter" == jupiter["mission"]["target"]
         assert app.path is None and app.preset_name == "jupiter-orbiter"
-        assert "jupiter-orbiter (preset" in f"{app.title} {app.sub_title}"
+        assert "jupiter-orbiter (preset" in app.title
 
 
 @pilot_test
