@@ -1,4 +1,4 @@
-"""SVG snapshots of the plots, tables, calculators and sensitivity screens at 80x24, 120x40
+"""SVG snapshots of the plots, tables, calculators, sensitivity and help screens at 80x24, 120x40
 and 200x60 (issue 13 item 1: nothing cut at the default terminal size, the width used on a
 large one). Same conventions as test_snapshots.py: the fixed Saturn test mission, no clock,
 no notifications; update with ``--snapshot-update`` and read the SVGs before committing.
@@ -23,8 +23,10 @@ SCREENS = {
     "planets": ("f7", "6"),
     "calculators": ("f8",),
     "sensitivity": ("f10",),
-    **{entry.name: ("f8", str(i + 1)) for i, entry in enumerate(CALCULATORS)
-       if entry.name != "transfers"},  # its own snapshot (a computed sweep) elsewhere
+    # every calculator; the Transfers screen before a sweep (a sweep's own snapshot is in
+    # test_screens_transfers.py)
+    **{entry.name: ("f8", str(i + 1)) for i, entry in enumerate(CALCULATORS)},
+    "help": ("f1",),
 }
 
 
