@@ -808,8 +808,8 @@ def constant_thrust_transfer(r0_au, r1_au, T_days, *, kind="rendezvous", phase_d
     if not vt_bound.feasible:
         return _fail(r0, r1, T_days, kind,
                      f"no payload at this trip time: even ideal variable thrust (J = "
-                     f"{J_var:.4g} m²/s³) has αw,max = {vt_bound.alpha_w_max:.3g} kg/kW, "
-                     f"below αw = {alpha_w:g} kg/kW")
+                     f"{J_var:.4g} m²/s³) has α_w,max = {vt_bound.alpha_w_max:.3g} kg/kW, "
+                     f"below α_w = {alpha_w:g} kg/kW")
 
     # --- smoothed bang-bang continuation: structure, switch times, a0 and C ---------------
     C_km, a0_m = _gm_sizing(max(J_var * 1.1, 1e-6), 0.6 * T_days, alpha_w, d)
@@ -882,8 +882,8 @@ def _finish(case, layout, z, ok, kappa, dn, r0, r1, T_days, kind):
     if not (0.0 < mu1 < 1.0):
         reasons.append("no propellant solution (terminal mass fraction outside 0..1)")
     elif mu1 - mu_w <= 0.0:
-        reasons.append(f"no payload at this trip time (best μL = {mu1 - mu_w:.3g}: the "
-                       "powerplant outweighs what is left; αw too large for this trip)")
+        reasons.append(f"no payload at this trip time (best μ_L = {mu1 - mu_w:.3g}: the "
+                       "powerplant outweighs what is left; α_w too large for this trip)")
     converged = not reasons
     theta_f = float(yf[1])
     phase = math.degrees(theta_f - case.n1 * case.T) % 360.0

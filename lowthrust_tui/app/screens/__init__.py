@@ -41,5 +41,5 @@ SCREENS: tuple[ScreenEntry, ...] = (
                 "Spirals, orbit transfer, hyperbolic offsets, approach, escape, capture"),
     ScreenEntry("sensitivity", "f10", "Sensitivity",
                 "lowthrust_tui.app.screens.sensitivity:SensitivityScreen",
-                "Any input swept against C, μw, μL and the masses (lowthrust sweep)"),
+                "Any input swept against C, μ_w, μ_L and the masses (lowthrust sweep)"),
 )

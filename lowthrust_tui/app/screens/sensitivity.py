@@ -1,7 +1,7 @@
 """Sensitivity (F10): the CLI's ``lowthrust sweep`` on a screen.
 
 Choose any numeric mission input (from the schema), its range and the number of steps; the
-table shows the sizing results (C, μw, μ1, μL, m0, mL) and J of the chosen system
+table shows the sizing results (C, μ_w, μ₁, μ_L, m₀, m_L) and J of the chosen system
 variation at each value and the plot shows the fractions, C or the masses against it. The
 numbers are :func:`lowthrust_tui.analysis.sweep_variations` (the engine of ``lowthrust
 sweep``), the values are checked as the CLI checks them (``cli._sweep_values``: the field's
@@ -45,7 +45,7 @@ COLUMNS = (("C_km_s", ".3f"), ("mu_w", ".5f"), ("mu_1", ".5f"), ("mu_L", ".5f"),
            ("m_0_kg", ",.0f"), ("m_L_kg", ",.0f"))
 #: what the plot can show: label -> quantity keys
 PLOTS = {"fractions": ("mu_L", "mu_w"), "C": ("C_km_s",), "masses": ("m_0_kg", "m_L_kg")}
-PLOT_LABELS = {"fractions": "μL, μw", "C": "C [km/s]", "masses": "m0, mL [kg]"}
+PLOT_LABELS = {"fractions": "μ_L, μ_w", "C": "C [km/s]", "masses": "m₀, m_L [kg]"}
 
 HELP = """\
 # Sensitivity
@@ -53,10 +53,10 @@ HELP = """\
 Any numeric input of the mission against the sizing results, as `lowthrust sweep` prints
 them: choose the **input**, its range (**from**, **to**) and the number of **steps**; the
 table gives, for the chosen **variation** (A-D, as the inputs allow), the optimum exhaust
-velocity C [km/s], the powerplant fraction μw, the terminal fraction μ1, the net fraction μL,
-the gross and net masses m0, mL [kg] (when a mass is given) and the trajectory
-characteristic J [m²/s³]; the plot shows μL and μw, C or the masses against the input, the
-current mission marked ◆. A dash is an infeasible point (e.g. αw above αw,max).
+velocity C [km/s], the powerplant fraction μ_w, the terminal fraction μ₁, the net fraction μ_L,
+the gross and net masses m₀, m_L [kg] (when a mass is given) and the trajectory
+characteristic J [m²/s³]; the plot shows μ_L and μ_w, C or the masses against the input, the
+current mission marked ◆. A dash is an infeasible point (e.g. α_w above α_w,max).
 
 The sweep starts on every valid change and runs in the background; a long one shows its
 progress and Esc stops it. The range starts at a quarter to three times the current value,
@@ -86,7 +86,7 @@ def numeric_fields() -> list[schema.Field]:
 
 
 def field_label(field: schema.Field) -> str:
-    """``αw  powerplant specific mass [kg/kW]`` for the input chooser."""
+    """``α_w  powerplant specific mass [kg/kW]`` for the input chooser."""
     unit = f" [{field.unit}]" if field.unit else ""
     symbol = f"{field.symbol}  " if field.symbol else ""
     return f"{symbol}{field.label}{unit}"
