@@ -158,6 +158,21 @@ def test_field_free_rest_to_rest():
     assert r.J > 13.5 * D**2 / T**3 > v.J
 
 
+def _payload(r):
+    """μL = μ1 − μw of a constant-thrust result, μ1 = 1 − a0 T_HP/C (a0 from its history)."""
+    return 1.0 - r.a_m_s2[0] * r.T_powered_days * 86400.0 / (r.C_km_s * 1e3) - r.mu_w
+
+
+#: Two solves of one case reach the same maximum payload to ~1e-13 (what the NLP optimises),
+#: but μL is stationary there, so J, T_HP and C lie in a valley that μL does not see below
+#: that level: runs on different machines (or the same machine, run to run: MUMPS is not
+#: bit-reproducible here) have ended 1e-9 … 2.6e-6 apart in J. The same optimum is asserted
+#: through μL; J is asserted to what a stationary optimum determines it to (√1e-13 ~ 3e-7 in
+#: the valley coordinate, times its leverage on J).
+SAME_OPTIMUM_MU_L = 1e-11
+SAME_OPTIMUM_J = 1e-5
+
+
 def test_given_phase_costs_no_less_than_free(jupiter):
     free = jupiter[600.0]
     given = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0, phase_deg=free.phase_deg + 20.0)
@@ -166,14 +181,16 @@ def test_given_phase_costs_no_less_than_free(jupiter):
     assert given.J > free.J
     # and at the free optimum's own phase it finds the same answer
     same = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0, phase_deg=free.phase_deg)
-    assert same.J == pytest.approx(free.J, rel=1e-6)
+    assert _payload(same) == pytest.approx(_payload(free), rel=SAME_OPTIMUM_MU_L)
+    assert same.J == pytest.approx(free.J, rel=SAME_OPTIMUM_J)
 
 
 def test_variable_thrust_guess_gives_same_answer(jupiter):
     v = variable_thrust_estimate(R_EARTH, R_JUPITER, 600.0)
     r = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0, guess=v)
     assert r.converged
-    assert r.J == pytest.approx(jupiter[600.0].J, rel=1e-6)
+    assert _payload(r) == pytest.approx(_payload(jupiter[600.0]), rel=SAME_OPTIMUM_MU_L)
+    assert r.J == pytest.approx(jupiter[600.0].J, rel=SAME_OPTIMUM_J)
 
 
 def test_table_iv1_agreement(jupiter, saturn_flyby, mercury):
