@@ -189,7 +189,7 @@ async def _keystrokes(path: str, mean: str, texts: list[str], result: str) -> tu
             app.screen.query_one("#options-mean").value = mean
             await _quiet(app, pilot)
         cell = app.screen.query_one("#" + schema.FIELDS_BY_PATH[path].widget_id)
-        shown = app.screen.query_one(result)
+        panel = app.screen.query_one("#results")
         cell.focus()
         await _quiet(app, pilot)
         for text in texts:
@@ -197,12 +197,12 @@ async def _keystrokes(path: str, mean: str, texts: list[str], result: str) -> tu
             cell.value = text[:-1] + other
             cell.selection = Selection(len(text) - 1, len(text))
             await _quiet(app, pilot)
-            before = str(shown.render())
+            before = panel.cell_text(result)
             start = time.perf_counter()
             app.post_message(_key(text[-1]))
             await _until(lambda t=text: cell.value == t)
             chars.append(await _painted(app) - start)
-            await _until(lambda b=before: str(shown.render()) != b)
+            await _until(lambda b=before: panel.cell_text(result) != b)
             results.append(await _painted(app) - start)
     return chars, results
 
@@ -278,7 +278,7 @@ def keystroke_figures(edits: int) -> dict:
             ("duration (re-split, GM)", "mission.duration_days", "GM", durations),
             ("αw (closed form, GM)", "powerplant.specific_mass_kg_per_kw", "GM", alphas),
             ("αw (iterative, AM)", "powerplant.specific_mass_kg_per_kw", "AM", alphas)):
-        chars, results = asyncio.run(_keystrokes(path, mean, texts, "#result-A-mu_L"))
+        chars, results = asyncio.run(_keystrokes(path, mean, texts, "result-A-mu_L"))
         rows[name] = {"character": _ms(chars), "results": _ms(results)}
     rows["bare Textual Input (yardstick)"] = {
         "character": _ms(asyncio.run(_bare_input_chars(alphas)))}

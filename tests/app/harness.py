@@ -97,6 +97,13 @@ async def type_into(pilot, widget_id: str, text: str, enter: bool = True) -> Non
 
 
 def cell_text(app, widget_id: str) -> str:
+    """What a widget shows; for the results panel's cells (drawn by one widget), what
+    that cell shows."""
+    from lowthrust_tui.app.widgets.results import ResultsPanel
+
+    panels = app.screen.query(ResultsPanel)
+    if panels and widget_id.startswith(("result-", "results-", "delta-")):
+        return panels.first().cell_text(widget_id)
     return str(app.screen.query_one(f"#{widget_id}").render())
 
 

@@ -188,8 +188,9 @@ async def test_use_computed_sets_the_source_and_sizing_marks_J_H(cache, monkeypa
         assert app.problem is None
         await pilot.press("f5")
         await settle(pilot)
-        label = app.screen.query_one(".row-trajectory-J_H .result-label")
-        assert "computed" in str(label.render())
+        panel = app.screen.query_one("#results")
+        assert panel.cell_text("label-trajectory-J_H").endswith(", computed")
+        assert panel.sheet.cells["result-trajectory-J_H"].tooltip.startswith("computed: ")
         assert app.report["trajectory"]["sources"]["J_H"].startswith("computed: Earth → Mars")
 
 

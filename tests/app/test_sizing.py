@@ -9,6 +9,7 @@ from textual.widgets import Input, Select
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.widgets.results import ResultsPanel
 
 from .harness import (
     SATURN,
@@ -80,15 +81,16 @@ async def test_a_mass_switches_on_variation_b_and_blank_switches_it_off():
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        assert not app.screen.query_one("#variation-B").display
+        panel = app.screen.query_one(ResultsPanel)
+        assert panel.shown_variations() == ["A"] and cell_text(app, "result-B-head") == ""
         await type_into(pilot, "powerplant-mass_kg", "1000")
-        assert app.screen.query_one("#variation-B").display
+        assert "B" in panel.shown_variations() and cell_text(app, "result-B-head") == "B"
         mission = saturn_mission()
         mission["powerplant"]["mass_kg"] = 1000.0
         assert_results_match(app, mission)
         await type_into(pilot, "powerplant-mass_kg", "")
         assert "powerplant.mass_kg" not in app.values
-        assert not app.screen.query_one("#variation-B").display
+        assert "B" not in panel.shown_variations()
         assert_results_match(app, saturn_mission())
 
 
@@ -108,6 +110,11 @@ async def test_invalid_input_is_marked_and_results_go_stale():
         assert "STALE" in cell_text(app, "results-status")
         assert cell_text(app, "result-A-mu_L") == good
         assert app.report == report  # the engine never saw -5
+        # the stale reason is drawn in full, wrapped to the panel, not cut
+        sheet = app.screen.query_one("#results-sheet")
+        lines = [line.plain.strip() for line in sheet.lines(sheet.size.width)]
+        title = " ".join(lines[:lines.index("")])
+        assert title == f"Results STALE: {app.session.stale_why()}"
         assert app.values["powerplant.specific_mass_kg_per_kw"] == 20.0
         await type_into(pilot, "powerplant-specific_mass_kg_per_kw", "abc")
         assert cell.has_class("-invalid")

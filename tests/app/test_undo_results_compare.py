@@ -209,8 +209,7 @@ async def test_tab_reaches_the_results_and_the_cursor_moves_copies_and_explains(
         await pilot.press(*["down"] * mu_row)
         await pilot.pause()
         assert panel.cursor_cell() == ("A", "mu_L")
-        cell = app.screen.query_one("#result-A-mu_L")
-        assert cell.has_class("-cursor")
+        assert panel.cursor_id() == "result-A-mu_L"
         line = str(app.screen.query_one("#message-line").render())
         assert "μ_L net (payload) fraction, A: " + cell_text(app, "result-A-mu_L") in line
         await pilot.press("c")

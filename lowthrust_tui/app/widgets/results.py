@@ -1,27 +1,35 @@
 """The live results panel: trajectory block and one column per system variation.
 
-Every number sits in a Static with id ``result-<variation>-<quantity>`` (quantity names as
-in ``lowthrust solve --json``), labelled and formatted by the result schema
-(:mod:`lowthrust_tui.quantities`).
+The whole panel is drawn by one widget (:class:`ResultsSheet`, issue 10: ~120 Statics and
+Labels were a seventh of the start-up). Each number still has a cell id,
+``result-<variation>-<quantity>`` (quantity names as in ``lowthrust solve --json``),
+labelled and formatted by the result schema (:mod:`lowthrust_tui.quantities`);
+:meth:`ResultsPanel.cell_text` gives what a cell shows.
 
 The panel is in the Tab order and has a cell cursor (issue 13 item 6): the arrow keys (and
-Home/End) move over the values shown, the message line names the value under the cursor,
-``c`` or ctrl+c copies it (full precision) to the clipboard, Enter or ``?`` explains it (its
-help and equation from the result schema), Esc goes back to the form. With a baseline pinned
-(ctrl+b, issue 13 item 7) every value that moved shows its change in % beside it, and a list
-under the table gives each change in absolute terms and in %.
+Home/End) move over the values shown, a click puts the cursor on a value, the message line
+names the value under the cursor, ``c`` or ctrl+c copies it (full precision) to the
+clipboard, Enter or ``?`` explains it (its help and equation from the result schema), Esc
+goes back to the form. With a baseline pinned (ctrl+b, issue 13 item 7) every value that
+moved shows its change in % beside it, and a list under the table gives each change in
+absolute terms and in %.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
+from rich.cells import cell_len
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.containers import VerticalScroll
+from textual.content import Content
+from textual.geometry import Region
 from textual.markup import escape
 from textual.screen import ModalScreen
-from textual.widgets import Label, Static
+from textual.widget import Widget
+from textual.widgets import Static
 
 from lowthrust_tui.quantities import (
     SECTION_TITLES,
@@ -65,6 +73,92 @@ def _pct_text(pct: float | None, change: float) -> str:
     return f"{pct:+.0f}%" if abs(pct) >= 9.95 else f"{pct:+.1f}%"
 
 
+#: column widths [cells]: trajectory symbol, value, change, unit; variation labels, value
+SYMBOL_W, VALUE_W, DELTA_W, UNIT_W = 12, 10, 7, 7
+LABELS_W, COLUMN_W, WIDE_COLUMN_W = 13, 10, 17
+
+STYLE = {
+    "title": "bold", "stale-title": "bold $text-warning", "symbol": "$text-accent",
+    "unit": "$foreground-muted", "label": "$foreground-muted", "note": "$foreground-muted",
+    "reasons": "$text-error", "warnings": "$text-warning", "head": "bold",
+    "infeasible": "bold $text-error", "rule": "$primary-muted", "changed": "$text-accent",
+    "stale": "italic $foreground-muted",
+    "cursor": "$block-cursor-foreground on $block-cursor-background",
+}
+
+
+def _fit(text: str, width: int, right: bool = False) -> str:
+    """``text`` in exactly ``width`` cells: cut with an ellipsis, padded (left if ``right``)."""
+    if width <= 0:
+        return ""
+    if cell_len(text) > width:
+        while text and cell_len(text) > width - 1:
+            text = text[:-1]
+        text += "…"
+    pad = " " * (width - cell_len(text))
+    return pad + text if right else text + pad
+
+
+@dataclass
+class _Cell:
+    """Where a value is drawn on the sheet: line, first column, width; its tooltip."""
+
+    y: int
+    x: int
+    width: int
+    tooltip: str | None = None
+
+
+class ResultsSheet(Widget):
+    """Draws the panel's lines (one widget for the whole table); sized to their number."""
+
+    DEFAULT_CSS = "ResultsSheet { height: auto; width: 100%; }"
+
+    def __init__(self, panel: ResultsPanel) -> None:
+        super().__init__(id="results-sheet")
+        self.panel = panel
+        self.cells: dict[str, _Cell] = {}
+        self._lines: list[Content] = []
+        self._width = -1
+
+    def lines(self, width: int) -> list[Content]:
+        if width != self._width:
+            self._width = width
+            self._lines, self.cells = self.panel.draw(width)
+        return self._lines
+
+    def redraw(self) -> None:
+        """The panel's state changed: draw again (and lay out only if the height did)."""
+        before = len(self._lines)
+        self._width = -1
+        width = self.size.width or self.panel.sheet_width()
+        self.lines(width)
+        self.refresh(layout=len(self._lines) != before)
+
+    def get_content_height(self, container, viewport, width: int) -> int:
+        return len(self.lines(width))
+
+    def render(self) -> Content:
+        return Content("\n").join(self.lines(self.size.width))
+
+    def cell_at(self, x: int, y: int) -> str | None:
+        for cell_id, cell in self.cells.items():
+            if cell.y == y and cell.x <= x < cell.x + cell.width:
+                return cell_id
+        return None
+
+    def on_mouse_move(self, event) -> None:
+        cell_id = self.cell_at(event.x, event.y)
+        tip = self.cells[cell_id].tooltip if cell_id else None
+        if self.tooltip != tip:
+            self.tooltip = tip
+
+    def on_click(self, event) -> None:
+        cell_id = self.cell_at(event.x, event.y)
+        if cell_id is not None:
+            self.panel.put_cursor(cell_id)
+
+
 class ResultsPanel(VerticalScroll):
     """Shows a report dict; keeps the last one and marks it stale on request."""
 
@@ -86,57 +180,142 @@ class ResultsPanel(VerticalScroll):
         self.trajectory_keys = trajectory_keys()
         self.variation_keys = variation_keys()
         self.report: dict | None = None
+        self.stale = False
+        self.why = ""
         self._row = self._col = 0
         self._changes: dict[str, dict] = {}
+        self._text: dict[str, str] = {}  # cell id -> what it shows (plain text)
         self._before_me = None  # the widget focused before the panel (Esc goes back to it)
+        self.sheet = ResultsSheet(self)
 
     def compose(self) -> ComposeResult:
-        yield Label("Results", id="results-status", classes="results-title")
-        with Vertical(id="trajectory-block"):
-            for key in self.trajectory_keys:
-                q = quantity("trajectory", key)
-                with Horizontal(classes=f"result-row row-trajectory-{key}"):
-                    yield Label(q.symbol, classes="result-symbol")
-                    yield Static("—", id=f"result-trajectory-{key}", classes="result-value")
-                    yield Static("", id=f"delta-trajectory-{key}", classes="result-delta")
-                    yield Label(q.unit, classes="result-unit")
-                    yield Label(q.label, classes="result-label", markup=False)
-        yield Static("", id="result-trajectory-profile", classes="result-note")
-        with Horizontal(id="variations"):
-            with Vertical(classes="variation-labels"):
-                yield Label("", classes="variation-head")
-                for key in self.variation_keys:
-                    q = quantity("A", key)
-                    text = f"{q.symbol} [dim]{q.unit}[/]" if q.unit else q.symbol
-                    cell = Label(text, classes=f"result-symbol q-{key}")
-                    cell.tooltip = q.label
-                    yield cell
-            for variation in VARIATIONS:
-                with Vertical(classes="variation", id=f"variation-{variation}"):
-                    head = Label(variation, classes="variation-head",
-                                 id=f"result-{variation}-head")
-                    head.tooltip = VARIATION_TITLES[variation]
-                    yield head
-                    for key in self.variation_keys:
-                        yield Static("—", id=f"result-{variation}-{key}",
-                                     classes=f"result-value q-{key}")
-        yield Static("", id="results-reasons", classes="result-note")
-        yield Static("", id="results-warnings", classes="result-note")
-        yield Static("", id="results-compare", classes="result-note")
+        yield self.sheet
 
     def on_mount(self) -> None:
-        for variation in VARIATIONS[1:]:
-            self.query_one(f"#variation-{variation}").display = False
-        # widget lookups once: show() runs on every keystroke
-        self._by_id = {w.id: w for w in self.query("*") if w.id}
-        self._rows = {key: list(self.query(f".q-{key}")) for key in self.variation_keys}
-        self._trajectory_rows = {key: self.query_one(f".row-trajectory-{key}")
-                                 for key in self.trajectory_keys}
-        self._text: dict[str, str] = {}
-        self._value_ids = [w.id for w in self.query(".result-value") if w.id]
         self.watch(self.screen, "focused", self._focus_moved, init=False)
 
-    # --- the cell cursor -----------------------------------------------------------------
+    # --- what the cells show -------------------------------------------------------------
+
+    def cell_text(self, cell_id: str) -> str:
+        """What the cell (or note) ``cell_id`` shows, as plain text ('' if not drawn)."""
+        self.sheet.lines(self.sheet.size.width or self.sheet_width())
+        return self._text.get(cell_id, "")
+
+    def shown_variations(self) -> list[str]:
+        report = self.report or {}
+        return [v for v in VARIATIONS if report.get(v)]
+
+    def cursor_id(self) -> str | None:
+        """The id of the cell under the cursor while the panel has focus."""
+        cell = self.cursor_cell()
+        return None if cell is None or not self.has_focus else f"result-{cell[0]}-{cell[1]}"
+
+    def sheet_width(self) -> int:
+        width = self.styles.width.value if self.styles.width is not None else 42
+        return max(10, int(width) - 4)  # border, padding, scrollbar
+
+    def _column(self) -> int:
+        return WIDE_COLUMN_W if self._wide_compare() else COLUMN_W
+
+    def draw(self, width: int) -> tuple[list[Content], dict[str, _Cell]]:
+        """The sheet's lines for ``width`` cells, and where each value is (issue 10)."""
+        lines: list[Content] = []
+        cells: dict[str, _Cell] = {}
+        text = self._text = {}
+        report = self.report
+        cursor = self.cursor_id()
+
+        def value(cell_id: str, shown: str, w: int, x: int, tip: str | None = None):
+            text[cell_id] = shown
+            cells[cell_id] = _Cell(len(lines), x, w, tip)
+            style = ("cursor" if cell_id == cursor else "stale" if self.stale
+                     else "changed" if cell_id in self._changes else "")
+            return (_fit(shown, w, right=True), STYLE.get(style, ""))
+
+        def note(cell_id: str, markup: str, style: str) -> None:
+            text[cell_id] = Content.from_markup(markup).plain if markup else ""
+            if markup:
+                body = Content.from_markup(markup).stylize_before(STYLE[style])
+                lines.extend(body.wrap(width))
+
+        if self.stale:  # the reason in full, wrapped (issue 13: errors shown in full)
+            note("results-status", "Results STALE: " + escape(self.why or "an input is "
+                                                               "invalid"), "stale-title")
+        else:
+            text["results-status"] = "Results"
+            lines.append(Content.styled("Results", STYLE["title"]))
+        lines.append(Content(""))
+
+        trajectory = (report or {}).get("trajectory", {})
+        sources = trajectory.get("sources") or {}
+        with_delta = self.has_class("-trajectory-changed")
+        for key in self.trajectory_keys:
+            if report is not None and key not in trajectory:
+                continue
+            q = quantity("trajectory", key)
+            cell_id = f"result-trajectory-{key}"
+            label = q.label
+            tip = None
+            if key == "J_H" and str(sources.get("J_H", "")).startswith("computed"):
+                label, tip = f"{label}, computed", str(sources["J_H"])
+            text[f"label-trajectory-{key}"] = label
+            parts = [(_fit(q.symbol, SYMBOL_W), STYLE["symbol"]),
+                     value(cell_id, q.format(trajectory.get(key)), VALUE_W, SYMBOL_W, tip)]
+            delta = f"{self._pct(cell_id):>6}"
+            text[f"delta-trajectory-{key}"] = delta
+            if with_delta:
+                parts.append((_fit(" " + delta, DELTA_W), STYLE["changed"]))
+            used = SYMBOL_W + VALUE_W + (DELTA_W if with_delta else 0)
+            parts.append((_fit(" " + q.unit, UNIT_W), STYLE["unit"]))
+            parts.append((_fit(label, max(0, width - used - UNIT_W)), STYLE["label"]))
+            lines.append(Content.assemble(*parts))
+        profile = trajectory.get("profile", "")
+        note("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "",
+             "note")
+        lines.append(Content(""))
+
+        shown = self.shown_variations() if report is not None else ["A"]
+        column = self._column()
+        heads = [(" " * LABELS_W, "")]
+        reasons = []
+        for variation in shown:
+            block = (report or {}).get(variation) or {}
+            feasible = bool(block.get("feasible", True))
+            head = variation if feasible else f"{variation} ✗"
+            text[f"result-{variation}-head"] = head
+            cells[f"result-{variation}-head"] = _Cell(
+                len(lines), LABELS_W + column * shown.index(variation), column,
+                VARIATION_TITLES[variation])
+            heads.append((_fit(head, column, right=True),
+                          STYLE["head" if feasible else "infeasible"]))
+            if not feasible:
+                reasons.append(f"[b]{variation}[/] infeasible: "
+                               f"{escape(str(block.get('reason', '')))}")
+        lines.append(Content.assemble(*heads))
+        lines.append(Content.styled("─" * min(width, LABELS_W + column * len(shown)),
+                                    STYLE["rule"]))
+        for key in self.variation_keys:
+            if report is not None and not any(key in report[v] for v in shown):
+                continue
+            q = quantity("A", key)
+            label = _fit(f"{q.symbol} {q.unit}" if q.unit else q.symbol, LABELS_W)
+            parts = [(label[:len(q.symbol)], STYLE["symbol"]),
+                     (label[len(q.symbol):], STYLE["unit"])]
+            for number, variation in enumerate(shown):
+                block = (report or {}).get(variation) or {}
+                cell_id = f"result-{variation}-{key}"
+                tip = str(block.get("reason", "")) if block.get("feasible") is False else None
+                parts.append(value(cell_id, self._cell_text(
+                    cell_id, quantity(variation, key).format(block.get(key))), column,
+                    LABELS_W + column * number, tip or q.label))
+            lines.append(Content.assemble(*parts))
+        lines.append(Content(""))
+        note("results-reasons", "\n".join(reasons), "reasons")
+        warnings = (report or {}).get("warnings", [])
+        note("results-warnings", "\n".join(f"[b]⚠[/] {escape(w)}" for w in warnings),
+             "warnings")
+        note("results-compare", self._compare_text(), "note")
+        return lines, cells
 
     def _focus_moved(self, widget) -> None:
         if widget is not None and widget is not self:
@@ -175,22 +354,29 @@ class ResultsPanel(VerticalScroll):
         self._show_cursor()
 
     def on_blur(self, _event) -> None:
-        self._mark_cursor(None)
+        self.sheet.redraw()
 
-    def _mark_cursor(self, widget_id: str | None) -> None:
-        for widget in self.query(".-cursor"):
-            if widget.id != widget_id:
-                widget.remove_class("-cursor")
-        if widget_id is not None:
-            self._by_id[widget_id].add_class("-cursor")
+    def put_cursor(self, cell_id: str) -> None:
+        """A click on a value: the cursor goes there (and the panel takes focus)."""
+        for r, row in enumerate(self.grid()):
+            for c, (section, key) in enumerate(row):
+                if f"result-{section}-{key}" == cell_id:
+                    self._row, self._col = r, c
+                    if self.has_focus:
+                        self._show_cursor()
+                    else:
+                        self.focus()  # on_focus shows it
+                    return
 
     def _show_cursor(self) -> None:
         cell = self.cursor_cell()
         if cell is None or not self.has_focus:
             return
-        widget_id = f"result-{cell[0]}-{cell[1]}"
-        self._mark_cursor(widget_id)
-        self.scroll_to_widget(self._by_id[widget_id], animate=False)
+        self.sheet.redraw()
+        where = self.sheet.cells.get(f"result-{cell[0]}-{cell[1]}")
+        if where is not None:
+            self.scroll_to_region(Region(where.x, where.y, where.width, 1), animate=False,
+                                  immediate=True)
         say = getattr(self.screen, "say", None)
         if say is not None:
             say(self._describe(*cell))
@@ -253,71 +439,31 @@ class ResultsPanel(VerticalScroll):
         else:
             self.screen.focus_next()
 
-    def _put(self, widget_id: str, text: str, layout: bool = True) -> Static:
-        widget = self._by_id[widget_id]
-        old = self._text.get(widget_id)
-        if old != text:
-            self._text[widget_id] = text
-            # a layout (of the whole screen) only when the note's height can change
-            widget.update(text, layout=layout and self._height_may_change(widget, old, text))
-        return widget
-
-    @staticmethod
-    def _height_may_change(widget, old: str | None, new: str) -> bool:
-        if old is None or not old or not new:
-            return True
-        width = widget.content_size.width
-        fits = all(len(line) < width for line in (old + "\n" + new).split("\n"))
-        return not fits or old.count("\n") != new.count("\n")
-
-    @staticmethod
-    def _display(widget, shown: bool) -> None:
-        if widget.display != shown:
-            widget.display = shown
-
-    def _mark_sources(self, sources: dict) -> None:
-        """Say where J_H came from: a computed J_H is marked "computed" (issue 9)."""
-        if "J_H" not in self._trajectory_rows:
-            return
-        source = str(sources.get("J_H", ""))
-        label = self._trajectory_rows["J_H"].query_one(".result-label", Label)
-        text = quantity("trajectory", "J_H").label
-        computed = source.startswith("computed")
-        text = f"{text}, computed" if computed else text
-        if str(label.content) != text:
-            label.update(text)
-        cell = self._by_id["result-trajectory-J_H"]
-        cell.set_class(computed, "-computed")
-        tip = source or None
-        if cell.tooltip != tip:
-            cell.tooltip = tip
-
     def _compare(self, report: dict, baseline: dict | None) -> None:
-        """The changes from the baseline: % beside the values, absolute and % below."""
+        """The changes from the baseline (% beside the values, absolute and % below)."""
         self.set_class(baseline is not None, "-compare")
-        changes = {} if baseline is None else {
+        self._changes = {} if baseline is None else {
             f"result-{d['section']}-{d['key']}": d for d in differences(report, baseline)}
-        self._changes = changes
         # the trajectory's % column only when a trajectory number moved (the panel stays
         # narrow for a powerplant or thruster what-if)
-        self.set_class(any(d["section"] == "trajectory" for d in changes.values()),
+        self.set_class(any(d["section"] == "trajectory" for d in self._changes.values()),
                        "-trajectory-changed")
-        for widget_id in self._value_ids:
-            self._by_id[widget_id].set_class(widget_id in changes, "-changed")
-        if baseline is None:
-            self._put("results-compare", "")
-            return
+
+    def _compare_text(self) -> str:
+        """The list of changes under the table (markup; '' without a baseline)."""
+        if not self.has_class("-compare"):
+            return ""
         lines = ["[b]Changes from the baseline[/] [dim](ctrl+b pins anew; palette: Clear "
                  "baseline)[/]"]
-        for d in changes.values():
+        for d in self._changes.values():
             q = quantity(d["section"], d["key"])
             where = "" if d["section"] == "trajectory" else f" {d['section']}"
             lines.append(f"{escape(q.symbol)}{where}: {escape(q.format(d['now']))} was "
                          f"{escape(q.format(d['baseline']))}, "
                          f"[b]{escape(change_text(q, d['change'], d['change_pct']))}[/]")
-        if not changes:
+        if not self._changes:
             lines.append("no change yet: edit an input")
-        self._put("results-compare", "\n".join(lines))
+        return "\n".join(lines)
 
     def _pct(self, widget_id: str) -> str:
         """The change in % of a cell from the baseline (6 characters; blank: unchanged)."""
@@ -339,63 +485,18 @@ class ResultsPanel(VerticalScroll):
 
     def show(self, report: dict[str, Any] | None, stale: bool, why: str = "") -> None:
         """Display ``report`` (None: nothing yet); ``stale`` greys it and says why."""
+        self.stale, self.why = stale, why
         self.set_class(stale, "-stale")
-        if stale:
-            self._put("results-status",
-                      "Results [b]STALE[/]: " + escape(why or "an input is invalid"),
-                      layout=False)  # a fixed two-line title
-        else:
-            self._put("results-status", "Results", layout=False)
-        if report is None:
-            return
-        self.report = report
-        self._compare(report, getattr(getattr(self.app, "session", None), "baseline", None))
-        trajectory = report.get("trajectory", {})
-        for key in self.trajectory_keys:
-            cell_id = f"result-trajectory-{key}"
-            self._put(cell_id, quantity("trajectory", key).format(trajectory.get(key)),
-                      layout=False)
-            self._put(f"delta-trajectory-{key}", f"{self._pct(cell_id):>6}", layout=False)
-            self._display(self._trajectory_rows[key], key in trajectory)
-        self._mark_sources(trajectory.get("sources") or {})
-        profile = trajectory.get("profile", "")
-        self._put("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "")
-        shown = [v for v in VARIATIONS if report.get(v)]
-        column = 17 if self._wide_compare() else 10
-        self.set_class(column == 17, "-wide-compare")
-        width = max(49 if self.has_class("-trajectory-changed") else 42,
-                    17 + column * len(shown))
-        if self.styles.width is None or self.styles.width.value != width:
-            self.styles.width = width
-        present = set()
-        reasons = []
-        for variation in VARIATIONS:
-            block = report.get(variation)
-            column = self._by_id[f"variation-{variation}"]
-            self._display(column, bool(block))
-            if not block:
-                continue
-            feasible = bool(block.get("feasible", True))
-            head = self._put(f"result-{variation}-head",
-                             variation if feasible else f"{variation} ✗")
-            head.set_class(not feasible, "-infeasible")
-            reason = block.get("reason", "")
-            if not feasible:
-                reasons.append(f"[b]{variation}[/] infeasible: {escape(reason)}")
-            for key in self.variation_keys:
-                if key in block:
-                    present.add(key)
-                cell_id = f"result-{variation}-{key}"
-                cell = self._put(cell_id, self._cell_text(
-                    cell_id, quantity(variation, key).format(block.get(key))), layout=False)
-                tip = reason if not feasible else None
-                if cell.tooltip != tip:
-                    cell.tooltip = tip
-        for key in self.variation_keys:
-            for widget in self._rows[key]:
-                self._display(widget, key in present)
-        self._put("results-reasons", "\n".join(reasons))
-        warnings = report.get("warnings", [])
-        self._put("results-warnings", "\n".join(f"[b]⚠[/] {escape(w)}" for w in warnings))
+        if report is not None:
+            self.report = report
+            self._compare(report,
+                          getattr(getattr(self.app, "session", None), "baseline", None))
+            shown = len(self.shown_variations())
+            self.set_class(self._wide_compare(), "-wide-compare")
+            width = max(49 if self.has_class("-trajectory-changed") else 42,
+                        4 + LABELS_W + self._column() * shown)
+            if self.styles.width is None or self.styles.width.value != width:
+                self.styles.width = width
+        self.sheet.redraw()
         if self.has_focus:
             self._show_cursor()
