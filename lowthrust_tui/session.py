@@ -131,6 +131,22 @@ class MissionSession:
             return f"{f.label if f else self.problem.path}: {self.problem.message}"
         return ""
 
+    def stale_name(self, room: int) -> str:
+        """The field the results are stale for in at most ``room`` characters: its label,
+        else its symbol ('' when not stale or none fits; :meth:`stale_why` says it all)."""
+        if self.invalid:
+            path = next(iter(self.invalid))
+            more = f" (+{len(self.invalid) - 1})" if len(self.invalid) > 1 else ""
+        elif self.problem is not None:
+            path, more = self.problem.path, ""
+        else:
+            return ""
+        f = schema.FIELDS_BY_PATH.get(path)
+        for name in (f.label, f.symbol) if f else ():
+            if name and len(name + more) <= room:
+                return name + more
+        return ""
+
     def mission(self) -> dict:
         """The committed mission as a nested dict (only validated values)."""
         return nest(self.values)

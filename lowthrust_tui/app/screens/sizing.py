@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from textual.app import ComposeResult
 from textual.containers import Horizontal
+from textual.content import Content
 from textual.markup import escape
 from textual.screen import Screen
 from textual.widgets import Header, Static
@@ -43,6 +44,11 @@ STACK_BELOW = 110
 RESULTS_W, RESULTS_MAX_W = 42, max(42, 17 + 10 * len(VARIATIONS))
 #: the form's padding and scrollbar (app.tcss)
 FORM_EDGE = 2
+#: room for the field named in the results' title "Results STALE: …" (the narrowest panel);
+#: the reason in full is in the message line, wrapped
+STALE_ROOM = RESULTS_W - 2 - len("Results STALE: ")
+#: the message line grows to this many rows for a long error, then cuts
+MESSAGE_ROWS = 4
 
 
 def form_widths(width: int) -> tuple[int, int]:
@@ -101,7 +107,9 @@ class SizingScreen(Screen):
                  id(session.baseline))  # a baseline pinned or dropped: redraw too
         if shown != getattr(self, "_shown", None):  # the same results: nothing to redraw
             self._shown = shown
-            self.query_one(ResultsPanel).show(session.report, session.stale, shown[2])
+            self.query_one(ResultsPanel).show(
+                session.report, session.stale,
+                session.stale_name(STALE_ROOM) or "see the message line")
         problem = session.problem
         marks = dict(self.app.invalid)
         if problem is not None and problem.path in schema.FIELDS_BY_PATH:
@@ -139,9 +147,19 @@ class SizingScreen(Screen):
         if (text, error) != getattr(self, "_said", None):
             self._said = (text, error)
             line = self.query_one("#message-line", Static)
-            # fixed one-line size: no layout pass (focus moves stay quick)
-            line.update(text, layout=False)
+            # a hint: one row, no layout pass (focus moves stay quick); an error wraps, in
+            # full up to MESSAGE_ROWS rows (a new height is laid out again)
+            rows = self._message_rows(text, line) if error else 1
             line.set_class(error, "-error")
+            if line.styles.height is None or line.styles.height.value != rows:
+                line.styles.height = rows
+            line.update(text, layout=False)
+
+    def _message_rows(self, text: str, line: Static) -> int:
+        room = max(10, (line.size.width or self.app.size.width) - line.styles.gutter.width)
+        if len(text) <= room:  # the markup is no shorter than the text shown
+            return 1
+        return min(MESSAGE_ROWS, len(Content.from_markup(text).wrap(room)))
 
     # --- the message line: an error naming its field, else the focused cell's hint --------
 
@@ -151,13 +169,18 @@ class SizingScreen(Screen):
         if field is not None and focused.screen is not self:
             field = None
         errors = dict(self._marked)
+        problem = self.app.session.problem
+        if problem is not None and problem.path not in schema.FIELDS_BY_PATH:
+            errors.setdefault(problem.path, problem.message)  # no cell to mark: said here
         if field is not None and field.path in errors:  # the cell being typed in first
             errors = {field.path: errors[field.path], **errors}
         if errors:
             path, why = next(iter(errors.items()))
             more = f" [dim](+{len(errors) - 1} more)[/]" if len(errors) > 1 else ""
-            label = schema.FIELDS_BY_PATH[path].label
-            self.say(f"✗ [b]{escape(label)}[/]: {escape(why)}{more}", error=True)
+            f = schema.FIELDS_BY_PATH.get(path)
+            label = f.label if f else path
+            name = f"[b]{escape(label)}[/]: " if label else ""
+            self.say(f"✗ {name}{escape(why)}{more}", error=True)
         elif field is not None:
             self.say(self._hint(field))
 
