@@ -4,9 +4,11 @@ whole, the tables without a sideways scrollbar and every number reachable."""
 
 from __future__ import annotations
 
+import pytest
 from textual.widgets import Select
 
 from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.screens.calculators import CALCULATORS
 from lowthrust_tui.session import MissionSession
 
 from .harness import SATURN, cell_text, pilot_test, settle
@@ -70,3 +72,54 @@ def test_a_stale_title_names_the_label_else_the_symbol_else_nothing():
     assert session.stale_name(4) == ""  # the title then says "see the message line"
     session.invalid = {}
     assert session.stale_name(25) == ""
+
+
+def header_text(app) -> str:
+    from textual.widgets._header import HeaderTitle
+
+    title = app.screen.query_one(HeaderTitle)
+    return rows_of(app, title)
+
+
+@pytest.mark.parametrize("mission", ["saturn.toml", "default preset"])
+@pilot_test
+async def test_every_calculator_title_is_whole_in_the_80x24_header(mission):
+    app = LowThrustApp(SATURN if mission == "saturn.toml" else None)
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        name = "saturn.toml" if mission == "saturn.toml" else "saturn-flyby-snap50"
+        for i, entry in enumerate(CALCULATORS):
+            await pilot.press("f8")
+            await settle(pilot)
+            await pilot.press(str(i + 1))
+            await settle(pilot)
+            screen = app.screen
+            shown = header_text(app)
+            assert "…" not in shown, shown
+            assert name in shown and " — " in shown
+            sub = shown.rsplit(" — ", 1)[1]
+            titles = (screen.sub_title, *getattr(screen, "SHORT_TITLES", ()))
+            assert sub in titles, shown
+            if mission == "saturn.toml":  # a short file name: the app's name too
+                assert shown.startswith("lowthrust — "), shown
+            else:  # the preset's long name: the app's name gives way first
+                assert shown.endswith(" — " + entry.title), shown
+            await pilot.press("escape")
+            await settle(pilot)
+
+
+@pilot_test
+async def test_the_header_takes_the_longest_title_that_fits_as_the_width_changes():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        await pilot.press("f8", "3")
+        await settle(pilot)
+        screen = app.screen
+        assert header_text(app) == "lowthrust — saturn.toml — " + screen.SHORT_TITLES[1]
+        await pilot.resize_terminal(100, 30)
+        await settle(pilot)
+        assert header_text(app) == "lowthrust — saturn.toml — " + screen.SHORT_TITLES[0]
+        await pilot.resize_terminal(120, 40)
+        await settle(pilot)
+        assert header_text(app) == "lowthrust — saturn.toml — " + screen.TITLE_TEXT

@@ -36,6 +36,7 @@ class ApproachScreen(CalculatorScreen):
 
     NAME = "approach"
     TITLE_TEXT = "Approach corrections (Friedlander & Harry, TN D-255)"
+    SHORT_TITLES = ("Approach corrections (TN D-255)", "Approach corrections")
     SOURCE = ("Normalised: lengths ÷ target perigee r_p₂, speeds ÷ v* = √(2μ/r_p₂); "
               "E1 = (V∞/v*)². Angles from the local horizontal towards the planet.")
     COLUMNS = (("value", "÷ v*"), ("km_s", "km/s"), ("excess", "over min %"))

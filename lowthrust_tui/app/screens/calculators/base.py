@@ -98,6 +98,8 @@ class CalculatorScreen(MissionInputs, Screen):
 
     NAME: ClassVar[str] = "calc"
     TITLE_TEXT: ClassVar[str] = "Calculator"
+    #: shorter titles, longest first, for a narrow header (it shows the longest that fits)
+    SHORT_TITLES: ClassVar[tuple[str, ...]] = ()
     SOURCE: ClassVar[str] = ""
     PARAMS: ClassVar[tuple[Param, ...]] = ()
     COLUMNS: ClassVar[tuple[tuple[str, str], ...]] = (("value", "Value"),)

@@ -27,6 +27,7 @@ class CaptureScreen(CalculatorScreen):
 
     NAME = "capture"
     TITLE_TEXT = "Capture guidance (Auelmann & Lane, Eqs. 4-9 ... 4-14)"
+    SHORT_TITLES = ("Capture guidance (Eqs. 4-9 ... 4-14)", "Capture guidance")
     SOURCE = ("Normalised on the final circular orbit r: ρ = r_c/r, speeds in its circular "
               "speed, τ = t n. Steering β = π + K(E)(π/2 - φ), β held in [π/2, 3π/2] (4-10); "
               "'Tangential' is K1 = 0 (β = π) from the same point.")

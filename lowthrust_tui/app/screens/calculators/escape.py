@@ -30,6 +30,7 @@ class EscapeScreen(CalculatorScreen):
 
     NAME = "escape"
     TITLE_TEXT = "Escape spiral: integration beside the approximations (Auelmann & Lane)"
+    SHORT_TITLES = ("Escape spiral (Auelmann & Lane)", "Escape spiral")
     SOURCE = ("Normalised on the circular orbit r₀: ρ = r/r₀, v in circular speeds, "
               "τ = t n₀, α = thrust/gravity at r₀; ατ is the characteristic velocity. "
               "Error = approximation - integration.")

@@ -39,6 +39,8 @@ class OffsetsScreen(CalculatorScreen):
 
     NAME = "offsets"
     TITLE_TEXT = "Hyperbolic offsets: exact beside the fits (Sec. IV, Eqs. 14-25, App. B)"
+    SHORT_TITLES = ("Hyperbolic offsets (Eqs. 14-25, App. B)",
+                    "Hyperbolic offsets (Eqs. 14-25)", "Hyperbolic offsets")
     SOURCE = ("x = V∞ (fμ)^-¼, δV = V∞ + D (fμ)^¼, δR = C (μ/f)^½. Exact D, C from the "
               "elliptic integrals; fits D = a r^x + b s^x (Eq. 24), C = a e^(-r x²) + "
               "b e^(-s x²) (Eq. 25), G fit Eq. B-18 (it does not reproduce G).")

@@ -22,6 +22,7 @@ class OrbitTransferScreen(CalculatorScreen):
 
     NAME = "orbit-transfer"
     TITLE_TEXT = "Orbit transfer and the zero-payload limit (Sec. IV, Eqs. 10-13)"
+    SHORT_TITLES = ("Orbit transfer (Sec. IV, Eqs. 10-13)", "Orbit transfer")
     SOURCE = ("μ₁ = exp[-(V_p/C)|ρ₀^-½ - ρ₁^-½|] (Eq. 10), J = C²(1-μ₁)²/(0.0864 T μ₁) "
               "(Eq. 11). Zero payload: J T constant (Eq. 12), α_w,max/T = 2000/(J T (1 + "
               "2d/√(0.0864 J T))) (Eq. 13), with J at this C and T as the reference.")

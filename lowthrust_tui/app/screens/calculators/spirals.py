@@ -44,6 +44,7 @@ class SpiralScreen(CalculatorScreen):
 
     NAME = "spirals"
     TITLE_TEXT = "Spirals: Melbourne beside Breakwell-Rauch (Sec. IV, Eqs. 1-9)"
+    SHORT_TITLES = ("Spirals (Sec. IV, Eqs. 1-9)", "Spirals")
     SOURCE = ("Melbourne: tangential steering, Γ = 1 - p A₀^q (Eqs. 1-4). Breakwell-Rauch: "
               "switch point ΔV₁ = V_c - ζ(a₁μ)^¼ (Eqs. 5-8). Fit: J = Ĵ (T/T̂)^m, Table IV-3.")
     COLUMNS = (
