@@ -123,3 +123,50 @@ async def test_the_header_takes_the_longest_title_that_fits_as_the_width_changes
         await pilot.resize_terminal(120, 40)
         await settle(pilot)
         assert header_text(app) == "lowthrust — saturn.toml — " + screen.TITLE_TEXT
+
+
+@pilot_test
+async def test_every_table_fits_80_columns_and_every_number_stays_in_sight():
+    from textual.widgets import DataTable
+
+    from lowthrust_tui.app.screens.tables import TABLE_IDS
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        await pilot.press("f7")
+        await settle(pilot)
+        screen = app.screen
+        dropped = {}
+        for i, table_id in enumerate(TABLE_IDS.values()):
+            await pilot.press(str(i + 1))
+            await settle(pilot)
+            table = screen.query_one(f"#{table_id}", DataTable)
+            assert app.focused is table
+            assert not table.show_horizontal_scrollbar, table_id
+            assert table.virtual_size.width <= table.scrollable_content_region.width
+            headers, rows = screen._headers[table_id], screen._cells[table_id]
+            shown = len(table.columns)
+            detail = screen.query_one(f"#{table_id}-detail")
+            assert detail.display == (shown < len(headers))
+            dropped[table_id] = len(headers) - shown
+            for r, (cells, key, _) in enumerate(rows):  # every row's hidden values, below
+                table.move_cursor(row=r, animate=False)
+                await pilot.pause()
+                drawn = rows_of(app, detail) if detail.display else ""
+                assert [str(c).strip() for c in table.get_row(key)] == \
+                    [c.plain for c in cells[:shown]]
+                for (label, _), cell in zip(headers[shown:], cells[shown:]):
+                    name = label.plain.split("\n")[0]
+                    assert f"{name} = {cell.plain}" in drawn or \
+                        f"{name}: {cell.plain}" in drawn, (table_id, key, drawn)
+        # the sideways ones at 80 columns: III-1 and III-3 (α_F columns), the planets (source)
+        assert dropped == {"table-iv1": 0, "table-iv3": 0, "table-iv4": 0, "table-iii1": 2,
+                           "table-iii3": 3, "table-planets": 1}
+        # a wide terminal: every column back, no line under the tables
+        await pilot.resize_terminal(120, 40)
+        await settle(pilot)
+        for table_id in TABLE_IDS.values():
+            table = screen.query_one(f"#{table_id}", DataTable)
+            assert len(table.columns) == len(screen._headers[table_id])
+            assert not screen.query_one(f"#{table_id}-detail").display

@@ -21,6 +21,7 @@ SCREENS = {
     "plots": ("f6",),
     "tables": ("f7",),
     "planets": ("f7", "6"),
+    "thruster-fits": ("f7", "4"),  # Table III-1: at 80x24 its α_F columns go under it
     "calculators": ("f8",),
     "sensitivity": ("f10",),
     # every calculator; the Transfers screen before a sweep (a sweep's own snapshot is in

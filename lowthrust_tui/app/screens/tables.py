@@ -7,6 +7,10 @@ units in the headers and the table's name and source above it. Enter on a row po
 closes the view (``dismiss`` returns the same dict to a ``push_screen`` callback). On Table
 IV-3 and the planets, ``d`` and ``a`` choose departure or arrival explicitly; Enter uses the
 departure unless the row's planet is the mission's target.
+
+A table wider than the screen (III-1, III-3 and the planets at 80 columns) drops columns from
+the right until it fits, so it never scrolls sideways; a line under it gives the row under the
+cursor's values of those columns, so every number stays in sight.
 """
 
 from __future__ import annotations
@@ -16,10 +20,12 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from rich.cells import cell_len
 from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
 from textual.binding import Binding
+from textual.content import Content
 from textual.message import Message
 from textual.screen import Screen
 from textual.widgets import DataTable, Static, TabbedContent, TabPane
@@ -64,6 +70,8 @@ SHORT_TAB_LABELS = {
 }
 #: below this width the tabs take their short labels
 SHORT_TABS_BELOW = 108
+#: DataTable's cell padding (each side) and vertical scrollbar; the TabPane's padding
+_CELL_PAD, _SCROLLBAR, _PANE_PAD = 1, 2, 2
 
 # The mission schema's choices (kept in step with lowthrust_tui.schema).
 _HELIOCENTRIC_TARGETS = ("mercury", "jupiter", "saturn", "uranus")
@@ -131,6 +139,7 @@ tables.
     TablesScreen TabPane { padding: 0 1; }
     TablesScreen .table-caption { color: $text-muted; height: auto; margin-bottom: 1; }
     TablesScreen DataTable { height: 1fr; }
+    TablesScreen .table-detail { height: auto; padding: 0 1; background: $panel; }
     """
 
     def __init__(self, target: str | None = None, initial: str = "tab-iv1", *,
@@ -144,6 +153,11 @@ tables.
         self.initial = initial
         # DataTable id -> {row key: (departure values, arrival values)}
         self._rows: dict[str, dict[str, tuple[dict | None, dict | None]]] = {}
+        # DataTable id -> its columns [(label, fixed width or None)] and rows
+        # [(cells, key, height)]; the columns shown (a prefix of them) fit the screen
+        self._headers: dict[str, list[tuple[Text, int | None]]] = {}
+        self._cells: dict[str, list[tuple[list[Text], str, int | None]]] = {}
+        self._shown: dict[str, int] = {}
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -156,6 +170,7 @@ tables.
                     "Enter: use target and mode.", classes="table-caption")
                 yield DataTable(id="table-iv1", cursor_type="row", zebra_stripes=True,
                                 header_height=2)
+                yield Static("", id="table-iv1-detail", classes="table-detail")
             with TabPane("IV-3 Spirals", id="tab-iv3"):
                 yield Static(
                     "Table IV-3, NASA CR-121086 (1968), Sec. IV: planetocentric spiral J = Ĵ "
@@ -164,6 +179,7 @@ tables.
                     "a arrival).", classes="table-caption")
                 yield DataTable(id="table-iv3", cursor_type="row", zebra_stripes=True,
                                 header_height=2)
+                yield Static("", id="table-iv3-detail", classes="table-detail")
             with TabPane("IV-4 Orbit transfer", id="tab-iv4"):
                 yield Static(
                     "Table IV-4, NASA CR-121086 (1968), Sec. IV: required J for Earth-centred "
@@ -172,6 +188,7 @@ tables.
                     "orbit-transfer mission.", classes="table-caption")
                 yield DataTable(id="table-iv4", cursor_type="row", zebra_stripes=True,
                                 header_height=2)
+                yield Static("", id="table-iv4-detail", classes="table-detail")
             with TabPane("III-1 Thruster fits", id="tab-iii1"):
                 yield Static(
                     "Table III-1, NASA CR-121086 (1968), Sec. III: thruster specific mass "
@@ -181,6 +198,7 @@ tables.
                     classes="table-caption")
                 yield DataTable(id="table-iii1", cursor_type="row", zebra_stripes=True,
                                 header_height=2)
+                yield Static("", id="table-iii1-detail", classes="table-detail")
             with TabPane("III-3 Polynomials", id="tab-iii3"):
                 yield Static(
                     "Table III-3, NASA CR-121086 (1968), Sec. III: α_F = Σ a_k (C/20)^k, "
@@ -189,6 +207,7 @@ tables.
                     "model.", classes="table-caption")
                 yield DataTable(id="table-iii3", cursor_type="row", zebra_stripes=True,
                                 header_height=2)
+                yield Static("", id="table-iii3-detail", classes="table-detail")
             with TabPane("Planets", id="tab-planets"):
                 yield Static(
                     "Planet constants: μ from JPL DE440, equatorial radii IAU WGCCRE 2015, mean "
@@ -196,6 +215,7 @@ tables.
                     "planet; a: target planet.", classes="table-caption")
                 yield DataTable(id="table-planets", cursor_type="row", zebra_stripes=True,
                                 header_height=2)
+                yield Static("", id="table-planets-detail", classes="table-detail")
         yield QuietFooter()
 
     def on_mount(self) -> None:
@@ -205,6 +225,7 @@ tables.
         self._fill_iii1()
         self._fill_iii3()
         self._fill_planets()
+        self._fit_tables()
         self._table(TABLE_IDS.get(self.initial, "table-iv1")).focus()
         self._full_labels = {pane: str(self.query_one(TabbedContent).get_tab(pane).label)
                              for pane in TABLE_IDS}
@@ -212,6 +233,7 @@ tables.
 
     def on_resize(self) -> None:
         self._fit_tabs()
+        self._fit_tables()
 
     def _fit_tabs(self) -> None:
         """Short tab labels when the full ones would run off the screen."""
@@ -230,19 +252,81 @@ tables.
     def _table(self, table_id: str) -> DataTable:
         return self.query_one(f"#{table_id}", DataTable)
 
-    def _columns(self, table_id: str, *labels: str) -> None:
+    def _columns(self, table_id: str, *labels: str, width: int | None = None) -> None:
         """Header labels as plain text (the units' brackets are not markup), the unit on a
-        second line so the columns stay as narrow as their numbers."""
-        self._table(table_id).add_columns(
-            *(Text(label if "\n" in label else label.replace(" [", "\n[", 1))
-              for label in labels))
+        second line so the columns stay as narrow as their numbers; ``width``: a fixed
+        width (the text wraps, the rows grow)."""
+        self._headers.setdefault(table_id, []).extend(
+            (Text(label if "\n" in label else label.replace(" [", "\n[", 1)), width)
+            for label in labels)
 
     def _add(self, table_id: str, cells: list, key: str, departure: dict | None,
              arrival: dict | None = None, height: int | None = 1) -> None:
         shown = [Text(c, justify="right") if _numeric(c) or c == "—" else Text(str(c))
                  for c in cells]
-        self._table(table_id).add_row(*shown, key=key, height=height)
+        self._cells.setdefault(table_id, []).append((shown, key, height))
         self._rows.setdefault(table_id, {})[key] = (departure, arrival)
+
+    # ------------------------------------------------------------------ fitting the width
+    def _column_widths(self, table_id: str) -> list[int]:
+        """Each column's width on screen, its cell padding included."""
+        widths = []
+        for i, (label, fixed) in enumerate(self._headers[table_id]):
+            if fixed is None:
+                texts = [label, *(cells[i] for cells, _, _ in self._cells[table_id])]
+                fixed = max(cell_len(line) for t in texts for line in t.plain.split("\n"))
+            widths.append(fixed + 2 * _CELL_PAD)
+        return widths
+
+    def _fit_tables(self) -> None:
+        """Show as many columns (from the left, at least two) as the screen has room for;
+        refill a table only when that number changes."""
+        room = (self.size.width or self.app.size.width) - _PANE_PAD - _SCROLLBAR
+        for table_id in TABLE_IDS.values():
+            widths = self._column_widths(table_id)
+            shown = len(widths)
+            while shown > 2 and sum(widths[:shown]) > room:
+                shown -= 1
+            if self._shown.get(table_id) != shown:
+                self._shown[table_id] = shown
+                self._fill(table_id, shown)
+
+    def _fill(self, table_id: str, shown: int) -> None:
+        """(Re)fill a table with its first ``shown`` columns, keeping the cursor's row."""
+        table = self._table(table_id)
+        row = table.cursor_row
+        table.clear(columns=True)
+        for label, width in self._headers[table_id][:shown]:
+            table.add_column(label, width=width)
+        for cells, key, height in self._cells[table_id]:
+            table.add_row(*cells[:shown], key=key, height=height)
+        if 0 < row < table.row_count:
+            table.move_cursor(row=row, animate=False)
+        self._show_detail(table_id)
+
+    def _show_detail(self, table_id: str) -> None:
+        """Under a table with columns dropped: the cursor row's values of those columns."""
+        detail = self.query_one(f"#{table_id}-detail", Static)
+        shown, headers = self._shown.get(table_id, 0), self._headers[table_id]
+        table = self._table(table_id)
+        detail.display = shown < len(headers) and table.row_count > 0
+        if not detail.display:
+            return
+        cells = self._cells[table_id][min(table.cursor_row, table.row_count - 1)][0]
+        parts = []
+        for (label, _), cell in zip(headers[shown:], cells[shown:]):
+            name, _, unit = label.plain.partition("\n")
+            unit = unit.strip("[]")
+            value = cell.plain + (f" {unit}" if unit not in ("", "-") else "")
+            sign = " = " if _numeric(cell.plain) else ": "
+            parts.append(Content.assemble((name, "$text-muted"), sign, value))
+        detail.update(Content.assemble((cells[0].plain, "bold"), ": ",
+                                       Content(" · ").join(parts)))
+
+    @on(DataTable.RowHighlighted)
+    def _row_highlighted(self, event: DataTable.RowHighlighted) -> None:
+        if event.data_table.id in self._shown:
+            self._show_detail(event.data_table.id)
 
     def _fill_iv1(self) -> None:
         self._columns("table-iv1", "Mode", "Target", "T̂_H [d]", "Ĵ_H [m²/s³]", "m_H", "T̂_HP [d]",
@@ -324,7 +408,7 @@ tables.
         self._columns("table-planets", "Planet", "μ [km³/s²]", "Radius [km]", "Distance [AU]",
                       "Mass ratio [-]", "V_c surface [km/s]")
         # the sources are long: a column of its own width, wrapped (rows grow to fit)
-        self._table("table-planets").add_column(Text("Source of μ"), width=26)
+        self._columns("table-planets", "Source of μ", width=26)
         spiral_planets = set(spiral_fits())
         for name, planet in PLANETS.items():
             key = name.casefold()
