@@ -55,3 +55,15 @@ def test_the_old_spellings_are_gone():
     for old in ("αw", "μw", "μL", "m_0", "m0", "mL", "μ1", "Isp", "Rp₁", "r_p2", "K1", "ρc"):
         assert old not in shown
     assert {"α_w", "μ_w", "μ_L", "μ₁", "m₀", "m_L", "α_w,max", "ρ_c"} <= shown
+
+
+@pytest.mark.parametrize("doc", ["app.md", "app-screens.md", "files-and-cli.md"])
+def test_the_app_docs_write_symbols_as_the_app_shows_them(doc):
+    """Prose about what the app shows uses its spellings (code spans are identifiers)."""
+    from pathlib import Path
+
+    text = (Path(__file__).parents[1] / "docs" / doc).read_text(encoding="utf-8")
+    prose = re.sub(r"`[^`\n]*`", "", text)
+    for old in ("αw", "μw", "μL", "μ1", "αF", "m0", "mL", "ρc", "φc", "Rp₁"):
+        found = re.findall(rf"(?<![\w_]){old}(?![\w_₀-₉])", prose)
+        assert not found, f"docs/{doc}: {old!r} (the app shows it with _ or a subscript)"
