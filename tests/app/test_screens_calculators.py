@@ -81,13 +81,31 @@ def test_the_registry_names_each_calculator_once():
                escape_screen, capture_screen, transfers_screen)
     assert [e.target.partition(":")[0] for e in CALCULATORS] == [m.__name__ for m in modules]
     assert len({e.name for e in CALCULATORS}) == len(CALCULATORS)
+    # the hub opens each by a digit of its own, and binds nothing else: no entry has a key
+    digits = {b.key: b.action for b in CalculatorsScreen.BINDINGS}
+    assert len(CALCULATORS) <= 9
+    assert digits == {str(i + 1): f"open_calculator({i})" for i in range(len(CALCULATORS))}
     for entry in CALCULATORS:
-        assert entry.title and entry.description and entry.key
+        assert entry.title and entry.description and entry.key == ""
         screen = entry.load()
         if entry.name == "transfers":  # a screen of its own: a sweep, two plots, no form
             assert issubclass(screen, Screen)
             continue
         assert issubclass(screen, CalculatorScreen) and screen.NAME == entry.name
+
+
+def test_the_main_views_keys_are_bound_by_the_app_once_each():
+    from lowthrust_tui.app import LowThrustApp
+    from lowthrust_tui.app.screens import SCREENS
+
+    bound: dict[str, list[str]] = {}
+    for binding in LowThrustApp.BINDINGS:
+        for key in binding.key.split(","):
+            bound.setdefault(key, []).append(binding.action)
+    for entry in SCREENS:
+        assert entry.key, entry.name
+        for key in entry.key.split(","):
+            assert bound.get(key) == [f"show_screen('{entry.name}')"], (entry.name, key)
 
 
 def test_format_and_parse():

@@ -15,13 +15,15 @@ from importlib import import_module
 
 @dataclass(frozen=True)
 class ScreenEntry:
-    """One main view: mode name, key(s) to show it, title, ``module:Class`` to build it."""
+    """One view: mode name, title, ``module:Class`` to build it, a one-line description and
+    the key(s) that show it: for a main view below an F-key the app binds; for a calculator
+    none ("": the hub, F8, opens it by its digit, its place in the list)."""
 
     name: str
-    key: str
     title: str
     target: str
     description: str = ""
+    key: str = ""
 
     def load(self):
         """The screen class (imported on first use)."""
@@ -29,17 +31,20 @@ class ScreenEntry:
         return getattr(import_module(module), cls)
 
 
+_HERE = __name__
+
 SCREENS: tuple[ScreenEntry, ...] = (
-    ScreenEntry("sizing", "f5", "Sizing", "lowthrust_tui.app.screens.sizing:SizingScreen",
-                "Mission forms with live sizing results"),
-    ScreenEntry("plots", "f6", "Plots", "lowthrust_tui.app.screens.plots:PlotsScreen",
-                "μ_L, μ_w and optimum C against α_w and against mission duration"),
-    ScreenEntry("tables", "f7", "Tables", "lowthrust_tui.app.screens.tables:TablesScreen",
-                "Tables IV-1, IV-3, IV-4, III-1, III-3 and the planets; Enter uses a row"),
-    ScreenEntry("calculators", "f8", "Calculators",
-                "lowthrust_tui.app.screens.calculators:CalculatorsScreen",
-                "Spirals, orbit transfer, hyperbolic offsets, approach, escape, capture"),
-    ScreenEntry("sensitivity", "f10", "Sensitivity",
-                "lowthrust_tui.app.screens.sensitivity:SensitivityScreen",
-                "Any input swept against C, μ_w, μ_L and the masses (lowthrust sweep)"),
+    ScreenEntry("sizing", "Sizing", f"{_HERE}.sizing:SizingScreen",
+                "Mission forms with live sizing results", key="f5"),
+    ScreenEntry("plots", "Plots", f"{_HERE}.plots:PlotsScreen",
+                "μ_L, μ_w and optimum C against α_w and against mission duration", key="f6"),
+    ScreenEntry("tables", "Tables", f"{_HERE}.tables:TablesScreen",
+                "Tables IV-1, IV-3, IV-4, III-1, III-3 and the planets; Enter uses a row",
+                key="f7"),
+    ScreenEntry("calculators", "Calculators", f"{_HERE}.calculators:CalculatorsScreen",
+                "Spirals, orbit transfer, hyperbolic offsets, approach, escape, capture",
+                key="f8"),
+    ScreenEntry("sensitivity", "Sensitivity", f"{_HERE}.sensitivity:SensitivityScreen",
+                "Any input swept against C, μ_w, μ_L and the masses (lowthrust sweep)",
+                key="f10"),
 )
