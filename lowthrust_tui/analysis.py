@@ -167,6 +167,11 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
             curve, bounds = _computed_curve(m, fraction, planetocentric)
         except CurveUnavailable as exc:
             return _infeasible_split(str(exc))
+        if bounds[0] > bounds[1]:  # the grid's nodes beyond the range converged, none in it
+            lo = fraction * T if planetocentric else T
+            return _infeasible_split(
+                f"the computed transfer converged only at T_H = {curve.T_min_days:.0f}-"
+                f"{curve.T_max_days:.0f} d, none of {lo:.0f}-{T:.0f} d")
         split = engine.optimum_time_split(T, curve.J_H, curve.T_HP, J_D, J_C,
                                           T_H_bounds=bounds)
         at_edge = planetocentric and split.feasible and (

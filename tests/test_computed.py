@@ -306,3 +306,21 @@ def test_cancel_keeps_the_nodes_solved_and_the_next_run_goes_on_from_them(sized)
         full = solve(CONSTANT)
     assert seen[0] == asked - 3
     assert math.isfinite(full.trajectory["J"])
+
+
+def test_a_curve_converged_only_beyond_the_mission_is_an_answer_not_a_crash(monkeypatch,
+                                                                          tmp_path):
+    # only trip times longer than T converge (the grid's margin nodes above T): no T_H fits
+    # the mission; the plots' duration sweep met this (Uranus rendezvous) and crashed
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    computed.clear_memory_cache()
+    monkeypatch.setattr(transfers, "heliocentric_table", FakeSolver(lambda T: T > 1000.0),
+                        raising=False)
+    try:
+        report = solve(SATURN + '[heliocentric]\nsource = "computed"\n')
+    finally:
+        computed.clear_memory_cache()
+    assert not report.variations["A"]["feasible"]
+    assert math.isnan(report.trajectory["J"]) and math.isnan(report.trajectory["T_H_days"])
+    why = [w for w in report.warnings if "converged only at T_H = " in w]
+    assert len(why) == 1 and why[0].endswith("none of 250-1000 d"), report.warnings

@@ -144,6 +144,8 @@ def optimum_time_split(
         t_h = T
     else:
         lo, hi = T_H_bounds if T_H_bounds else (tiny, T - tiny)
+        if not lo <= hi:
+            return _infeasible_split(f"no heliocentric time in {lo:.1f}-{hi:.1f} d")
 
         def total(t_h):
             return float(J_H(t_h)) + planetocentric(T - t_h)[2]

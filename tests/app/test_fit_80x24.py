@@ -34,9 +34,9 @@ async def test_a_long_stale_reason_is_in_full_in_the_message_line_and_the_title_
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SMALL) as pilot:
         await settle(pilot)
-        for widget_id, value in (("mission-target", "uranus"),
-                                 ("mission-heliocentric", "rendezvous"),
-                                 ("heliocentric-source", "table")):
+        for widget_id, value in (("heliocentric-source", "table"),
+                                 ("mission-target", "uranus"),
+                                 ("mission-heliocentric", "rendezvous")):
             app.screen.query_one(f"#{widget_id}", Select).value = value
             await settle(pilot)
         why = app.session.stale_why()
@@ -53,7 +53,7 @@ async def test_a_long_stale_reason_is_in_full_in_the_message_line_and_the_title_
         assert "…" not in drawn
         assert " ".join(drawn.split()) == "✗ " + " ".join(why.split())
         # fixed: one row again, the title plain
-        app.screen.query_one("#heliocentric-source", Select).value = "auto"
+        app.screen.query_one("#mission-heliocentric", Select).value = "flyby"
         await settle(pilot)
         assert not app.stale
         assert line.region.height == 1 and cell_text(app, "results-status") == "Results"
@@ -170,3 +170,25 @@ async def test_every_table_fits_80_columns_and_every_number_stays_in_sight():
             table = screen.query_one(f"#{table_id}", DataTable)
             assert len(table.columns) == len(screen._headers[table_id])
             assert not screen.query_one(f"#{table_id}-detail").display
+
+
+@pilot_test
+async def test_the_plots_say_why_the_results_are_stale_in_full():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SMALL) as pilot:
+        await settle(pilot)
+        await pilot.press("f6")
+        await settle(pilot)
+        screen = app.screen
+        line = screen.query_one("#plots-stale")
+        assert not line.display
+        # a long reason with text in brackets ("[heliocentric] J_ref"): not markup (one
+        # step: no computed transfer is solved on the way)
+        app.apply_values({"heliocentric.source": "table", "mission.target": "uranus",
+                          "mission.heliocentric": "rendezvous"})
+        await settle(pilot)
+        why = app.session.stale_why()
+        assert "[heliocentric]" in why
+        assert line.display and line.region.height == 3
+        assert " ".join(rows_of(app, line).split()) == "STALE: " + " ".join(why.split())
+        assert "…" not in rows_of(app, screen.query_one("#plots-status"))

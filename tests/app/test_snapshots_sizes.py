@@ -50,9 +50,9 @@ def test_stale_reason_in_full_at_80x24(snap_compare):
 
     async def run_before(pilot):
         await settle(pilot)
-        for widget_id, value in (("mission-target", "uranus"),
-                                 ("mission-heliocentric", "rendezvous"),
-                                 ("heliocentric-source", "table")):
+        for widget_id, value in (("heliocentric-source", "table"),
+                                 ("mission-target", "uranus"),
+                                 ("mission-heliocentric", "rendezvous")):
             pilot.app.screen.query_one(f"#{widget_id}", Select).value = value
             await settle(pilot)
 

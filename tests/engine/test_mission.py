@@ -514,3 +514,13 @@ def test_impossible_stages_are_not_a_payload():
     grid = np.linspace(0.0, 8.0, 9)
     r = optimum_mixed_staging(grid, grid, np.full((9, 9), 0.6), departure=weak, capture=weak)
     assert r.feasible and r.mu_D > 0 and r.mu_C > 0 and r.mu_L > 0
+
+
+def test_an_empty_heliocentric_range_is_an_infeasible_split_not_an_error():
+    from lowthrust_tui.engine import PowerLaw, optimum_time_split
+
+    helio, powered = PowerLaw(30.230, 600, -2.06470), PowerLaw(321.034, 600, 0.887848)
+    split = optimum_time_split(1000.0, helio, powered, J_D=PowerLaw(13.588, 30, -0.89256),
+                               T_H_bounds=(1154.8, 1000.0))
+    assert not split.feasible and math.isnan(split.J)
+    assert split.reason == "no heliocentric time in 1154.8-1000.0 d"

@@ -18,6 +18,8 @@ from textual import work
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Grid
+from textual.content import Content
+from textual.markup import escape
 from textual.message import Message
 from textual.screen import Screen
 from textual.widgets import Static
@@ -108,11 +110,11 @@ class PlotsScreen(Screen):
         self.variation = "A"
         self._progress: float | None = None  # fraction done while a sweep runs
         self._started = 0.0
-        self._stale_text = ""
 
     def compose(self) -> ComposeResult:
         yield Header()
         yield Static("", id="plots-status")
+        yield Static("", id="plots-stale")  # why the results are stale, in full (wrapped)
         with Grid(id="plots-grid"):
             yield StablePlot(id="plot-alpha-mu")
             yield StablePlot(id="plot-alpha-C")
@@ -133,15 +135,14 @@ class PlotsScreen(Screen):
         report = app.session.report
         if report is None or not self.is_current:
             return
-        stale = f" — STALE: {app.stale_why()}" if app.stale else ""
+        self._show_stale()
         if report is self._drawn_for:
-            self._status(stale)
+            self._status()
             return
         self._drawn_for = report
         self._progress = 0.0
         self._started = time.monotonic()
-        self._stale_text = stale
-        self._status(stale)
+        self._status()
         self.set_timer(SHOW_PROGRESS_S, self._show_progress)
         self._seq += 1
         mission = app.session.shown_mission()  # what the results panel shows
@@ -163,6 +164,14 @@ class PlotsScreen(Screen):
         report = self._drawn_for or self.app.report or {}
         return [v for v in VARIATION_TITLES if v in report] or ["A"]
 
+    def _show_stale(self) -> None:
+        """Say in full under the status line why the results are stale (the curves are
+        drawn for the last valid inputs)."""
+        line = self.query_one("#plots-stale", Static)
+        why = self.app.stale_why() if self.app.stale else ""
+        line.display = bool(why)
+        line.update(Content.assemble(("STALE", "bold"), ": ", why) if why else "")
+
     def _status(self, extra: str = "") -> None:
         self._extra = extra
         name = self.app.report.get("mission", {}).get("mission.name", "") if self.app.report \
@@ -178,7 +187,7 @@ class PlotsScreen(Screen):
                 letters.append(f"[dim] {v} [/]")
         title = VARIATION_TITLES[self.variation].split(". ", 1)[1]
         self.query_one("#plots-status", Static).update(
-            "Variation " + "".join(letters) + f"  {title} — {name}{extra}")
+            "Variation " + "".join(letters) + f"  {title} — {escape(name)}{extra}")
 
     def system_commands(self):
         """The command palette's entries for this screen: each variation to show."""
@@ -204,7 +213,7 @@ class PlotsScreen(Screen):
         """Past :data:`SHOW_PROGRESS_S`: say how far the sweep is and how to stop it."""
         if self._progress is not None and self.is_attached:
             self._status(f" — computing the curves… {100 * self._progress:.0f} % "
-                         f"(Esc cancels){self._stale_text}")
+                         "(Esc cancels)")
 
     def on_sweep_progress(self, message: SweepProgress) -> None:
         if message.seq == self._seq and self._progress is not None:
@@ -253,7 +262,8 @@ class PlotsScreen(Screen):
         if self.variation not in self.available():
             self.variation = "A"
         self._draw()
-        self._status(f" — STALE: {self.app.stale_why()}" if self.app.stale else "")
+        self._show_stale()
+        self._status()
 
     def _draw(self) -> None:
         if self._curves is None or self._drawn_for is None:
