@@ -141,7 +141,12 @@ def show(app, message: CurveProgress) -> None:
     if bar is not None and bar.is_attached:
         bar.update_progress(message.done, message.total, message.what)
         return
-    screen = app.screen
+    from textual.app import ScreenStackError, UnknownModeError
+
+    try:
+        screen = app.screen
+    except (ScreenStackError, UnknownModeError):  # the app is closing
+        return
     if not isinstance(screen, SizingScreen):
         return  # shown when the sizing screen is back and the next node is reported
     bar = state.bar = CurveProgressBar(id="curve-progress")

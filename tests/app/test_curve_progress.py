@@ -108,7 +108,9 @@ async def test_ctrl_x_cancels_keeps_the_solved_nodes_and_the_next_solve_goes_on(
         await settle(pilot)
         assert solver.solved == 4
         assert not app.screen.query("#curve-progress")
-        assert "cancelled" in cell_text(app, "results-status")
+        # stale, and why in full in the message line (a cancel names no field)
+        assert "STALE" in cell_text(app, "results-status")
+        assert "curve cancelled" in cell_text(app, "message-line")
         # solve again (as an edit would): only the nodes not solved yet are asked for
         app.solve_now()
         assert await _until(pilot, lambda: app.screen.query("#curve-progress"))
