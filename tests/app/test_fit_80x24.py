@@ -52,6 +52,13 @@ async def test_a_long_stale_reason_is_in_full_in_the_message_line_and_the_title_
         drawn = rows_of(app, line)
         assert "…" not in drawn
         assert " ".join(drawn.split()) == "✗ " + " ".join(why.split())
+        # a wider terminal: fewer rows; back to 80 columns: three again
+        await pilot.resize_terminal(200, 40)
+        await settle(pilot)
+        assert line.region.height == 1
+        await pilot.resize_terminal(*SMALL)
+        await settle(pilot)
+        assert line.region.height == 3 and "…" not in rows_of(app, line)
         # fixed: one row again, the title plain
         app.screen.query_one("#mission-heliocentric", Select).value = "flyby"
         await settle(pilot)

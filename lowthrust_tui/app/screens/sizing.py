@@ -122,6 +122,10 @@ class SizingScreen(Screen):
         self._say_focused()
 
     def on_resize(self, event) -> None:
+        said = getattr(self, "_said", None)
+        if said and said[1]:  # an error: wrapped again for the new width
+            line = self.query_one("#message-line", Static)
+            line.styles.height = self._message_rows(said[0], line, event.size.width)
         self.set_class(event.size.width < STACK_BELOW, "-stacked")
         self._form.fit(self._form.scrollable_content_region.width,
                        help_fits(form_widths(event.size.width)[1]))
@@ -155,8 +159,10 @@ class SizingScreen(Screen):
                 line.styles.height = rows
             line.update(text, layout=False)
 
-    def _message_rows(self, text: str, line: Static) -> int:
-        room = max(10, (line.size.width or self.app.size.width) - line.styles.gutter.width)
+    def _message_rows(self, text: str, line: Static, width: int | None = None) -> int:
+        """Rows the message needs (``width``: the terminal's, else the line's own)."""
+        room = line.size.width if width is None else 0
+        room = max(10, room or (width or self.app.size.width) - line.styles.gutter.width)
         if len(text) <= room:  # the markup is no shorter than the text shown
             return 1
         return min(MESSAGE_ROWS, len(Content.from_markup(text).wrap(room)))
