@@ -43,9 +43,10 @@ async def test_a_long_stale_reason_is_in_full_in_the_message_line_and_the_title_
         assert app.stale and len(why) > 2 * 78  # longer than two rows
         assert why.startswith("Heliocentric J source: Table IV-1 has no Uranus rendezvous")
         # the title names the field, whole, within the panel
-        title = app.screen.query_one("#results-status")
+        sheet = app.screen.query_one("#results-sheet")
         assert cell_text(app, "results-status") == "Results STALE: Heliocentric J source"
-        assert rows_of(app, title) == "Results STALE: Heliocentric J source"
+        assert sheet.lines(sheet.size.width)[0].plain.rstrip() == \
+            "Results STALE: Heliocentric J source"
         # the message line wraps to show every word of the reason
         line = app.screen.query_one("#message-line")
         assert line.has_class("-error") and line.region.height == 3

@@ -110,11 +110,11 @@ async def test_invalid_input_is_marked_and_results_go_stale():
         assert "STALE" in cell_text(app, "results-status")
         assert cell_text(app, "result-A-mu_L") == good
         assert app.report == report  # the engine never saw -5
-        # the stale reason is drawn in full, wrapped to the panel, not cut
+        # the title names the field, drawn whole (wrapped if need be, never cut)
         sheet = app.screen.query_one("#results-sheet")
         lines = [line.plain.strip() for line in sheet.lines(sheet.size.width)]
         title = " ".join(lines[:lines.index("")])
-        assert title == f"Results STALE: {app.session.stale_why()}"
+        assert title == "Results STALE: Powerplant specific mass"
         assert app.values["powerplant.specific_mass_kg_per_kw"] == 20.0
         await type_into(pilot, "powerplant-specific_mass_kg_per_kw", "abc")
         assert cell.has_class("-invalid")
