@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from textual import work
 from textual.app import App, SystemCommand
@@ -30,10 +30,12 @@ from lowthrust_tui import schema
 from lowthrust_tui import settings as settings_file
 from lowthrust_tui.app import bridge, curve_progress
 from lowthrust_tui.app.screens import SCREENS
-from lowthrust_tui.app.screens.dialogs import ConfirmDialog, PathDialog, UnsavedDialog
 from lowthrust_tui.app.widgets.editing import page
 from lowthrust_tui.app.widgets.form import CellCommitted, CellEdited, CellReverted
 from lowthrust_tui.session import MissionSession, check
+
+if TYPE_CHECKING:
+    from lowthrust_tui.app.screens.dialogs import PathDialog
 
 
 @dataclass(eq=False)
@@ -594,6 +596,8 @@ class LowThrustApp(App):
             elif choice == "discard":
                 proceed()
 
+        from lowthrust_tui.app.screens.dialogs import UnsavedDialog  # (off the start path)
+
         self.push_screen(UnsavedDialog(doing), answered)
 
     async def action_quit(self) -> None:
@@ -629,6 +633,8 @@ class LowThrustApp(App):
         return self.last_folder() / f"{stem}.toml"
 
     def _file_dialog(self, title: str, value: str, action: str, submit, **extra) -> None:
+        from lowthrust_tui.app.screens.dialogs import PathDialog  # (off the start path)
+
         self.push_screen(PathDialog(title, value, action, submit=submit,
                                     recent=self.settings.recent, **extra))
 
@@ -640,6 +646,8 @@ class LowThrustApp(App):
                 write()
             else:
                 dialog.query_one("#path-input").focus()
+
+        from lowthrust_tui.app.screens.dialogs import ConfirmDialog  # (off the start path)
 
         self.push_screen(ConfirmDialog(f"{path} already exists. Replace it?"), answered)
 

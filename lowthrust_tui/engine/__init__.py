@@ -3,18 +3,37 @@
 Units follow the handbook (Ragsac, NASA CR-121086, 1968) throughout: exhaust velocity C and
 efficiency parameter d in km/s, specific masses alpha_w and alpha_F in kg/kW, trajectory
 characteristic J in m^2/s^3, times in days, gravitational parameters in km^3/s^2.
+
+Every public name of the submodules (their ``__all__``) is a name of this package, as if
+star-imported; a submodule is imported the first time one of its names is asked for
+(issue 10: a mission's first solve needs about half of them; importing all took 67 ms of
+the app's start-up). The submodules export no name twice (a test checks).
 """
 
-from .approach import *  # noqa: F401,F403
-from .capture import *  # noqa: F401,F403
-from .coast_linked import *  # noqa: F401,F403
-from .escape import *  # noqa: F401,F403
-from .heliocentric import *  # noqa: F401,F403
-from .mission import *  # noqa: F401,F403
-from .offsets import *  # noqa: F401,F403
-from .planets import *  # noqa: F401,F403
-from .sizing import *  # noqa: F401,F403
-from .spiral_constants import *  # noqa: F401,F403
-from .spirals import *  # noqa: F401,F403
-from .thrusters import *  # noqa: F401,F403
-from .transition import *  # noqa: F401,F403
+from __future__ import annotations
+
+import importlib
+
+#: the submodules, most used first (a name is looked for in this order)
+SUBMODULES = ("mission", "sizing", "heliocentric", "planets", "spirals", "spiral_constants",
+              "thrusters", "escape", "capture", "coast_linked", "transition", "offsets",
+              "approach")
+
+
+def __getattr__(name: str):
+    if name.startswith("__"):
+        raise AttributeError(name)
+    if name in SUBMODULES:
+        return importlib.import_module(f"{__name__}.{name}")
+    for submodule in SUBMODULES:
+        module = importlib.import_module(f"{__name__}.{submodule}")
+        if name in module.__all__:
+            value = getattr(module, name)
+            globals()[name] = value
+            return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | {name for submodule in SUBMODULES for name in
+                                    importlib.import_module(f"{__name__}.{submodule}").__all__})
