@@ -82,6 +82,15 @@ class SizingScreen(Screen):
         yield Static("", id="message-line")
         yield QuietFooter()
 
+    def _screen_resized(self, size) -> None:
+        # Textual tells the screen its size four times as the app starts (the driver, the
+        # resume and two idle checks), each forcing a reflow of every widget while the
+        # first solve imports scipy; at the size already laid out, a pending layout is
+        # done on the next update anyway (issue 10: first frame ~0.1 s sooner)
+        if size == self._compositor.size and self.is_current:
+            return
+        super()._screen_resized(size)
+
     def on_screen_resume(self, event) -> None:
         # Textual restyles a whole screen as it resumes (its own handler runs after this
         # one); the first time, every widget has just been styled as it mounted: a second
