@@ -19,7 +19,7 @@ from .harness import SATURN, SIZE, cell_text, pilot_test, settle, type_into
 
 
 def _row(app, path: str) -> FieldRow:
-    return app.screen.query_one(f"#row-{schema.FIELDS_BY_PATH[path].widget_id}", FieldRow)
+    return app.screen.query_one("#forms").rows[path]
 
 
 def _first_line(row: FieldRow) -> str:

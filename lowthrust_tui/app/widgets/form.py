@@ -1,17 +1,20 @@
 """The mission form, generated from :mod:`lowthrust_tui.schema`.
 
-One row per field, as in the handbook's input sheets: symbol, name, value, unit, help. A row
-is one widget (:class:`FieldRow`) that draws its own text and holds one cell: numbers and text
-are :class:`CellInput`, choices :class:`CellSelect`; each cell's id is the field's
-``widget_id``. A refused value's reason is drawn in full under its cell, in the theme's error
-colour, whether or not the cell has focus. The column widths (:class:`Columns`) follow the
-form's width; whether the help column shows is decided by the terminal's width alone
-(:func:`help_fits`), so it does not come and go as the results panel widens.
+One row per field, as in the handbook's input sheets: symbol, name, value, unit, help. A
+section is one widget (:class:`FormSection`) that draws its title and its rows' text
+(:class:`FieldRow`, not a widget) and holds the rows' cells as its only children, each
+placed over its row's value column: numbers and text are :class:`CellInput`, choices
+:class:`CellSelect`; each cell's id is the field's ``widget_id``. A refused value's reason is
+drawn in full under its cell, in the theme's error colour, whether or not the cell has
+focus. The column widths (:class:`Columns`) follow the form's width; whether the help column
+shows is decided by the terminal's width alone (:func:`help_fits`), so it does not come and
+go as the results panel widens.
 
 The form only reports what the user does (messages below, posted straight to the app, which
 handles them: no bubbling through five queues per keystroke); the app owns the committed
 values.
-(Issue 10: one widget per row instead of six keeps the start-up and every restyle cheap.)
+(Issue 10: one widget per section instead of six per row keeps the start-up and every
+restyle cheap.)
 """
 
 from __future__ import annotations
@@ -23,13 +26,13 @@ from typing import Any
 from rich.cells import cell_len
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Vertical, VerticalScroll
+from textual.containers import VerticalScroll
 from textual.content import Content
-from textual.geometry import Size
+from textual.geometry import Region, Size
 from textual.message import Message
 from textual.reactive import Reactive, reactive
 from textual.widget import Widget
-from textual.widgets import Input, Label, Select
+from textual.widgets import Input, Select
 from textual.widgets.input import Selection
 
 from lowthrust_tui import schema
@@ -219,84 +222,158 @@ class CellSelect(OrderedSelect):
 def _show_problem(cell: CellInput | CellSelect, why: str) -> None:
     cell.set_class(bool(why), "-invalid")
     cell.tooltip = f"{why}\n\n{cell.field.help}" if why else cell.field.help
-    row = cell.parent
-    if isinstance(row, FieldRow):
+    row = getattr(cell, "row", None)
+    if row is not None:
         row.set_error(why)
 
 
 # --- rows and the form ---------------------------------------------------------------------
 
 
-class FieldRow(Widget):
+class FieldRow:
     """symbol | name | [cell] | unit | help, and under it the cell's error in full.
 
-    The row draws the text itself; the cell is its only child, placed over the value column.
-    """
-
-    DEFAULT_CSS = """
-    FieldRow { height: 1; width: 100%; }
-    FieldRow > CellInput, FieldRow > CellSelect { height: 1; }
+    Not a widget: its section (:class:`FormSection`) draws the row's text, and the cell is
+    a child of the section placed over the value column (issue 10: a widget per row was a
+    sixth of the start-up).
     """
 
     def __init__(self, field: schema.Field, value: Any, columns: Columns) -> None:
-        super().__init__(classes="field-row", id=f"row-{field.widget_id}")
         self.field = field
         self.value = value
         self.columns = columns
         self.error = ""
+        self.section: FormSection | None = None
         self.cell = (CellSelect if field.kind == "choice" else CellInput)(field, value)
-        self._place_cell()
+        self.cell.row = self
+        self.cell.styles.width = columns.value
 
-    def compose(self) -> ComposeResult:
-        yield self.cell
-
-    def _place_cell(self) -> None:
-        self.cell.styles.margin = (0, 0, 0, self.columns.value_x)
-        self.cell.styles.width = self.columns.value
+    @property
+    def width(self) -> int:
+        section = self.section
+        return (section.size.width if section is not None else 0) or 80
 
     def set_columns(self, columns: Columns) -> None:
         if columns != self.columns:
             self.columns = columns
-            self._place_cell()
-            self._fit_height()
-            self.refresh()
+            self.cell.styles.width = columns.value
+            if self.section is not None:
+                self.section.place_cells()
 
     def set_error(self, why: str) -> None:
         """Show ``why`` under the cell ('' clears it)."""
         if why != self.error:
             self.error = why
-            self._fit_height()
-            self.refresh()
+            if self.section is not None:
+                self.section.place_cells()
 
     def error_lines(self, width: int | None = None) -> list[str]:
         """The error wrapped to the row's width, under the name column."""
         if not self.error:
             return []
-        width = (self.size.width or 80) if width is None else width
-        room = max(10, width - self.columns.symbol - 2)
+        room = max(10, (self.width if width is None else width) - self.columns.symbol - 2)
         return textwrap.wrap(self.error, room) or [self.error]
 
-    def _fit_height(self) -> None:
-        height = 1 + len(self.error_lines())
-        if self.styles.height is None or self.styles.height.value != height:
-            self.styles.height = height
+    @property
+    def height(self) -> int:
+        return 1 + len(self.error_lines())
 
-    def on_resize(self, _event) -> None:
-        if self.error:
-            self._fit_height()
+    @property
+    def region(self) -> Region:
+        """Where the row is on screen (its section's region, at the row's lines)."""
+        section = self.section
+        if section is None or not section.is_mounted:
+            return Region(0, 0, 0, 0)
+        top = section.row_top(self)
+        return Region(section.region.x, section.region.y + top, section.region.width,
+                      self.height)
 
     def render(self) -> Content:
         f, c = self.field, self.columns
         parts: list = [(_cut(" " + f.symbol, c.symbol), "$text-accent"),
                        _cut(_name(f), c.name), " " * c.value,
-                       (_cut(" " + f.unit, c.unit), "$text-muted")]
+                       (_cut(" " + f.unit, c.unit), "$foreground-muted")]
         if c.help:
-            room = self.size.width - c.symbol - c.name - c.value - c.unit
+            room = self.width - c.symbol - c.name - c.value - c.unit
             if room > 0:
-                parts.append((_cut(" " + f.help, room).rstrip(), "$text-muted"))
+                parts.append((_cut(" " + f.help, room).rstrip(), "$foreground-muted"))
         for line in self.error_lines():
             parts += ["\n" + " " * c.symbol, (f"✗ {line}", "$error")]
         return Content.assemble(*parts)
+
+
+class FormSection(Widget):
+    """One schema section: its title and rows drawn as text, its cells as its children."""
+
+    DEFAULT_CSS = """
+    FormSection { height: auto; width: 100%; layout: vertical; }
+    FormSection > CellInput, FormSection > CellSelect { height: 1; }
+    """
+
+    def __init__(self, section: str, rows: list[FieldRow], first: bool) -> None:
+        super().__init__(id=f"section-{section}", classes="form-section")
+        self.title = schema.SECTION_TITLES.get(section, section)
+        self.rows = rows
+        self.first = first
+        self._cell_rows = {id(row.cell): row for row in rows}
+        for row in rows:
+            row.section = self
+        self.place_cells(refresh=False)
+
+    def compose(self) -> ComposeResult:
+        yield from (row.cell for row in self.rows)
+
+    @property
+    def title_lines(self) -> int:
+        return 1 if self.first else 2  # a blank line between sections
+
+    def row_top(self, row: FieldRow) -> int:
+        top = self.title_lines
+        for other in self.rows:
+            if other is row:
+                return top
+            top += other.height
+        raise ValueError(row.field.path)
+
+    def place_cells(self, refresh: bool = True) -> None:
+        """Each cell in its row's value column, the rows' errors (lines) between them."""
+        for number, row in enumerate(self.rows):
+            margin = (self.title_lines if number == 0 else 0, 0, len(row.error_lines()),
+                      row.columns.value_x)
+            if row.cell.styles.margin != margin:
+                row.cell.styles.margin = margin
+        if refresh:
+            self.refresh(layout=True)
+
+    def on_resize(self, _event) -> None:
+        if any(row.error for row in self.rows):
+            self.place_cells()  # the errors wrap to the new width
+
+    def on_descendant_focus(self, _event) -> None:
+        self.refresh()  # the focused row is highlighted
+
+    def on_descendant_blur(self, _event) -> None:
+        self.refresh()
+
+    def on_click(self, event) -> None:
+        """A click on a row's text puts the cursor in its cell."""
+        y = event.y - self.title_lines
+        for row in self.rows:
+            if 0 <= y < row.height:
+                row.cell.focus()
+                return
+            y -= row.height
+
+    def render(self) -> Content:
+        lines: list[Content] = [Content("")] if not self.first else []
+        lines.append(Content.assemble(" ", (self.title, "bold underline $text-accent")))
+        focused = self.screen.focused if self.is_mounted else None
+        for row in self.rows:
+            text = row.render()
+            if focused is row.cell:
+                text = text.stylize_before("on $boost")
+            lines.append(text)
+        return Content("\n").join(lines)
 
 
 class MissionForm(VerticalScroll, can_focus=False):
@@ -315,18 +392,13 @@ class MissionForm(VerticalScroll, can_focus=False):
         self.rows: dict[str, FieldRow] = {}
 
     def compose(self) -> ComposeResult:
-        # one container per section: Textual repaints every child of a scrolled container
-        # whose viewport a change touches; grouped, a keystroke repaints its own section's
-        # rows only, not all 44 (issue 10's keystroke-to-results)
+        # one widget per section: it draws its rows, its cells are its only children; a
+        # keystroke repaints its own section, not all 44 rows (issue 10)
         for number, section in enumerate(schema.SECTIONS):
-            classes = "section-title -first" if number == 0 else "section-title"
-            with Vertical(classes="form-section", id=f"section-{section}"):
-                yield Label(schema.SECTION_TITLES.get(section, section), classes=classes,
-                            markup=False)
-                for f in schema.section_fields(section):
-                    row = FieldRow(f, self.values.get(f.path), self.columns)
-                    self.rows[f.path] = row
-                    yield row
+            rows = [FieldRow(f, self.values.get(f.path), self.columns)
+                    for f in schema.section_fields(section)]
+            self.rows.update((row.field.path, row) for row in rows)
+            yield FormSection(section, rows, first=number == 0)
 
     def fit(self, width: int, help: bool) -> None:
         """Lay the columns out for a form content ``width`` wide; ``help``: show help."""
@@ -335,7 +407,10 @@ class MissionForm(VerticalScroll, can_focus=False):
         if columns != self.columns:
             self.columns = columns
             for row in self.rows.values():
-                row.set_columns(columns)
+                row.columns = columns
+                row.cell.styles.width = columns.value
+            for section in self.query(FormSection):
+                section.place_cells()
 
     def on_resize(self, event) -> None:
         self.fit(self.scrollable_content_region.width, self.help_on)
