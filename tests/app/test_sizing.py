@@ -5,10 +5,11 @@ from __future__ import annotations
 import copy
 
 import pytest
-from textual.widgets import Input, Select
+from textual.widgets import Input
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.widgets import CellSelect
 
 from .harness import (
     SATURN,
@@ -36,7 +37,7 @@ async def test_every_field_has_its_cell():
         await settle(pilot)
         for field in schema.FIELDS:
             cell = app.screen.query_one(f"#{field.widget_id}")
-            assert isinstance(cell, Select if field.kind == "choice" else Input), field.path
+            assert isinstance(cell, CellSelect if field.kind == "choice" else Input), field.path
 
 
 @pilot_test
@@ -146,13 +147,13 @@ async def test_choice_and_cross_check_conflict():
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        app.screen.query_one("#arrival-mode", Select).value = "spiral"
+        app.screen.query_one("#arrival-mode", CellSelect).value = "spiral"
         await settle(pilot)
         assert app.values["arrival.mode"] == "spiral"
         assert app.problem is not None and app.problem.path == "arrival.mode"
         assert "STALE" in cell_text(app, "results-status")
         assert app.screen.query_one("#arrival-mode").has_class("-invalid")
-        app.screen.query_one("#mission-heliocentric", Select).value = "rendezvous"
+        app.screen.query_one("#mission-heliocentric", CellSelect).value = "rendezvous"
         await settle(pilot)
         assert app.problem is None
         mission = saturn_mission()

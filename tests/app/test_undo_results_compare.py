@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import json
 
-from textual.widgets import DataTable, Select, TabbedContent
+from textual.widgets import DataTable, TabbedContent
 
 from lowthrust_tui import schema
 from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens.dialogs import PathDialog
+from lowthrust_tui.app.widgets import CellSelect
 from lowthrust_tui.app.widgets.results import ResultHelp, ResultsPanel
 from lowthrust_tui.engine import spiral_fits
 from lowthrust_tui.quantities import quantity
@@ -105,7 +106,7 @@ async def test_a_choice_is_undone_and_redone_with_its_results():
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        select = app.screen.query_one("#options-mean", Select)
+        select = app.screen.query_one("#options-mean", CellSelect)
         select.focus()
         await pilot.pause()
         select.value = "AM"  # as a pick in the list does
@@ -325,9 +326,9 @@ async def test_variation_d_shows_the_given_net_mass_and_planets_read_as_names(tm
         assert D["m_L_kg"] == app.values["vehicle.net_mass_kg"]
         assert D["m_L_kg"] == __import__("pytest").approx(D["mu_L"] * D["m_0_kg"], rel=1e-9)
         assert cell_text(app, "result-D-m_L_kg") == f"{app.values['vehicle.net_mass_kg']:,.0f}"
-        target = app.screen.query_one("#mission-target", Select)
+        target = app.screen.query_one("#mission-target", CellSelect)
         assert target.value == "jupiter"
-        assert str(target.query_one("SelectCurrent #label").render()) == "Jupiter"
+        assert str(target.render()).split() == ["Jupiter", "▼"]
         await pilot.press("ctrl+k")
         await pilot.pause()
         assert "| Target |  | Jupiter |  |" in copied[-1]

@@ -11,18 +11,28 @@ inserted, then deleted (issue 10: ``950`` + Backspace 1 Backspace 2 read ``951``
 * Tab and Shift+Tab are *priority* bindings: the app moves focus the moment they arrive,
   so the keys typed after them go to the new cell (and the keys before them, already
   queued for the old cell, stay there);
-* :class:`OrderedSelect` handles its keys as priority bindings, also while its list opens.
+* :class:`OrderedSelect` is a choice cell in one widget that keeps focus while its list
+  is open and handles every key itself, in its own queue: the keys typed while the list
+  opens act on it in order.
 
-Public Textual API only (``Binding(priority=True)``, ``run_action``, ``check_action``).
+Public Textual API only (``Binding(priority=True)``, ``run_action``, key handlers).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import time
+from dataclasses import dataclass
+from typing import Any
 
+from rich.cells import cell_len
 from textual import events
 from textual.binding import Binding
-from textual.widgets import Input, OptionList, Select
+from textual.content import Content
+from textual.message import Message
+from textual.widget import Widget
+from textual.widgets import Input, OptionList
+from textual.widgets.select import InvalidSelectValueError
 
 
 def ordered(bindings) -> list[Binding]:
@@ -95,55 +105,258 @@ def page(option_list: OptionList, direction: int) -> None:
         option_list.call_after_refresh(page, option_list, direction)
 
 
-class OrderedSelect(Select):
-    """A Select whose keys act in the order typed, also while its list opens.
 
-    Closed: Enter, Space, Up and Down open the list. Open: the keys move in the list and
-    Enter/Space pick, Esc closes, whether or not the list has taken focus yet.
+
+def fit(text: str, width: int) -> str:
+    """``text`` in ``width`` cells, with an ellipsis when cut, padded with spaces."""
+    if width <= 0:
+        return ""
+    if cell_len(text) > width:
+        while text and cell_len(text) > width - 1:
+            text = text[:-1]
+        text += "…"
+    return text + " " * (width - cell_len(text))
+
+
+class ChoiceList(OptionList, can_focus=False):
+    """The open list of an :class:`OrderedSelect`, drawn over the screen.
+
+    Never focused: its cell keeps focus and moves the highlight. A click on an option
+    picks it (``OptionSelected`` reaches the cell).
     """
 
-    BINDINGS = [
-        *(Binding(key, f"cell_key('{key}')", show=False, priority=True)
-          for key in ("enter", "space", "up", "down", "home", "end", "pageup", "pagedown",
-                      "escape")),
-        *FOCUS_KEYS,
-    ]
+    DEFAULT_CSS = """
+    ChoiceList {
+        overlay: screen;
+        constrain: inside none;
+        height: auto;
+        border: none;
+        padding: 0;
+        background: $surface;
+        color: $foreground;
+        & > .option-list--option { padding: 0; }
+        & > .option-list--option-highlighted {
+            color: $block-cursor-foreground;
+            background: $block-cursor-background;
+            text-style: $block-cursor-text-style;
+        }
+    }
+    """
 
-    #: keys that mean something only while the list is open
-    OPEN_ONLY = ("home", "end", "pageup", "pagedown", "escape")
+    def on_click(self, event: events.Click) -> None:
+        event.stop()  # OptionList's own handler picks; the cell must not toggle as well
 
-    def __init__(self, options, **kwargs) -> None:
+    def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
+        event.stop()  # the cell holds the highlight: nothing to tell anyone
+
+
+class OrderedSelect(Widget, can_focus=True):
+    """A choice in one widget, whose keys act in the order typed (issue 10 items 1, 3).
+
+    Closed it draws its option's label and ▼; its list (:class:`ChoiceList`) is built the
+    first time it opens, never at start-up (a Textual ``Select`` is ~6 widgets). The cell
+    keeps focus while open and handles every key in its own queue, so keys typed while the
+    list opens act on it in order. Closed: Enter, Space, Up and Down open the list. Open:
+    Up/Down/Home/End/PageUp/PageDown move, Enter/Space pick, Esc closes without a change,
+    a printable key jumps to the first label containing what was typed (as Select's list).
+    Tab/Shift+Tab move focus at once (:data:`FOCUS_KEYS`) and the list closes. A click
+    opens or closes it; a click on an option picks it.
+
+    Setting :attr:`value` (a pick, or code) posts :class:`Changed` when the value changes,
+    and once when the cell is mounted, as Textual's ``Select`` does.
+    """
+
+    BINDINGS = FOCUS_KEYS
+
+    DEFAULT_CSS = """
+    OrderedSelect {
+        height: 1;
+        background: $surface;
+        color: $foreground;
+        pointer: pointer;
+        &:focus { background-tint: $foreground 5%; }
+    }
+    """
+
+    #: the rows the list shows at most (it scrolls beyond), as Select's list
+    MAX_ROWS = 12
+    #: seconds after which typed search text starts afresh (Select's list: 0.7 s)
+    SEARCH_RESET_S = 0.7
+    OPEN_KEYS = ("enter", "space", "up", "down")
+
+    @dataclass
+    class Changed(Message):
+        """The value changed (picked, or set from code)."""
+
+        select: OrderedSelect
+        value: Any
+
+        @property
+        def control(self) -> OrderedSelect:
+            return self.select
+
+    def __init__(self, options, value: Any = None, **kwargs) -> None:
+        super().__init__(**kwargs)
         options = list(options)
-        super().__init__(options, **kwargs)
-        self.choice_values = [value for _prompt, value in options]
+        if not options:
+            raise ValueError("a choice needs at least one option")
+        self.choice_labels = [str(label) for label, _value in options]
+        self.choice_values = [value for _label, value in options]
+        self._value = self.choice_values[0] if value is None else self._check(value)
+        self._expanded = False
+        self._cursor = self.index
+        self._list: ChoiceList | None = None
+        self._search, self._search_at = "", 0.0
 
-    def check_action(self, action: str, parameters) -> bool | None:
-        if action == "cell_key" and parameters and parameters[0] in self.OPEN_ONLY:
-            return self.expanded
-        return super().check_action(action, parameters)
+    # --- value ------------------------------------------------------------------------
 
-    def _list(self) -> OptionList:
-        return self.query_one(OptionList)
+    def _check(self, value: Any) -> Any:
+        if value not in self.choice_values:
+            raise InvalidSelectValueError(f"Illegal select value {value!r}.")
+        return value
 
-    def action_cell_key(self, key: str) -> None:
-        if not self.expanded:
-            self.action_show_overlay()
+    @property
+    def index(self) -> int:
+        """The position of the value among :attr:`choice_values`."""
+        return self.choice_values.index(self._value)
+
+    @property
+    def value(self) -> Any:
+        return self._value
+
+    @value.setter
+    def value(self, value: Any) -> None:
+        value = self._check(value)
+        if value == self._value:
             return
-        options = self._list()
-        if key in ("enter", "space"):
-            index = options.highlighted
-            self.expanded = False
-            self.focus()
-            if index is not None and 0 <= index < len(self.choice_values):
-                self.value = self.choice_values[index]
+        self._value = value
+        self._cursor = self.index
+        self._show_cursor()
+        self.refresh()
+        if self.is_mounted:
+            self.post_message(self.Changed(self, value))
+
+    def on_mount(self) -> None:
+        self.post_message(self.Changed(self, self._value))  # as Select reports its value
+
+    def render(self) -> Content:
+        arrow = "▲" if self._expanded else "▼"
+        return Content.assemble(fit(self.choice_labels[self.index], self.size.width - 3),
+                                (f" {arrow} ", "$text-muted"))
+
+    # --- the list ---------------------------------------------------------------------
+
+    @property
+    def expanded(self) -> bool:
+        """Whether the list is open."""
+        return self._expanded
+
+    @expanded.setter
+    def expanded(self, expanded: bool) -> None:
+        if expanded == self._expanded:
+            return
+        self._expanded = expanded
+        self.set_class(expanded, "-expanded")
+        self.refresh()
+        if expanded:
+            self._cursor, self._search = self.index, ""
+            self._open()
+        elif self._list is not None:
+            self._list.display = False
+
+    def _open(self) -> None:
+        if self._list is None:
+            self._list = ChoiceList(*self.choice_labels)
+            self._place()
+            self.mount(self._list)
+        else:
+            self._place()
+            self._list.display = True
+        self._show_cursor()
+
+    def _place(self) -> None:
+        """Under the cell, or over it when the rows below are too few (then the side with
+        more rows, scrolling)."""
+        rows = min(len(self.choice_labels), self.MAX_ROWS)
+        top = self.region.y
+        screen = self.screen.size.height if self.is_attached else top + 1 + rows
+        below, above = screen - top - 1, top
+        if rows > below and above > below:
+            rows = min(rows, above)
+            y = -rows
+        else:
+            rows = min(rows, max(below, 1))
+            y = 1
+        styles = self._list.styles
+        styles.offset = (0, y)
+        styles.max_height = rows
+        styles.width = max(self.size.width,
+                           max(cell_len(label) for label in self.choice_labels) + 1)
+
+    def _show_cursor(self) -> None:
+        if self._list is not None and self._expanded:
+            self._list.highlighted = self._cursor
+
+    def _move(self, key: str) -> None:
+        last = len(self.choice_values) - 1
+        page = max(1, (self._list.scrollable_content_region.height
+                       if self._list is not None and self._list.is_mounted else 0)
+                   or min(last + 1, self.MAX_ROWS))
+        cursor = self._cursor
+        cursor = {"up": cursor - 1, "down": cursor + 1, "home": 0, "end": last,
+                  "pageup": cursor - page, "pagedown": cursor + page}[key]
+        self._cursor = max(0, min(last, cursor))
+        self._show_cursor()
+
+    def _type(self, character: str) -> None:
+        now = time.monotonic()
+        if now - self._search_at > self.SEARCH_RESET_S:
+            self._search = ""
+        self._search, self._search_at = self._search + character.lower(), now
+        found = [(label.lower().find(self._search), i)
+                 for i, label in enumerate(self.choice_labels)
+                 if self._search in label.lower()]
+        if found:
+            self._cursor = min(found)[1]
+            self._show_cursor()
+
+    def pick(self, index: int) -> None:
+        """Close the list and make option ``index`` the value."""
+        self.expanded = False
+        if 0 <= index < len(self.choice_values):
+            self.value = self.choice_values[index]
+
+    # --- keys and the mouse -------------------------------------------------------------
+
+    def check_consume_key(self, key: str, character: str | None = None) -> bool:
+        return self._expanded and character is not None and character.isprintable()
+
+    def on_key(self, event: events.Key) -> None:
+        key = event.key
+        if not self._expanded:
+            if key not in self.OPEN_KEYS:
+                return  # Esc and the rest go on to the screen and the app
+            self.expanded = True
+        elif key in ("enter", "space"):
+            self.pick(self._cursor)
         elif key == "escape":
             self.expanded = False
-            self.focus()
-        elif key in ("pageup", "pagedown") and options.size.height <= 0:
-            # the list opened this very moment: a page is more than it holds
-            (options.action_last if key == "pagedown" else options.action_first)()
-        elif key in ("pageup", "pagedown"):
-            page(options, 1 if key == "pagedown" else -1)
+        elif key in ("up", "down", "home", "end", "pageup", "pagedown"):
+            self._move(key)
+        elif event.is_printable and event.character:
+            self._type(event.character)
         else:
-            {"up": options.action_cursor_up, "down": options.action_cursor_down,
-             "home": options.action_first, "end": options.action_last}[key]()
+            return
+        event.stop()
+        event.prevent_default()
+
+    def on_click(self, event: events.Click) -> None:
+        event.stop()
+        self.expanded = not self._expanded
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        event.stop()
+        self.pick(event.option_index)
+
+    def on_blur(self) -> None:
+        self.expanded = False

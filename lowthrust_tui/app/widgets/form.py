@@ -29,7 +29,7 @@ from textual.geometry import Size
 from textual.message import Message
 from textual.reactive import Reactive, reactive
 from textual.widget import Widget
-from textual.widgets import Input, Label, Select
+from textual.widgets import Input, Label
 from textual.widgets.input import Selection
 
 from lowthrust_tui import schema
@@ -37,7 +37,7 @@ from lowthrust_tui.app.bridge import format_input
 from lowthrust_tui.app.widgets.editing import OrderedInput, OrderedSelect
 
 NUMERIC = ("float", "floats")
-#: the class Input's and Select's ``compact`` reactive toggles
+#: the class Input's ``compact`` reactive toggles
 COMPACT = "-textual-compact"
 
 
@@ -196,18 +196,15 @@ class CellInput(OrderedInput):
 
 
 class CellSelect(OrderedSelect):
-    """A choice cell; picking an option commits it."""
-
-    compact = reactive(True, toggle_class=COMPACT)  # as CellInput's
+    """A choice cell, one widget (its list is built when first opened); picking commits."""
 
     def __init__(self, field: schema.Field, value: Any) -> None:
         super().__init__([(schema.choice_label(c), c) for c in field.choices],
-                         value=value or field.default, id=field.widget_id,
-                         allow_blank=False, compact=True, classes=COMPACT)
+                         value=value or field.default, id=field.widget_id)
         self.field = field
         self.tooltip = field.help
 
-    def on_select_changed(self, event: Select.Changed) -> None:
+    def on_ordered_select_changed(self, event: OrderedSelect.Changed) -> None:
         event.stop()
         self.app.post_message(CellCommitted(self.field, str(event.value)))
 
