@@ -1,0 +1,252 @@
+"""The sizing form's choice cell: one widget, its list built on first open (issue 10 item 3),
+every key acting in the order typed, also while the list opens (issue 10 item 1).
+
+What the user does is checked against what the app committed (``app.values``), not only
+against the cell.
+"""
+
+from __future__ import annotations
+
+import pytest
+from textual.color import Color
+from textual.widgets import OptionList
+from textual.widgets.select import InvalidSelectValueError
+
+from lowthrust_tui import schema
+from lowthrust_tui.app import LowThrustApp
+from lowthrust_tui.app.widgets import CellSelect, MissionForm
+from lowthrust_tui.app.widgets.editing import ChoiceList
+
+from .harness import SATURN, SIZE, pilot_test, settle
+from .test_keystrokes import burst
+
+TARGET = schema.FIELDS_BY_PATH["mission.target"]
+CHOICES = [f for f in schema.FIELDS if f.kind == "choice"]
+
+
+async def focused_cell(pilot, field: schema.Field = TARGET) -> CellSelect:
+    await settle(pilot)
+    cell = pilot.app.screen.query_one(f"#{field.widget_id}", CellSelect)
+    cell.focus()
+    await settle(pilot)
+    return cell
+
+
+def shown_list(cell: CellSelect) -> ChoiceList:
+    (options,) = cell.query(ChoiceList)
+    assert options.display and cell.expanded
+    return options
+
+
+def label(cell: CellSelect) -> str:
+    return str(cell.render()).rsplit(" ", 2)[0].strip()
+
+
+@pilot_test
+async def test_choice_cells_are_one_widget_each_and_build_no_list_at_start():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        cells = list(app.screen.query(CellSelect))
+        assert sorted(c.field.path for c in cells) == sorted(f.path for f in CHOICES)
+        for cell in cells:
+            assert list(cell.children) == [] and not cell.expanded, cell.field.path
+            assert label(cell) == schema.choice_label(app.values[cell.field.path])
+            assert cell.tooltip == cell.field.help
+        assert not app.screen.query(OptionList)
+
+
+@pilot_test
+async def test_keys_open_move_and_pick_and_escape_closes_without_a_change():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        cell = await focused_cell(pilot)
+        start = TARGET.choices.index(app.values[TARGET.path])
+        await pilot.press("enter")
+        options = shown_list(cell)
+        assert options.highlighted == start and "▲" in str(cell.render())
+        await pilot.press("down", "down", "up")
+        assert options.highlighted == start + 1
+        await pilot.press("escape")
+        await settle(pilot)
+        assert not cell.expanded and not options.display
+        assert cell.value == app.values[TARGET.path] == TARGET.choices[start]
+        assert app.focused is cell
+        for keys, index in ((("home",), 0), (("end",), len(TARGET.choices) - 1),
+                            (("home", "pagedown"), len(TARGET.choices) - 1),
+                            (("end", "pageup"), 0), (("home", "down", "down"), 2)):
+            await pilot.press("space", *keys)
+            assert shown_list(cell).highlighted == index, keys
+            await pilot.press("space")
+            await settle(pilot)
+            assert not cell.expanded
+            assert cell.value == app.values[TARGET.path] == TARGET.choices[index], keys
+            assert label(cell) == schema.choice_label(TARGET.choices[index])
+        assert len(cell.query(ChoiceList)) == 1  # built once, shown again
+
+
+@pytest.mark.parametrize("key", ["up", "down"])
+@pilot_test
+async def test_up_and_down_open_the_closed_list_without_moving(key):
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        cell = await focused_cell(pilot)
+        await pilot.press(key)
+        assert shown_list(cell).highlighted == cell.index
+        assert cell.value == app.values[TARGET.path]
+
+
+#: keys -> the choice picked: a value, or a move from the start value
+@pytest.mark.parametrize("keys, picked", [
+    (["enter", "down", "down", "up", "enter"], +1),
+    (["enter", "end", "pageup", "down", "enter"], "venus"),  # the list has one page
+    (["space", "pagedown", "enter"], "orbit"),
+    (["enter", "j", "u", "enter"], "jupiter"),  # typed text finds a label
+    (["enter", "m", "a", "r", "enter"], "mars"),
+    (["enter", "down", "escape"], 0),
+])
+@pilot_test
+async def test_keys_typed_while_the_list_opens_act_in_order(keys, picked):
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        cell = await focused_cell(pilot)
+        start = cell.index
+        await burst(pilot, keys)  # the list is built while these wait
+        await settle(pilot)
+        expected = picked if isinstance(picked, str) else TARGET.choices[start + picked]
+        assert not cell.expanded
+        assert cell.value == app.values[TARGET.path] == expected
+
+
+@pilot_test
+async def test_keys_after_tab_reach_the_next_cell_and_the_pick_before_it_stays():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        cell = await focused_cell(pilot)
+        start = cell.index
+        await burst(pilot, ["enter", "up", "enter", "tab", "2", ".", "5"])
+        await settle(pilot)
+        radius = app.screen.query_one("#mission-target_radius_au")
+        assert app.focused is radius and radius.value == "2.5"
+        assert cell.value == app.values[TARGET.path] == TARGET.choices[start - 1]
+        await burst(pilot, ["shift+tab", "enter", "down", "tab"])  # Tab closes the list
+        await settle(pilot)
+        assert not cell.expanded and app.focused is radius
+        assert cell.value == TARGET.choices[start - 1]
+
+
+@pilot_test
+async def test_a_click_opens_the_list_and_a_click_on_an_option_picks_it():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        cell = app.screen.query_one(f"#{TARGET.widget_id}", CellSelect)
+        assert app.focused is not cell
+        await pilot.click(cell)
+        await settle(pilot)
+        options = shown_list(cell)
+        assert app.focused is cell
+        assert options.region.y == cell.region.bottom  # under the cell
+        await pilot.click(options, offset=(1, 3))
+        await settle(pilot)
+        assert not cell.expanded
+        assert cell.value == app.values[TARGET.path] == TARGET.choices[3]
+        await pilot.click(cell)
+        assert shown_list(cell).highlighted == 3
+        await pilot.click(cell)  # a second click closes it
+        assert not cell.expanded and cell.value == TARGET.choices[3]
+
+
+@pilot_test
+async def test_a_value_set_from_code_shows_and_commits_and_undo_puts_it_back():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        cell = app.screen.query_one("#options-mean", CellSelect)
+        assert cell.value == app.values["options.mean"] == "GM"
+        cell.value = "AM"
+        await settle(pilot)
+        assert label(cell) == "AM" and app.values["options.mean"] == "AM"
+        with pytest.raises(InvalidSelectValueError):
+            cell.value = "XM"
+        assert cell.value == "AM"
+        generation = app.session.generation
+        cell.value = "AM"  # the same value: nothing to commit
+        await settle(pilot)
+        assert app.session.generation == generation
+        cell.focus()
+        await pilot.press("ctrl+z")
+        await settle(pilot)
+        assert cell.value == app.values["options.mean"] == "GM" and label(cell) == "GM"
+
+
+@pilot_test
+async def test_a_refused_choice_is_marked_in_the_error_colour_and_cleared():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        cell = await focused_cell(pilot, schema.FIELDS_BY_PATH["arrival.mode"])
+        error = Color.parse(app.theme_variables["error"])
+        await pilot.press("enter", "down", "enter")  # spiral capture on a flyby
+        await settle(pilot)
+        assert app.values["arrival.mode"] == "spiral"
+        assert cell.has_class("-invalid") and cell.styles.background == error
+        assert app.problem is not None and app.problem.path == "arrival.mode"
+        await pilot.press("enter", "up", "enter")
+        await settle(pilot)
+        assert not cell.has_class("-invalid") and cell.styles.background != error
+
+
+@pytest.mark.parametrize("size", [(80, 24), (120, 40)])
+@pytest.mark.parametrize("path", ["thruster.specific_mass_model", "options.mean"])
+@pilot_test
+async def test_a_cell_on_the_forms_last_row_opens_its_list_on_screen(path, size):
+    """At 80x24 the form's last row has the results under it (the list opens down over
+    them); at 120x40 it is the screen's last but two (a long list opens upward)."""
+    field = schema.FIELDS_BY_PATH[path]
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=size) as pilot:
+        cell = await focused_cell(pilot, field)  # focus scrolls it into view
+        form = app.screen.query_one(MissionForm)
+        form.scroll_to(y=form.scroll_y + cell.region.y - (form.region.bottom - 1),
+                       animate=False)
+        await settle(pilot)
+        assert cell.region.y == form.region.bottom - 1  # the form's last row
+        await pilot.press("enter")
+        await settle(pilot)
+        options = shown_list(cell)
+        rows = min(len(field.choices), cell.MAX_ROWS)
+        assert app.screen.region.contains_region(options.region)
+        assert options.region.height == rows  # every option shown
+        below = app.screen.region.bottom - cell.region.bottom
+        if below >= rows:
+            assert options.region.y == cell.region.bottom
+        else:  # upward, over the rows above the cell, not over the cell
+            assert options.region.bottom == cell.region.y
+        if len(field.choices) > 2:  # two fit over the message line and the footer
+            assert (size == (80, 24)) == (below >= rows)
+        assert options.region.width >= max(len(schema.choice_label(c)) for c in field.choices)
+        await pilot.press("end", "enter")
+        await settle(pilot)
+        assert cell.value == app.values[path] == field.choices[-1]
+
+
+@pilot_test
+async def test_on_a_short_screen_the_list_takes_the_taller_side_and_scrolls():
+    field = schema.FIELDS_BY_PATH["mission.target"]
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=(120, 14)) as pilot:
+        cell = await focused_cell(pilot, field)
+        await pilot.press("enter")
+        await settle(pilot)
+        options = shown_list(cell)
+        screen = app.screen.region
+        assert screen.contains_region(options.region)
+        side = max(screen.bottom - cell.region.bottom, cell.region.y)
+        assert options.region.height == side < len(field.choices)
+        assert not options.region.overlaps(cell.region)
+        await pilot.press("end")
+        await settle(pilot)
+        assert options.scroll_y > 0  # the last option scrolled into view
+        await pilot.press("enter")
+        await settle(pilot)
+        assert cell.value == app.values[field.path] == field.choices[-1]
