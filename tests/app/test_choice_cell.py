@@ -19,6 +19,7 @@ from lowthrust_tui.app.widgets.editing import ChoiceList
 
 from .harness import SATURN, SIZE, pilot_test, settle
 from .test_keystrokes import burst
+from .test_snapshots import settle as settle_still
 
 TARGET = schema.FIELDS_BY_PATH["mission.target"]
 CHOICES = [f for f in schema.FIELDS if f.kind == "choice"]
@@ -250,3 +251,29 @@ async def test_on_a_short_screen_the_list_takes_the_taller_side_and_scrolls():
         await pilot.press("enter")
         await settle(pilot)
         assert cell.value == app.values[field.path] == field.choices[-1]
+
+
+#: snapshot -> size and what to do first: a cell id to focus, or keys
+SNAPSHOTS = {
+    "open-list-80x24": ((80, 24), ["#thruster-specific_mass_model", "enter", "down"]),
+    "open-list-120x40": ((120, 40), ["#mission-target", "enter", "down"]),
+    "refused-choice-120x40": ((120, 40), ["#arrival-mode", "enter", "down", "enter", "tab"]),
+}
+
+
+@pytest.mark.parametrize("name", list(SNAPSHOTS))
+def test_snapshot_choice_cell(snap_compare, name):
+    """The list open (long labels whole, the highlight on the option the keys moved to)
+    and a refused choice in the error colour."""
+    size, steps = SNAPSHOTS[name]
+
+    async def run_before(pilot):
+        await settle(pilot)
+        for step in steps:
+            if step.startswith("#"):
+                pilot.app.screen.query_one(step).focus()
+            else:
+                await pilot.press(step)
+            await settle_still(pilot)  # no cursor blinking
+
+    assert snap_compare(LowThrustApp(SATURN), terminal_size=size, run_before=run_before)

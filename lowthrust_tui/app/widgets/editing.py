@@ -242,7 +242,7 @@ class OrderedSelect(Widget, can_focus=True):
     def render(self) -> Content:
         arrow = "▲" if self._expanded else "▼"
         return Content.assemble(fit(self.choice_labels[self.index], self.size.width - 3),
-                                (f" {arrow} ", "$text-muted"))
+                                (f" {arrow} ", "$foreground 50%"))
 
     # --- the list ---------------------------------------------------------------------
 
