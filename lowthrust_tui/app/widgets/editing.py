@@ -360,3 +360,7 @@ class OrderedSelect(Widget, can_focus=True):
 
     def on_blur(self) -> None:
         self.expanded = False
+
+    def on_resize(self) -> None:
+        if self._expanded:  # the column was resized: the list follows it
+            self._place()
