@@ -166,7 +166,10 @@ class OrderedSelect(Widget, can_focus=True):
     and once when the cell is mounted, as Textual's ``Select`` does.
     """
 
-    BINDINGS = FOCUS_KEYS
+    #: Enter/Space/Up/Down are handled in :meth:`on_key` (in order); the binding names them
+    #: in the keys panel
+    BINDINGS = [Binding("enter,space,up,down", "open_list", "Open the list", show=False),
+                *FOCUS_KEYS]
 
     DEFAULT_CSS = """
     OrderedSelect {
@@ -319,6 +322,9 @@ class OrderedSelect(Widget, can_focus=True):
         if found:
             self._cursor = min(found)[1]
             self._show_cursor()
+
+    def action_open_list(self) -> None:
+        self.expanded = True
 
     def pick(self, index: int) -> None:
         """Close the list and make option ``index`` the value."""
