@@ -232,6 +232,32 @@ async def test_a_cell_on_the_forms_last_row_opens_its_list_on_screen(path, size)
 
 
 @pilot_test
+async def test_a_list_opened_while_its_cell_scrolls_into_view_is_placed_on_screen():
+    """Tab into a cell under the form's last row, Enter at once: the list is placed where
+    the cell ends up."""
+    field = schema.FIELDS_BY_PATH["thruster.specific_mass_model"]
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        form = app.screen.query_one(MissionForm)
+        before = app.screen.query_one("#thruster-efficiency_table_eta")
+        before.focus()
+        await settle(pilot)
+        form.scroll_to(y=form.scroll_y + before.region.y - (form.region.bottom - 1),
+                       animate=False)
+        await settle(pilot)
+        assert before.region.y == form.region.bottom - 1  # the cell itself is out of view
+        await burst(pilot, ["tab", "enter", "end"])
+        await settle(pilot)
+        cell = app.screen.query_one(f"#{field.widget_id}", CellSelect)
+        options = shown_list(cell)
+        assert app.focused is cell and options.highlighted == len(field.choices) - 1
+        assert app.screen.region.contains_region(options.region)
+        assert options.region.height == len(field.choices)
+        assert not options.region.overlaps(cell.region)
+
+
+@pilot_test
 async def test_on_a_short_screen_the_list_takes_the_taller_side_and_scrolls():
     field = schema.FIELDS_BY_PATH["mission.target"]
     app = LowThrustApp(SATURN)

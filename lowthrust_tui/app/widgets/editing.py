@@ -276,6 +276,9 @@ class OrderedSelect(Widget, can_focus=True):
             self._place()
             self._list.display = True
         self._show_cursor()
+        # the cell may still be scrolling into view (keys typed right after Tab): place the
+        # list again where the cell is once drawn
+        self.call_after_refresh(self.on_resize)
 
     def _place(self) -> None:
         """Under the cell, or over it when the rows below are too few (then the side with
