@@ -21,6 +21,7 @@ SCREENS = {
     "plots": ("f6",),
     "tables": ("f7",),
     "planets": ("f7", "6"),
+    "thruster-fits": ("f7", "4"),  # Table III-1: at 80x24 its α_F columns go under it
     "calculators": ("f8",),
     "sensitivity": ("f10",),
     # every calculator; the Transfers screen before a sweep (a sweep's own snapshot is in
@@ -40,3 +41,19 @@ def test_screen_at_size(snap_compare, screen, size):
             await settle(pilot)
 
     assert snap_compare(LowThrustApp(SATURN), terminal_size=SIZES[size], run_before=run_before)
+
+
+def test_stale_reason_in_full_at_80x24(snap_compare):
+    """A reason longer than two rows: the results' title names the field, the message line
+    wraps to say it all."""
+    from textual.widgets import Select
+
+    async def run_before(pilot):
+        await settle(pilot)
+        for widget_id, value in (("heliocentric-source", "table"),
+                                 ("mission-target", "uranus"),
+                                 ("mission-heliocentric", "rendezvous")):
+            pilot.app.screen.query_one(f"#{widget_id}", Select).value = value
+            await settle(pilot)
+
+    assert snap_compare(LowThrustApp(SATURN), terminal_size=(80, 24), run_before=run_before)
