@@ -46,14 +46,14 @@ def test_screen_at_size(snap_compare, screen, size):
 def test_stale_reason_in_full_at_80x24(snap_compare):
     """A reason longer than two rows: the results' title names the field, the message line
     wraps to say it all."""
-    from textual.widgets import Select
+    from lowthrust_tui.app.widgets import CellSelect
 
     async def run_before(pilot):
         await settle(pilot)
         for widget_id, value in (("heliocentric-source", "table"),
                                  ("mission-target", "uranus"),
                                  ("mission-heliocentric", "rendezvous")):
-            pilot.app.screen.query_one(f"#{widget_id}", Select).value = value
+            pilot.app.screen.query_one(f"#{widget_id}", CellSelect).value = value
             await settle(pilot)
 
     assert snap_compare(LowThrustApp(SATURN), terminal_size=(80, 24), run_before=run_before)
