@@ -5,10 +5,10 @@ whole, the tables without a sideways scrollbar and every number reachable."""
 from __future__ import annotations
 
 import pytest
-from textual.widgets import Select
 
 from lowthrust_tui.app import LowThrustApp
 from lowthrust_tui.app.screens.calculators import CALCULATORS
+from lowthrust_tui.app.widgets import CellSelect
 from lowthrust_tui.session import MissionSession
 
 from .harness import SATURN, cell_text, pilot_test, settle
@@ -37,7 +37,7 @@ async def test_a_long_stale_reason_is_in_full_in_the_message_line_and_the_title_
         for widget_id, value in (("heliocentric-source", "table"),
                                  ("mission-target", "uranus"),
                                  ("mission-heliocentric", "rendezvous")):
-            app.screen.query_one(f"#{widget_id}", Select).value = value
+            app.screen.query_one(f"#{widget_id}", CellSelect).value = value
             await settle(pilot)
         why = app.session.stale_why()
         assert app.stale and len(why) > 2 * 78  # longer than two rows
@@ -61,7 +61,7 @@ async def test_a_long_stale_reason_is_in_full_in_the_message_line_and_the_title_
         await settle(pilot)
         assert line.region.height == 3 and "…" not in rows_of(app, line)
         # fixed: one row again, the title plain
-        app.screen.query_one("#mission-heliocentric", Select).value = "flyby"
+        app.screen.query_one("#mission-heliocentric", CellSelect).value = "flyby"
         await settle(pilot)
         assert not app.stale
         assert line.region.height == 1 and cell_text(app, "results-status") == "Results"
