@@ -20,6 +20,10 @@ Run from the repository root::
   Textual Input in the same process.
 * **screens**: F1 help and the F6/F7/F8 views, first and second visit: key posted to the
   view on screen with a frame drawn.
+* **tmux** (``--tmux``; needs tmux): what a user sees. The app and the yardstick, alternating,
+  each launched in a fresh tmux pane at 120x40 (a real terminal, not headless), timed from
+  the launch to the pane showing the result (the app's μ_L, the yardstick's number), polled
+  every 10 ms (so a few ms high, for both).
 """
 
 from __future__ import annotations
@@ -109,6 +113,60 @@ def _child(code: str, *args: str) -> dict:
     marks["first_frame_s"] = marks["first_frame"] - start
     marks["results_s"] = marks["results"] - start
     return marks
+
+
+YARDSTICK_TMUX = YARDSTICK_CHILD.replace(
+    "self.call_after_refresh(self._done)", "pass").replace(
+    "Yardstick().run(headless=True, size=(120, 40))", "Yardstick().run()")
+
+
+def _tmux_time(command: list[str], shows: str, socket: str) -> float:
+    """Seconds from launching ``command`` in a new 120x40 tmux pane until it shows ``shows``."""
+    import shlex
+
+    def tmux(*args):
+        return subprocess.run(["tmux", "-L", socket, *args], capture_output=True,
+                              text=True).stdout
+
+    line = "env -u COLUMNS -u LINES TERM=xterm-256color PYTHONPATH={} {}".format(
+        shlex.quote(str(ROOT)), " ".join(map(shlex.quote, command)))
+    start = time.perf_counter()
+    tmux("-f", "/dev/null", "new-session", "-d", "-s", "bench", "-x", "120", "-y", "40",
+         "-c", str(ROOT), line)
+    try:
+        while time.perf_counter() - start < 30:
+            if shows in tmux("capture-pane", "-p", "-t", "bench"):
+                return time.perf_counter() - start
+            time.sleep(0.01)
+        raise RuntimeError(f"{shows!r} never appeared in the pane:\n"
+                           + tmux("capture-pane", "-p", "-t", "bench"))
+    finally:
+        tmux("kill-server")
+
+
+def tmux_start_figures(runs: int) -> dict:
+    """Launch to results on screen in tmux, app against yardstick, alternating."""
+    import shutil
+
+    if shutil.which("tmux") is None:
+        return {"skipped": "tmux is not installed"}
+    from lowthrust_tui import analysis
+    from lowthrust_tui.app import bridge
+    from lowthrust_tui.quantities import quantity
+
+    report = analysis.solve(bridge.load_mission(MISSION)).to_dict()
+    mu_L = quantity("A", "mu_L").format(report["A"]["mu_L"])
+    app, yard = [], []
+    for run in range(runs):  # a tmux server of its own for every launch
+        socket = f"bench-app-{os.getpid()}-{run}"
+        yard.append(_tmux_time([sys.executable, "-c", YARDSTICK_TMUX], "0.739085",
+                               socket + "y"))
+        app.append(_tmux_time([sys.executable, "-m", "lowthrust_tui", str(MISSION)], mu_L,
+                              socket + "a"))
+    out = {"runs": runs, "app_results_s": statistics.median(app),
+           "yardstick_results_s": statistics.median(yard)}
+    out["ratio_results"] = out["app_results_s"] / out["yardstick_results_s"]
+    return out
 
 
 def start_figures(runs: int) -> dict:
@@ -289,9 +347,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer runs")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    parser.add_argument("--tmux", action="store_true",
+                        help="also launch to results in a real tmux pane (needs tmux)")
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT))
     figures = {
+        "tmux": tmux_start_figures(3 if args.quick else 7) if args.tmux else None,
         "start": start_figures(3 if args.quick else 7),
         "keystroke": keystroke_figures(12 if args.quick else 40),
         "screens": {k: [round(1000 * v) for v in vs]
@@ -308,6 +369,13 @@ def main() -> None:
           f"{s['yardstick_cpu_s']:.2f} s (ratio {s['ratio_cpu']:.2f}); app first frame "
           f"{s['app_first_frame_s']:.2f} s; imported before the first frame: scipy.optimize="
           f"{s['scipy_at_first_frame']}, plotext={s['plotext_at_first_frame']}")
+    t = figures["tmux"]
+    if t and "skipped" in t:
+        print(f"tmux start: {t['skipped']}")
+    elif t:
+        print(f"start in tmux at 120x40, launch to results in the pane ({t['runs']} runs each, "
+              f"alternating): app {t['app_results_s']:.2f} s, yardstick "
+              f"{t['yardstick_results_s']:.2f} s, ratio {t['ratio_results']:.2f}")
     for name, row in figures["keystroke"].items():
         parts = [f"{what} median {r['median_ms']} ms, p95 {r['p95_ms']} ms, max "
                  f"{r['max_ms']} ms" for what, r in row.items()]
