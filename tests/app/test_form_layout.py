@@ -185,3 +185,23 @@ async def test_a_view_shown_again_after_a_theme_change_has_the_new_theme():
         await settle(pilot)
         background = Color.parse(app.get_css_variables()["background"])
         assert app.screen.styles.background == background
+
+
+@pilot_test
+async def test_a_click_on_a_rows_text_puts_the_cursor_in_its_cell_and_the_row_is_lit():
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        row = _row(app, "mission.duration_days")
+        section = row.section
+        # the row's name, left of its cell: not a widget of its own any more
+        await pilot.click(section, offset=(row.columns.symbol + 2,
+                                           row.region.y - section.region.y))
+        await pilot.pause()
+        assert app.focused is row.cell
+        # the focused cell's row is drawn on the highlight background, the others are not
+        lines = section.render().split("\n")
+        lit = lines[section.row_top(row)]
+        other = lines[section.row_top(_row(app, "mission.target"))]
+        assert any("on" in str(span.style) for span in lit.spans)
+        assert not any("on" in str(span.style) for span in other.spans)

@@ -232,6 +232,11 @@ async def test_tab_reaches_the_results_and_the_cursor_moves_copies_and_explains(
         await pilot.press("escape")  # back to the cell the results were reached from
         await pilot.pause()
         assert app.focused is last
+        # a click on a value puts the cursor there (the panel takes focus)
+        where = panel.sheet.cells["result-A-eta"]
+        await pilot.click(panel.sheet, offset=(where.x + where.width - 1, where.y))
+        await pilot.pause()
+        assert app.focused is panel and panel.cursor_cell() == ("A", "eta")
 
 
 # --- item 7: compare with a baseline ------------------------------------------------------
