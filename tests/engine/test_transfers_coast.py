@@ -163,13 +163,15 @@ def _payload(r):
     return 1.0 - r.a_m_s2[0] * r.T_powered_days * 86400.0 / (r.C_km_s * 1e3) - r.mu_w
 
 
-#: Two solves of one case reach the same maximum payload to ~1e-13 (what the NLP optimises),
-#: but μL is stationary there, so J, T_HP and C lie in a valley that μL does not see below
-#: that level: runs on different machines (or the same machine, run to run: MUMPS is not
-#: bit-reproducible here) have ended 1e-9 … 2.6e-6 apart in J. The same optimum is asserted
-#: through μL; J is asserted to what a stationary optimum determines it to (√1e-13 ~ 3e-7 in
-#: the valley coordinate, times its leverage on J).
-SAME_OPTIMUM_MU_L = 1e-11
+#: Two solves of one case reach the same maximum payload μL (what the NLP optimises) to what
+#: IPOPT's tolerances determine: the constraint tolerance 1e-10, times multipliers of order
+#: one, lets μL move by ~1e-10 (seen: 4e-13 here run to run, 4e-11 once on the CI machine).
+#: μL is stationary there, so J, T_HP and C lie in a valley that μL hardly sees: runs on
+#: different machines (or the same machine, run to run: MUMPS is not bit-reproducible here)
+#: have ended 1e-9 … 2.6e-6 apart in J. So the same optimum is asserted through μL (1e-9),
+#: and J to 1e-5; a different local optimum (another switching structure or revolution
+#: count) differs by far more in both.
+SAME_OPTIMUM_MU_L = 1e-9
 SAME_OPTIMUM_J = 1e-5
 
 
