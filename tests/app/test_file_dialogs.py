@@ -328,3 +328,28 @@ async def test_a_corrupt_or_unreadable_settings_file_warns_once_and_uses_default
         await pilot.pause()
         assert app.save_to(Path(os.devnull).parent / "no-such" / "x.toml") is False
         assert len([m for m, _ in said if "Settings" in m]) == 1
+
+
+@pilot_test
+async def test_two_enters_in_one_burst_save_once_and_close_the_dialog(tmp_path):
+    # found by the app fuzz at release size: the second Enter, queued behind the first,
+    # submitted the dialog again after it had closed ("Can't pop screen")
+    from textual import events
+
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "mission-duration_days", "1100")
+        dialog = await _dialog(pilot, "f3")
+        target = tmp_path / "burst.toml"
+        dialog.query_one("#path-input").value = str(target)
+        dialog.query_one("#path-input").focus()
+        await pilot.pause()
+        for _ in range(2):  # as a terminal delivers them: no waiting between
+            event = events.Key("enter", "\r")
+            event.set_sender(app)
+            app._driver.send_message(event)
+        await settle(pilot)
+        assert app.is_running and not isinstance(app.screen, PathDialog)
+        assert app.path == target and not app.dirty
+        assert "duration_days = 1100.0" in target.read_text(encoding="utf-8")
