@@ -255,3 +255,20 @@ async def test_defect_2_theme_change_on_the_spirals_calculator():
         app.theme = "textual-light"
         await pilot.pause()
         await pilot.pause()
+
+
+def test_defect_3_tables_switching_tabs_forever(tmp_path, monkeypatch):
+    """Found at release size (calculators, seeds 14961000-1): the tables' tabs switched
+    back and forth forever, the app frozen at 100 % CPU, after F7 and tab keys arrived in
+    one burst (two stale "a pane's widget took focus" messages in flight). Replayed as the
+    fuzz played it: both sequences, fresh apps, one settings folder; bounded in time."""
+    monkeypatch.chdir(tmp_path)
+
+    async def both() -> None:
+        for seed in (14961000, 14961001):
+            await play(tmp_path, ["f8"], sequence(seed, 40))  # release length
+
+    async def bounded() -> None:
+        await asyncio.wait_for(both(), 60)
+
+    asyncio.run(bounded())

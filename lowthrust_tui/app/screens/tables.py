@@ -94,6 +94,22 @@ def _numeric(text: object) -> bool:
     return True
 
 
+class _Tabs(TabbedContent):
+    """A TabbedContent that ignores a stale "a pane's widget took focus" message.
+
+    Textual's makes the pane of every focused widget active. Two of those in flight (two
+    tabs switched in one burst of keys: each switch focuses its table) then switched the
+    tabs back and forth forever, the app frozen at 100 % CPU (found by the app fuzz at
+    release size). Acted on only when focus is still in that pane.
+    """
+
+    def _on_tab_pane_focused(self, event: TabPane.Focused) -> None:
+        focused = self.screen.focused
+        if focused is None or event.tab_pane not in focused.ancestors_with_self:
+            event.stop()
+            event.prevent_default()  # not TabbedContent's handler: focus has moved on
+
+
 class TablesScreen(Screen):
     """The handbook's tables; Enter on a row uses it in the mission."""
 
@@ -161,7 +177,7 @@ tables.
 
     def compose(self) -> ComposeResult:
         yield Header()
-        with TabbedContent(initial=self.initial):
+        with _Tabs(initial=self.initial):
             with TabPane("IV-1 Heliocentric", id="tab-iv1"):
                 yield Static(
                     "Table IV-1, NASA CR-121086 (1968), Sec. IV: J_H = Ĵ_H (T_H/T̂_H)^m_H, "
