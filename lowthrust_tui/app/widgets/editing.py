@@ -107,15 +107,17 @@ def page(option_list: OptionList, direction: int) -> None:
 
 
 
-def fit(text: str, width: int) -> str:
-    """``text`` in ``width`` cells, with an ellipsis when cut, padded with spaces."""
+def fit(text: str, width: int, right: bool = False) -> str:
+    """``text`` in exactly ``width`` cells: cut with an ellipsis, padded with spaces (on the
+    left if ``right``). The form, the choice cells and the results panel draw with it."""
     if width <= 0:
         return ""
     if cell_len(text) > width:
         while text and cell_len(text) > width - 1:
             text = text[:-1]
         text += "…"
-    return text + " " * (width - cell_len(text))
+    pad = " " * (width - cell_len(text))
+    return pad + text if right else text + pad
 
 
 class ChoiceList(OptionList, can_focus=False):

@@ -37,7 +37,7 @@ from textual.widgets.input import Selection
 
 from lowthrust_tui import schema
 from lowthrust_tui.app.bridge import format_input
-from lowthrust_tui.app.widgets.editing import OrderedInput, OrderedSelect
+from lowthrust_tui.app.widgets.editing import OrderedInput, OrderedSelect, fit
 
 NUMERIC = ("float", "floats")
 #: the class Input's ``compact`` reactive toggles
@@ -118,17 +118,6 @@ class Columns:
 def help_fits(form_width: int) -> bool:
     """Whether a form ``form_width`` wide (its narrowest, for this terminal) shows help."""
     return Columns.fit(form_width, True).help
-
-
-def _cut(text: str, width: int) -> str:
-    """``text`` in ``width`` cells, with an ellipsis when cut, padded with spaces."""
-    if width <= 0:
-        return ""
-    if cell_len(text) > width:
-        while text and cell_len(text) > width - 1:
-            text = text[:-1]
-        text += "…"
-    return text + " " * (width - cell_len(text))
 
 
 # --- cells ---------------------------------------------------------------------------------
@@ -238,12 +227,11 @@ class FieldRow:
     def __init__(self, field: schema.Field, value: Any, columns: Columns) -> None:
         self.field = field
         self.value = value
-        self.columns = columns
         self.error = ""
         self.section: FormSection | None = None
         self.cell = (CellSelect if field.kind == "choice" else CellInput)(field, value)
         self.cell.row = self
-        self.cell.styles.width = columns.value
+        self.set_columns(columns)
 
     @property
     def width(self) -> int:
@@ -251,11 +239,9 @@ class FieldRow:
         return (section.size.width if section is not None else 0) or 80
 
     def set_columns(self, columns: Columns) -> None:
-        if columns != self.columns:
-            self.columns = columns
-            self.cell.styles.width = columns.value
-            if self.section is not None:
-                self.section.place_cells()
+        """New column widths; the section then places its cells again (``place_cells``)."""
+        self.columns = columns
+        self.cell.styles.width = columns.value
 
     def set_error(self, why: str) -> None:
         """Show ``why`` under the cell ('' clears it)."""
@@ -287,13 +273,13 @@ class FieldRow:
 
     def render(self) -> Content:
         f, c = self.field, self.columns
-        parts: list = [(_cut(" " + f.symbol, c.symbol), "$text-accent"),
-                       _cut(_name(f), c.name), " " * c.value,
-                       (_cut(" " + f.unit, c.unit), "$foreground-muted")]
+        parts: list = [(fit(" " + f.symbol, c.symbol), "$text-accent"),
+                       fit(_name(f), c.name), " " * c.value,
+                       (fit(" " + f.unit, c.unit), "$foreground-muted")]
         if c.help:
             room = self.width - c.symbol - c.name - c.value - c.unit
             if room > 0:
-                parts.append((_cut(" " + f.help, room).rstrip(), "$foreground-muted"))
+                parts.append((fit(" " + f.help, room).rstrip(), "$foreground-muted"))
         for line in self.error_lines():
             parts += ["\n" + " " * c.symbol, (f"✗ {line}", "$error")]
         return Content.assemble(*parts)
@@ -404,8 +390,7 @@ class MissionForm(VerticalScroll, can_focus=False):
         if columns != self.columns:
             self.columns = columns
             for row in self.rows.values():
-                row.columns = columns
-                row.cell.styles.width = columns.value
+                row.set_columns(columns)
             for section in self.query(FormSection):
                 section.place_cells()
 

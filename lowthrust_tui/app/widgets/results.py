@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from rich.cells import cell_len
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import VerticalScroll
@@ -31,6 +30,7 @@ from textual.screen import ModalScreen
 from textual.widget import Widget
 from textual.widgets import Static
 
+from lowthrust_tui.app.widgets.editing import fit
 from lowthrust_tui.quantities import (
     SECTION_TITLES,
     VARIATION_TITLES,
@@ -85,18 +85,6 @@ STYLE = {
     "stale": "italic $foreground-muted",
     "cursor": "$block-cursor-foreground on $block-cursor-background",
 }
-
-
-def _fit(text: str, width: int, right: bool = False) -> str:
-    """``text`` in exactly ``width`` cells: cut with an ellipsis, padded (left if ``right``)."""
-    if width <= 0:
-        return ""
-    if cell_len(text) > width:
-        while text and cell_len(text) > width - 1:
-            text = text[:-1]
-        text += "…"
-    pad = " " * (width - cell_len(text))
-    return pad + text if right else text + pad
 
 
 @dataclass
@@ -230,13 +218,13 @@ class ResultsPanel(VerticalScroll):
             cells[cell_id] = _Cell(len(lines), x, w, tip)
             style = ("cursor" if cell_id == cursor else "stale" if self.stale
                      else "changed" if cell_id in self._changes else "")
-            return (_fit(shown, w, right=True), STYLE.get(style, ""))
+            return (fit(shown, w, right=True), STYLE.get(style, ""))
 
         def note(cell_id: str, markup: str, style: str) -> None:
-            text[cell_id] = Content.from_markup(markup).plain if markup else ""
+            body = Content.from_markup(markup) if markup else Content("")
+            text[cell_id] = body.plain
             if markup:
-                body = Content.from_markup(markup).stylize_before(STYLE[style])
-                lines.extend(body.wrap(width))
+                lines.extend(body.stylize_before(STYLE[style]).wrap(width))
 
         if self.stale:  # the reason in full, wrapped (issue 13: errors shown in full)
             note("results-status", "Results STALE: " + escape(self.why or "an input is "
@@ -259,15 +247,15 @@ class ResultsPanel(VerticalScroll):
             if key == "J_H" and str(sources.get("J_H", "")).startswith("computed"):
                 label, tip = f"{label}, computed", str(sources["J_H"])
             text[f"label-trajectory-{key}"] = label
-            parts = [(_fit(q.symbol, SYMBOL_W), STYLE["symbol"]),
+            parts = [(fit(q.symbol, SYMBOL_W), STYLE["symbol"]),
                      value(cell_id, q.format(trajectory.get(key)), VALUE_W, SYMBOL_W, tip)]
             delta = f"{self._pct(cell_id):>6}"
             text[f"delta-trajectory-{key}"] = delta
             if with_delta:
-                parts.append((_fit(" " + delta, DELTA_W), STYLE["changed"]))
+                parts.append((fit(" " + delta, DELTA_W), STYLE["changed"]))
             used = SYMBOL_W + VALUE_W + (DELTA_W if with_delta else 0)
-            parts.append((_fit(" " + q.unit, UNIT_W), STYLE["unit"]))
-            parts.append((_fit(label, max(0, width - used - UNIT_W)), STYLE["label"]))
+            parts.append((fit(" " + q.unit, UNIT_W), STYLE["unit"]))
+            parts.append((fit(label, max(0, width - used - UNIT_W)), STYLE["label"]))
             lines.append(Content.assemble(*parts))
         profile = trajectory.get("profile", "")
         note("result-trajectory-profile", f"profile: {escape(profile)}" if profile else "",
@@ -286,7 +274,7 @@ class ResultsPanel(VerticalScroll):
             cells[f"result-{variation}-head"] = _Cell(
                 len(lines), LABELS_W + column * shown.index(variation), column,
                 VARIATION_TITLES[variation])
-            heads.append((_fit(head, column, right=True),
+            heads.append((fit(head, column, right=True),
                           STYLE["head" if feasible else "infeasible"]))
             if not feasible:
                 reasons.append(f"[b]{variation}[/] infeasible: "
@@ -298,7 +286,7 @@ class ResultsPanel(VerticalScroll):
             if report is not None and not any(key in report[v] for v in shown):
                 continue
             q = quantity("A", key)
-            label = _fit(f"{q.symbol} {q.unit}" if q.unit else q.symbol, LABELS_W)
+            label = fit(f"{q.symbol} {q.unit}" if q.unit else q.symbol, LABELS_W)
             parts = [(label[:len(q.symbol)], STYLE["symbol"]),
                      (label[len(q.symbol):], STYLE["unit"])]
             for number, variation in enumerate(shown):
