@@ -330,9 +330,9 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
     if curve.cache_note:
         warnings.append(curve.cache_note)
     if curve.failed:
-        first_T, first_why = curve.failed[0]  # e.g. "no payload at this trip time"
+        first = curve.failed[0]  # e.g. "no payload at this trip time"
         warnings.append(f"computed transfer: no answer at {len(curve.failed)} trip times "
-                        f"(at {first_T:.0f} d: {_short(first_why)}; used "
+                        f"(at {first.T_days:.0f} d: {_short(first.reason)}; used "
                         f"{curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
     if m["mission"]["heliocentric"] == "flyby":
         extra["v_inf_km_s"] = float(curve.v_inf(split.T_H_days))
@@ -345,8 +345,9 @@ def _short(reason: str) -> str:
 
 
 def _no_payload(failed) -> bool:
-    """Every failed trip time of a computed curve failed for want of payload."""
-    return bool(failed) and all(str(why).startswith("no payload") for _, why in failed)
+    """Every failed trip time of a computed curve (:class:`~.computed.FailedNode`) failed for
+    want of payload."""
+    return bool(failed) and all(node.no_payload for node in failed)
 
 
 def _payload_limit(m: dict, T: float, shortest: float | None = None) -> str:
@@ -378,7 +379,7 @@ def _edge_words(edge: float, searched: float, curve) -> str:
 
     if edge <= searched * (1 + 1e-9):
         return f"the shortest trip time searched ({searched:.1f} d)"
-    if curve.failed and min(t for t, _ in curve.failed) < edge:
+    if curve.failed and min(node.T_days for node in curve.failed) < edge:
         return (f"the shortest converged computed trip time ({edge:.1f} d; shorter ones "
                 "did not converge)")
     return f"the shortest trip time of the solver's grid ({edge:.1f} d; it takes " \

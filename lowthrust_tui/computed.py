@@ -43,6 +43,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -58,6 +59,7 @@ __all__ = [
     "STALE_TMP_S",
     "ComputedCurve",
     "CurveUnavailable",
+    "FailedNode",
     "solver_days",
     "ALPHA_FACTORS",
     "ALPHA_INTERPOLATION_ERROR",
@@ -84,15 +86,25 @@ READ_TIMEOUT_S = 2.0
 #: a write's temporary file older than this was left by a killed process [s]
 STALE_TMP_S = 3600.0
 #: the layout of a cache entry (an entry of another layout is solved again)
-ENTRY_FORMAT = 2
+ENTRY_FORMAT = 3
 
 _LOCK = threading.Lock()
 _MEMORY: dict[str, dict[int, tuple]] = {}
 
 
+class FailedNode(NamedTuple):
+    """A trip time of a computed curve that has no answer: ``T_days`` [days], the solver's
+    ``reason`` in words, and ``no_payload``, True when it failed only for want of payload
+    (:attr:`~lowthrust_tui.engine.transfers.TransferResult.no_payload`)."""
+
+    T_days: float
+    reason: str
+    no_payload: bool = False
+
+
 class CurveUnavailable(LowThrustError):
     """The computed curve cannot be had (no solver in this build, or no converged point);
-    ``failed`` holds the (T_days, reason) of the trip times that were solved and failed.
+    ``failed`` holds the :class:`FailedNode` of each trip time solved without an answer.
 
     A cancel or a time budget running out while the nodes are solved is the budget's
     :class:`~lowthrust_tui.engine.budget.SolveInterrupted` instead; the nodes solved before
@@ -202,7 +214,7 @@ class ComputedCurve:
         arrival V∞ [km/s].
     T_min_days, T_max_days : float
         The converged span; outside it the curve is NaN.
-    failed : tuple of (T_days, reason)
+    failed : tuple of FailedNode
         Nodes in the requested range that did not converge.
     solved, cached : int
         How many nodes were solved now and how many came from the cache.
@@ -275,14 +287,18 @@ def _number(x) -> bool:
 
 
 def _valid_row(k: int, row) -> bool:
-    """A node as it could have come from the solver: [J, T_HP, V∞, converged, reason] with a
-    converged node's J [m²/s³] and T_HP [days] positive, T_HP within the trip time."""
-    if not (isinstance(row, list) and len(row) == 5 and all(map(_number, row[:3]))
-            and isinstance(row[3], bool) and isinstance(row[4], str) and len(row[4]) < 2000):
+    """A node as it could have come from the solver: [J, T_HP, V∞, converged, reason,
+    no_payload] with a converged node's J [m²/s³] and T_HP [days] positive, T_HP within the
+    trip time (and no_payload False)."""
+    if not (isinstance(row, list) and len(row) == 6 and all(map(_number, row[:3]))
+            and isinstance(row[3], bool) and isinstance(row[4], str) and len(row[4]) < 2000
+            and isinstance(row[5], bool)):
         return False
     J, Tp, vinf, ok = row[:4]
     if not ok:
         return True
+    if row[5]:
+        return False
     return (math.isfinite(J) and J > 0 and math.isfinite(vinf) and vinf >= 0
             and math.isfinite(Tp) and 0 < Tp <= float(_node_days(k)) * (1 + 1e-6))
 
@@ -382,10 +398,17 @@ def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tupl
 
 
 def _row(res) -> tuple:
+    """A node from one transfer: (J [m²/s³], T_HP [days], V∞ [km/s], ok, reason,
+    no_payload)."""
     ok = bool(res.converged) and math.isfinite(res.J) and res.J > 0 and math.isfinite(
         res.T_powered_days)
-    return (float(res.J), float(res.T_powered_days), float(res.v_inf_km_s), ok,
-            "" if ok else str(res.reason or "did not converge"))
+    return _node(res.J, res.T_powered_days, res.v_inf_km_s, ok, res.reason,
+                 getattr(res, "no_payload", False))
+
+
+def _node(J, Tp, vinf, ok: bool, reason, no_payload) -> tuple:
+    return (float(J), float(Tp), float(vinf), ok,
+            "" if ok else str(reason or "did not converge"), bool(no_payload) and not ok)
 
 
 def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
@@ -427,11 +450,13 @@ def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
     vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()
     conv = np.asarray(res.converged, dtype=bool).ravel()
     reasons = list(np.broadcast_to(np.asarray(res.reason, dtype=object), J.shape))
+    flags = getattr(res, "no_payload", None)
+    no_payload = np.broadcast_to(np.asarray(False if flags is None else flags, dtype=bool),
+                                 J.shape)
     out = {}
     for i, k in enumerate(ks):
         ok = bool(conv[i]) and math.isfinite(J[i]) and J[i] > 0 and math.isfinite(Tp[i])
-        out[int(k)] = (float(J[i]), float(Tp[i]), float(vinf[i]), ok,
-                       "" if ok else str(reasons[i] or "did not converge"))
+        out[int(k)] = _node(J[i], Tp[i], vinf[i], ok, reasons[i], no_payload[i])
     return out
 
 
@@ -505,7 +530,7 @@ def computed_curve(origin, target, kind: str, T_lo_days: float, T_hi_days: float
     cached = len(wanted) - len(missing)
     rows = [(k, *nodes[k]) for k in wanted]
     good = [r for r in rows if r[4]]
-    failed = tuple((float(_node_days(r[0])), r[5]) for r in rows if not r[4])
+    failed = tuple(FailedNode(float(_node_days(r[0])), r[5], r[6]) for r in rows if not r[4])
     if len(good) < 2:
         why = failed[0][1] if failed else "no trip times"
         raise CurveUnavailable(

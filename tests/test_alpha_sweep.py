@@ -67,7 +67,7 @@ def test_the_shifted_curve_is_within_half_a_percent_of_direct_solves(cache):
         for alpha, curve in shifted.items():
             direct = _direct(float(T), alpha)
             if not direct.converged:  # no payload at this α_w and trip time
-                assert "no payload" in direct.reason
+                assert "no payload" in direct.reason and direct.no_payload
                 continue
             checked += 1
             worst = max(worst, abs(curve.J_H(T) / direct.J - 1))

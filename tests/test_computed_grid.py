@@ -115,5 +115,5 @@ def test_the_edge_words_name_the_edge_the_optimum_is_at(edge, failed, words):
     from types import SimpleNamespace
 
     searched = 100.0 if edge >= 100.0 else 2.5
-    curve = SimpleNamespace(failed=failed)
+    curve = SimpleNamespace(failed=tuple(computed.FailedNode(*node) for node in failed))
     assert analysis._edge_words(edge, searched, curve).startswith(words)

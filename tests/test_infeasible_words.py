@@ -74,23 +74,33 @@ def test_the_largest_gross_mass_in_the_engine_matches_a_scan():
     assert math.isnan(engine.largest_gross_mass(20.0, J, 40.0, 20.0, a_bar=3e-3, mean="AM"))
 
 
+#: the real solver's words for a trip time without payload
+NO_PAYLOAD = ("no payload at this trip time (best μ_L = -0.1: the power plant is too heavy "
+              "for this trip time)")
+
+
 @pytest.fixture
 def no_payload_short(monkeypatch, tmp_path):
     """A constant-thrust solver with no payload below 1540 d (a Uranus rendezvous at 20
     kg/kW, as the real solver answers it)."""
+    _short_solver(monkeypatch, tmp_path, NO_PAYLOAD, True)
+    yield
+    computed.clear_memory_cache()
+
+
+def _short_solver(monkeypatch, tmp_path, reason: str, flagged: bool):
+    """A solver failing below 1530 d with ``reason``, flagged as a payload limit or not."""
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
     computed.clear_memory_cache()
     solver = FakeSolver(converge=lambda T: np.asarray(T) >= 1530.0)  # nodes 1333, 1540 d
 
     def call(origin, target, kind, T_days, thrust="variable", **_):
         out = solver(origin, target, kind, T_days, thrust)
-        out.reason = np.where(out.converged, "", "no payload at this trip time (best μ_L = "
-                              "-0.1: the power plant is too heavy for this trip time)")
+        out.reason = np.where(out.converged, "", reason)
+        out.no_payload = ~np.asarray(out.converged) & flagged
         return out
 
     monkeypatch.setattr(transfers, "heliocentric_table", call, raising=False)
-    yield
-    computed.clear_memory_cache()
 
 
 URANUS = """\
@@ -115,3 +125,20 @@ def test_a_payload_limit_of_the_computed_transfer_is_named(no_payload_short, day
     words = " ".join(r.warnings)
     assert "no payload below T_H = 1540 d at α_w = 20 kg/kW" in words, words
     assert "converged only" not in words and "did not converge" not in words
+
+
+@pytest.mark.parametrize("reason, flagged, limit", [
+    (NO_PAYLOAD, True, True),
+    # the flag decides, not the words: other words with the flag are a payload limit...
+    ("the powerplant outweighs what is left", True, True),
+    # ...and the same words without it are a solver failure, said as one
+    (NO_PAYLOAD, False, False),
+])
+def test_the_payload_limit_is_read_from_the_flag_not_the_words(monkeypatch, tmp_path, reason,
+                                                                flagged, limit):
+    _short_solver(monkeypatch, tmp_path, reason, flagged)
+    r = analysis.solve(missionfile.loads(URANUS.format(days=900.0)))
+    words = " ".join(r.warnings)
+    assert ("no payload below T_H = 1540 d" in words) is limit, words
+    assert ("did not converge over" in words) is not limit, words
+    computed.clear_memory_cache()

@@ -19,6 +19,7 @@ from __future__ import annotations
 import gc
 import time
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from lowthrust_tui.app.jobs import JobOwner
 from lowthrust_tui.app.messages import JobDone, JobFailed, JobProgress
@@ -161,22 +162,32 @@ class Solving(JobOwner):
         if message.job.name != "solve":
             return
         self._solve_ended()
-        path, why = _refusal(message.error)
+        refusal = _refusal(message.error)
         # a cancel is said until the inputs move on: the next build then shows PENDING,
         # not "the next edit goes on from them"
-        if self.session.reject(message.job.generation, path, why, transient=why == CANCELLED):
+        if self.session.reject(message.job.generation, refusal.path, refusal.why,
+                               transient=refusal.transient):
             self.changed()
         self._pending_seen()
 
 
-def _refusal(error: BaseException) -> tuple[str, str]:
-    """(field path or '', why) of a solve that did not give a report."""
+class Refusal(NamedTuple):
+    """Why a solve gave no report: the field ``path`` it names ('' for none), ``why`` in
+    words, and ``transient`` for a cancel (said until the inputs move on)."""
+
+    path: str
+    why: str
+    transient: bool = False
+
+
+def _refusal(error: BaseException) -> Refusal:
+    """The :class:`Refusal` of a solve that ended in ``error``."""
     from lowthrust_tui.jobs import BudgetExceeded, Cancelled
 
     if isinstance(error, Cancelled):
-        return "", CANCELLED
+        return Refusal("", CANCELLED, transient=True)
     if isinstance(error, BudgetExceeded):
-        return "", f"the solve {error}"
+        return Refusal("", f"the solve {error}")
     if isinstance(error, LowThrustError):
-        return error.path or "", error.message
-    return "", f"analysis failed: {error!r}"  # a bug: said, never a crash
+        return Refusal(error.path or "", error.message)
+    return Refusal("", f"analysis failed: {error!r}")  # a bug: said, never a crash

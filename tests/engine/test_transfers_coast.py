@@ -216,7 +216,7 @@ def test_infeasible_is_nan_with_reason():
     r = constant_thrust_transfer(R_EARTH, R_JUPITER, 40.0)
     assert not r.converged
     assert math.isnan(r.J) and math.isnan(r.T_powered_days) and math.isnan(r.C_km_s)
-    assert "no payload" in r.reason
+    assert "no payload" in r.reason and r.no_payload
 
 
 @pytest.mark.parametrize("kwargs, word", [

@@ -230,4 +230,5 @@ def _table(origin, target, kind, thrust, r0, r1, T_list, results) -> TransferTab
         miss_km=col("miss_km"), miss_m_s=col("miss_m_s"),
         converged=np.array([r.converged for r in results], dtype=bool),
         reason=tuple(r.reason for r in results), results=tuple(results),
-        fit=fit_power_law(T_list, J, Tp))
+        fit=fit_power_law(T_list, J, Tp),
+        no_payload=np.array([r.no_payload for r in results], dtype=bool))

@@ -64,6 +64,10 @@ class TransferResult(EngineResult):
         True only when the solver converged *and* the re-integration hits the target.
     reason : str
         Empty when converged; otherwise what went wrong, in words.
+    no_payload : bool
+        True when the transfer failed only for want of payload: at the αw [kg/kW] and d
+        [km/s] it was sized at, the powerplant outweighs what is left (constant thrust);
+        what a caller tests instead of reading ``reason``.
     kind : str
         "rendezvous" or "flyby".
     thrust : str
@@ -98,6 +102,7 @@ class TransferResult(EngineResult):
     n_coasts: int = 0
     C_km_s: float = float("nan")
     mu_w: float = float("nan")
+    no_payload: bool = False
     t_days: np.ndarray = history_field()
     r_au: np.ndarray = history_field()
     theta_rad: np.ndarray = history_field()
@@ -283,6 +288,8 @@ class TransferTable(EngineResult):
     converged : numpy bool array
     reason : tuple of str
         Per point ('' when converged).
+    no_payload : numpy bool array
+        Per point: failed only for want of payload (:attr:`TransferResult.no_payload`).
     results : tuple of TransferResult
         The full results (histories included).
     fit : PowerLawFit
@@ -307,6 +314,7 @@ class TransferTable(EngineResult):
     reason: tuple
     results: tuple = field(repr=False)
     fit: PowerLawFit = None
+    no_payload: np.ndarray = None
 
     def toml(self) -> str:
         """The fit's ``[heliocentric]`` block, with the case named in a comment."""
@@ -329,13 +337,15 @@ class TransferTable(EngineResult):
 
 def failed_result(r0_au, r1_au, T_days, kind, thrust, reason, **extra) -> TransferResult:
     """A transfer that has no answer: NaN everywhere, ``converged`` False and the
-    ``reason`` in words (``extra``: the miss_km and miss_m_s measured, if any)."""
+    ``reason`` in words (``extra``: the miss_km and miss_m_s measured, if any, and
+    ``no_payload=True`` for a transfer that carries no payload)."""
     nan = float("nan")
     return TransferResult(J=nan, T_days=T_days, T_powered_days=nan, phase_deg=nan,
                           transfer_angle_deg=nan, v_inf_km_s=nan,
                           miss_km=extra.get("miss_km", nan), miss_m_s=extra.get("miss_m_s", nan),
                           converged=False, reason=reason, kind=kind, thrust=thrust,
-                          r0_au=r0_au, r1_au=r1_au, n_burns=0, n_coasts=0)
+                          r0_au=r0_au, r1_au=r1_au, n_burns=0, n_coasts=0,
+                          no_payload=bool(extra.get("no_payload", False)))
 
 
 def within_budget(seconds, solve, failed):

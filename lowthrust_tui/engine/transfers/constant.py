@@ -521,7 +521,7 @@ def _from_seed(case, seed, T_days, phase_deg, alpha_w, d) -> tuple[TransferResul
         return failed_result(r0, r1, T_days, kind, "constant",
                              f"no payload at this trip time: even ideal variable thrust (J = "
                              f"{J_var:.4g} m²/s³) has α_w,max = {vt_bound.alpha_w_max:.3g} "
-                             f"kg/kW, below α_w = {alpha_w:g} kg/kW"), True
+                             f"kg/kW, below α_w = {alpha_w:g} kg/kW", no_payload=True), True
     sizing = _Sizing(alpha_w, d)
     relaxed = _relaxed_from_seed(case, (t_h, X_h, u1, u2), J_var, T_days, sizing)
     if relaxed is None:
@@ -656,6 +656,8 @@ def _finish(case, layout, z, ok, kappa, dn, r0, r1, T_days, kind):
         reasons.append(f"no payload at this trip time (best μ_L = {mu1 - mu_w:.3g}: the "
                        "powerplant outweighs what is left; α_w too large for this trip)")
     converged = not reasons
+    # failed for want of payload and for nothing else
+    no_payload = len(reasons) == 1 and 0.0 < mu1 < 1.0 and mu1 - mu_w <= 0.0
     theta_f = float(yf[1])
     phase = math.degrees(theta_f - case.n1 * case.T) % 360.0
     nan = float("nan")
@@ -668,6 +670,6 @@ def _finish(case, layout, z, ok, kappa, dn, r0, r1, T_days, kind):
         converged=converged, reason="; ".join(reasons), kind=kind, thrust="constant",
         r0_au=r0, r1_au=r1, n_burns=n_burns, n_coasts=n_coasts,
         C_km_s=float(c * VU_M_S / 1e3) if converged else nan,
-        mu_w=float(mu_w) if converged else nan,
+        mu_w=float(mu_w) if converged else nan, no_payload=no_payload,
         t_days=t * TU_DAYS, r_au=Y[0], theta_rad=Y[1], a_m_s2=acc * AU_M_S2,
         steer_rad=steer)
