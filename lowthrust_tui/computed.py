@@ -90,6 +90,9 @@ ENTRY_FORMAT = 3
 
 _LOCK = threading.Lock()
 _MEMORY: dict[str, dict[int, tuple]] = {}
+#: the paths (r [AU], θ [rad] arrays) of the transfers solved in this process, by case
+#: digest and repr(trip time [days]): a transfer's rows are cached on disk, its path here
+_PATHS: dict[str, dict[str, tuple]] = {}
 
 
 class FailedNode(NamedTuple):
@@ -130,9 +133,10 @@ def cache_dir() -> Path:
 
 
 def clear_memory_cache() -> None:
-    """Forget the in-memory nodes (the disk cache stays)."""
+    """Forget the in-memory nodes and transfer paths (the disk cache stays)."""
     with _LOCK:
         _MEMORY.clear()
+        _PATHS.clear()
 
 
 def grid_nodes(T_lo_days: float, T_hi_days: float, margin: int = MARGIN_NODES) -> np.ndarray:
@@ -838,13 +842,18 @@ def _solve_transfers(origin, target, kind, days: list[float], thrust: str, alpha
 def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
                   alpha_w: float = 5.0, d: float = 20.0, phase_deg: float | None = None,
                   progress: Callable[[int, int], None] | None = None,
-                  use_disk: bool = True) -> list[dict]:
-    """One row per trip time [days] of ``lowthrust transfer`` (keys :data:`TRANSFER_ROW_KEYS`:
-    J [m²/s³], powered time [days], V∞ [km/s], phase and transfer angle [deg], miss [km,
-    m/s], converged, reason, and for constant thrust C [km/s] and μ_w), each solved once:
-    cached on disk as a mission's curve is (``transfer-<digest>.json``, the same checks),
-    keyed by the case, the phase and the program fingerprint. Only the trip times not in the
-    cache are solved (a free-phase sweep continues from one to the next).
+                  use_disk: bool = True, paths: bool = False) -> list[dict]:
+    """One row per trip time [days] of a computed transfer sweep (keys
+    :data:`TRANSFER_ROW_KEYS`: J [m²/s³], powered time [days], V∞ [km/s], phase and transfer
+    angle [deg], miss [km, m/s], converged, reason, and for constant thrust C [km/s] and
+    μ_w), each solved once: cached on disk as a mission's curve is
+    (``transfer-<digest>.json``, the same checks), keyed by the case, the phase and the
+    program fingerprint. Only the trip times not in the cache are solved (a free-phase sweep
+    continues from one to the next).
+
+    ``paths=True`` adds ``path``, the transfer's (r [AU], θ [rad]) arrays (None for one
+    that did not converge): paths are kept in memory only, so a converged trip time whose
+    path this process has not seen is solved again.
     ``progress(i, n)`` after each trip time, cached ones first; it may raise to stop, and
     so may :func:`check_budget` (the rows solved by then are kept)."""
     key = _transfer_key(origin, target, kind, thrust, alpha_w, d, phase_deg)
@@ -853,10 +862,17 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
                                        sort_keys=True).encode()).hexdigest()[:24]
     path = cache_dir() / f"transfer-{digest}.json"
     rows = _read_transfers(path, key, fingerprint) if use_disk else {}
+    with _LOCK:
+        seen = _PATHS.setdefault(digest, {})
+
+    def have(T: float) -> bool:
+        row = rows.get(repr(T))
+        return row is not None and (not paths or not row["converged"] or repr(T) in seen)
+
     wanted = [float(T) for T in days]
-    missing = sorted({T for T in wanted if repr(T) not in rows})
-    done = len(set(wanted)) - len(missing)
+    missing = sorted({T for T in wanted if not have(T)})
     total = len(set(wanted))
+    done = total - len(missing)
     for i in range(done):
         if progress is not None:
             progress(i + 1, total)
@@ -864,6 +880,11 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
     def on_result(T: float, res) -> None:
         nonlocal done
         rows[repr(float(T))] = _transfer_row(res)
+        r_au, theta = getattr(res, "r_au", None), getattr(res, "theta_rad", None)
+        if res.converged and np.size(r_au) and np.size(theta):
+            with _LOCK:
+                seen[repr(float(T))] = (np.asarray(r_au, dtype=float),
+                                        np.asarray(theta, dtype=float))
         done += 1
         if progress is not None:
             progress(done, total)
@@ -876,4 +897,8 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
     finally:
         if use_disk and missing:
             _write_transfers(path, key, fingerprint, rows)
-    return [dict(rows[repr(T)]) for T in wanted]
+    out = [dict(rows[repr(T)]) for T in wanted]
+    if paths:
+        for T, row in zip(wanted, out, strict=True):
+            row["path"] = seen.get(repr(T)) if row["converged"] else None
+    return out

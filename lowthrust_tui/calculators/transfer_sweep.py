@@ -1,15 +1,18 @@
 """Transfer sweep: computed minimum-J heliocentric transfers over a range of trip times.
 
 A Table IV-1 column for any target: minimum-J transfers between coplanar circular orbits
-(free phase, the optimum central angle, as Table IV-1 assumes) for a
-:class:`SweepRequest` (origin planet, target planet or circular orbit [AU], rendezvous or
-flyby, variable or constant thrust, log-spaced trip times T_H [days]), solved point by point
-by :func:`lowthrust_tui.engine.transfers.heliocentric_table` (:func:`compute`), with Table
-IV-1's power-law fit of the sweep; the mission values that put the result into a mission
-(:func:`fit_values`, :func:`computed_values`) and the plot data (:func:`J_plot`,
-:func:`path_plot`).
+(free phase, the optimum central angle, as Table IV-1 assumes, or a given departure phase)
+for a :class:`SweepRequest` (origin and target planet or circular orbit [AU], rendezvous or
+flyby, variable or constant thrust sized at αw [kg/kW] and d [km/s], trip times T_H
+[days]). :func:`compute` is the one way to it, for the app's Transfers screen and for
+``lowthrust transfer`` alike: the transfers solved and cached by
+:func:`lowthrust_tui.computed.transfer_rows` (only trip times not solved before are solved,
+continued from one to the next), Table IV-1's power-law fit of the sweep, the table's own J
+beside it where it has the case, and for constant thrust the payload fraction. Also here:
+the mission values that put the result into a mission (:func:`fit_values`,
+:func:`computed_values`) and the plot data (:func:`J_plot`, :func:`path_plot`).
 
-Units: days, AU, J in m²/s³, V∞ in km/s, angles in degrees.
+Units: days, AU, J in m²/s³, V∞ in km/s, angles in degrees, αw in kg/kW, d in km/s.
 """
 
 from __future__ import annotations
@@ -21,40 +24,69 @@ from typing import Any
 import numpy as np
 
 from lowthrust_tui import schema
+from lowthrust_tui.engine.ranges import (
+    EFFICIENCY_PARAMETER_KM_S,
+    ORBIT_RADIUS_AU,
+    SPECIFIC_MASS_KG_PER_KW,
+    TRIP_TIME_DAYS,
+)
 from lowthrust_tui.errors import LowThrustError
 from lowthrust_tui.schema import NumberRange
 
-__all__ = ["DAYS", "FIT_PATHS", "POINTS", "RADIUS", "SweepRequest", "J_plot", "compute",
-           "clipped", "computed_values", "days_around", "default_days", "fit_ok",
-           "fit_values", "parse_case",
-           "parse_request",
-           "path_plot", "target_values"]
+__all__ = ["DAYS", "FIT_PATHS", "MAX_POINTS", "PHASE_DEG", "POINTS", "RADIUS", "SweepRequest",
+           "SweepResult", "J_plot", "check_request", "compute", "clipped",
+           "computed_values", "days_around", "default_days", "fit_ok", "fit_values",
+           "parse_case", "parse_request", "path_plot", "target_values"]
 
-#: the trip times a sweep may ask for [days]
-DAYS = NumberRange(10.0, 20000.0)
-#: how many trip times a sweep solves
+#: the trip times a sweep may ask for [days]: the solver's own (engine.ranges)
+DAYS = NumberRange(TRIP_TIME_DAYS.minimum, TRIP_TIME_DAYS.maximum)
+#: how many trip times the Transfers screen solves (its table shows one row each)
 POINTS = NumberRange(2, 60)
-#: a circular target orbit's radius [AU]
-RADIUS = NumberRange(0.05, 100.0)
+#: most trip times one sweep solves (``lowthrust transfer``; 200 points to 100 AU are
+#: about 40 s of CPU)
+MAX_POINTS = 200
+#: a circular target orbit's radius [AU]: the solver's own (engine.ranges)
+RADIUS = NumberRange(ORBIT_RADIUS_AU.minimum, ORBIT_RADIUS_AU.maximum)
+#: a given departure phase, target minus spacecraft [deg]
+PHASE_DEG = NumberRange(-360.0, 360.0)
 #: the mission's heliocentric fit constants (replaced by "use computed")
 FIT_PATHS = tuple(f"heliocentric.{k}" for k in schema.FIT_GROUPS["heliocentric"])
 
 
 @dataclass(frozen=True)
 class SweepRequest:
-    """One sweep: origin planet, target (planet name or radius [AU]), kind, thrust and the
-    trip times [days] (log-spaced)."""
+    """One sweep: origin and target (a planet name, or a circular orbit's radius [AU] as a
+    number or its text), kind ("rendezvous"/"flyby"), thrust ("variable"/"constant"), the
+    trip times [days]; constant thrust is sized at ``alpha_w`` [kg/kW] and ``d`` [km/s]
+    (Table IV-1's 5 and 20); ``phase_deg`` [deg] a given departure phase (None: the optimum
+    phase)."""
 
-    origin: str
+    origin: str | float
     target: str | float
     kind: str
     thrust: str
     T_days: tuple[float, ...]
+    alpha_w: float = 5.0
+    d: float = 20.0
+    phase_deg: float | None = None
+
+    @property
+    def origin_name(self) -> str:
+        return _body_name(self.origin)
 
     @property
     def target_name(self) -> str:
-        return (self.target.capitalize() if isinstance(self.target, str)
-                else f"{self.target:g} AU orbit")
+        return _body_name(self.target)
+
+
+def _body_name(body) -> str:
+    """``Mars``, or ``2.8 AU orbit`` for a radius."""
+    if isinstance(body, str):
+        try:
+            return f"{float(body):g} AU orbit"
+        except ValueError:
+            return body.capitalize()
+    return f"{body:g} AU orbit"
 
 
 def _number(text, rng: NumberRange, name: str) -> float:
@@ -129,18 +161,136 @@ def days_around(T_H: float) -> tuple[float, float]:
     return clipped(round(T_H / 1.5, -1), round(1.5 * T_H, -1))
 
 
-def compute(request: SweepRequest, progress=None):
-    """The sweep (:class:`~lowthrust_tui.engine.transfers.TransferTable`): one transfer
-    per trip time, ``progress(done, total)`` after each (a cancel stops it there); a
-    refused case is a :class:`~lowthrust_tui.errors.LowThrustError` saying why."""
+def check_request(request: SweepRequest) -> SweepRequest:
+    """The request with its kind and thrust normalised, every value checked against the
+    solver's ranges (engine.ranges) before anything is solved; a
+    :class:`~lowthrust_tui.errors.LowThrustError` naming the range otherwise."""
     from lowthrust_tui.engine import transfers
 
+    checks = ((SPECIFIC_MASS_KG_PER_KW, request.alpha_w, "alpha_w"),
+              (EFFICIENCY_PARAMETER_KM_S, request.d, "d"))
     try:
-        return transfers.heliocentric_table(request.origin, request.target, request.kind,
-                                            np.asarray(request.T_days),
-                                            thrust=request.thrust, progress=progress)
+        for body in (request.origin, request.target):
+            transfers.resolve_radius_au(body)
+        kind, thrust = transfers.check_kind_thrust(request.kind, request.thrust)
+        days = tuple(transfers.check_trip_days(T) for T in request.T_days)
+        for rng, value, name in checks:
+            rng.check(value, name)
+    except ValueError as exc:
+        raise LowThrustError(str(exc)) from None
+    if not days:
+        raise LowThrustError("give at least one trip time")
+    if len(days) > MAX_POINTS:
+        raise LowThrustError(f"{len(days)} trip times; at most {MAX_POINTS}")
+    if request.phase_deg is not None:
+        _number(request.phase_deg, PHASE_DEG, "departure phase (deg)")
+    return SweepRequest(request.origin, request.target, kind, thrust, days,
+                        float(request.alpha_w), float(request.d), request.phase_deg)
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """A computed sweep: ``rows``, one dict per trip time (the keys of
+    :data:`lowthrust_tui.computed.TRANSFER_ROW_KEYS`; constant thrust adds ``mu_L``, and
+    ``J_table_iv1`` [m²/s³] is Table IV-1's J where it has the case), the power-law ``fit``
+    (:class:`~lowthrust_tui.engine.transfers.PowerLawFit`), the orbit radii [AU], Table
+    IV-1's constants for the case (``table_iv1``, or None) and each trip time's path
+    (r [AU], θ [rad] arrays; None when not converged or not kept)."""
+
+    request: SweepRequest
+    r0_au: float
+    r1_au: float
+    rows: tuple[dict, ...]
+    fit: Any
+    table_iv1: dict | None = None
+    paths: tuple = ()
+
+    def column(self, name: str) -> np.ndarray:
+        """One column of the rows as floats (NaN where missing)."""
+        return np.array([row.get(name, math.nan) for row in self.rows], dtype=float)
+
+    T_days = property(lambda self: self.column("T_days"))
+    J = property(lambda self: self.column("J"))
+    T_powered_days = property(lambda self: self.column("T_powered_days"))
+    v_inf_km_s = property(lambda self: self.column("v_inf_km_s"))
+    phase_deg = property(lambda self: self.column("phase_deg"))
+    transfer_angle_deg = property(lambda self: self.column("transfer_angle_deg"))
+
+    @property
+    def converged(self) -> np.ndarray:
+        return np.array([bool(row["converged"]) for row in self.rows], dtype=bool)
+
+    @property
+    def reason(self) -> tuple[str, ...]:
+        return tuple(str(row["reason"]) for row in self.rows)
+
+    def payload(self) -> dict[str, Any]:
+        """The sweep as ``lowthrust transfer --json`` writes it (rows without paths)."""
+        req = self.request
+        out = {"origin": str(req.origin), "target": str(req.target), "kind": req.kind,
+               "thrust": req.thrust, "r0_au": self.r0_au, "r1_au": self.r1_au,
+               "points": [dict(row) for row in self.rows], "fit": self.fit.as_dict(),
+               "table_iv1": self.table_iv1}
+        if req.thrust == "constant":
+            out.update(alpha_w_kg_per_kw=req.alpha_w, d_km_s=req.d)
+        return out
+
+
+def compute(request: SweepRequest, progress=None) -> SweepResult:
+    """The sweep (:class:`SweepResult`): one transfer per trip time, solved once and cached
+    (:func:`lowthrust_tui.computed.transfer_rows`, with the paths of this process's
+    solves), ``progress(done, total)`` after each (a cancel stops it there, the rows solved
+    by then kept); a refused case is a :class:`~lowthrust_tui.errors.LowThrustError` saying
+    why."""
+    from lowthrust_tui.computed import transfer_rows
+    from lowthrust_tui.engine import transfers
+
+    req = check_request(request)
+    try:
+        rows = transfer_rows(req.origin, req.target, req.kind, list(req.T_days),
+                             thrust=req.thrust, alpha_w=req.alpha_w, d=req.d,
+                             phase_deg=req.phase_deg, progress=progress, paths=True)
     except ValueError as exc:  # a case the solver refuses, in its words
         raise LowThrustError(f"refused: {exc}") from None
+    paths = tuple(row.pop("path") for row in rows)
+    for row in rows:
+        if req.thrust != "constant":
+            row.pop("C_km_s", None)
+            row.pop("mu_w", None)
+        else:
+            row["mu_L"] = _mu_L(row, req.alpha_w, req.d)
+    table_iv1 = _beside_table_iv1(req, rows)
+    fit = transfers.fit_power_law([r["T_days"] for r in rows], [r["J"] for r in rows],
+                                  [r["T_powered_days"] for r in rows])
+    return SweepResult(req, transfers.resolve_radius_au(req.origin),
+                       transfers.resolve_radius_au(req.target), tuple(rows), fit,
+                       table_iv1, paths)
+
+
+def _mu_L(row: dict, alpha_w: float, d: float) -> float:
+    """A constant-thrust row's payload fraction μ_L at the α_w [kg/kW] and d [km/s] it was
+    sized at: the rocket equation 1/μ₁ = 1 + γ²/(η μ_w), γ² = α_w J/2000, η = 1/(1 +
+    (d/C)²) (Sec. II Eqs. 1-2); NaN without a converged C, μ_w and J."""
+    C, mu_w, J = row.get("C_km_s"), row.get("mu_w"), row.get("J")
+    if not all(isinstance(x, float) and math.isfinite(x) and x > 0 for x in (C, mu_w, J)):
+        return math.nan
+    eta = 1.0 / (1.0 + (d / C) ** 2)
+    return 1.0 / (1.0 + alpha_w * J / 2000.0 / (eta * mu_w)) - mu_w
+
+
+def _beside_table_iv1(req: SweepRequest, rows: list[dict]) -> dict | None:
+    """Table IV-1's constants for an Earth departure to a planet it has, its J [m²/s³] put
+    into each row as ``J_table_iv1``; None for any other case."""
+    from lowthrust_tui.engine import heliocentric_fits, heliocentric_requirement
+
+    target = str(req.target).strip().casefold()
+    handbook = heliocentric_fits().get(req.kind, {}).get(target)
+    if handbook is None or str(req.origin).strip().casefold() != "earth":
+        return None
+    J_table = heliocentric_requirement(target, req.kind, [row["T_days"] for row in rows]).J_H
+    for row, value in zip(rows, J_table, strict=True):
+        row["J_table_iv1"] = float(value)
+    return handbook
 
 
 def fit_ok(fit) -> bool:
@@ -222,17 +372,18 @@ def orbit(radius_au: float) -> tuple[np.ndarray, np.ndarray]:
     return radius_au * np.cos(phi), radius_au * np.sin(phi)
 
 
-def path_plot(table, point: int) -> dict[str, Any]:
+def path_plot(result: SweepResult | None, point: int) -> dict[str, Any]:
     """The transfer of ``point`` in the ecliptic plane: ``orbits`` {label: (x, y)},
     ``path`` (label, x, y) or None, ``end`` (x, y) [AU]."""
     out: dict[str, Any] = {"orbits": {}, "path": None, "end": None}
-    if table is None:
+    if result is None:
         return out
-    out["orbits"] = {"origin orbit": orbit(table.r0_au), "target orbit": orbit(table.r1_au)}
-    res = table.results[point]
-    if res.converged and np.size(res.r_au):
-        x = res.r_au * np.cos(res.theta_rad)
-        y = res.r_au * np.sin(res.theta_rad)
-        out["path"] = (f"T_H = {table.T_days[point]:.0f} d", x, y)
+    out["orbits"] = {"origin orbit": orbit(result.r0_au), "target orbit": orbit(result.r1_au)}
+    path = result.paths[point] if point < len(result.paths) else None
+    if path is not None and np.size(path[0]):
+        r_au, theta_rad = path
+        x = r_au * np.cos(theta_rad)
+        y = r_au * np.sin(theta_rad)
+        out["path"] = (f"T_H = {result.request.T_days[point]:.0f} d", x, y)
         out["end"] = (float(x[-1]), float(y[-1]))
     return out

@@ -5,6 +5,11 @@
     lowthrust transfer --from earth --to mars --kind rendezvous --days 150:400:10
                        [--thrust variable|constant] [--phase-deg 40] [--json | --csv | --toml]
 
+A thin adapter over the Transfers calculator
+(:func:`lowthrust_tui.calculators.transfer_sweep.compute`, the app's Transfers screen's own
+computation): the options → a :class:`~lowthrust_tui.calculators.transfer_sweep.SweepRequest`
+→ ``compute`` → text, JSON, CSV or TOML.
+
 ``--days`` takes START:STOP:STEP (STOP included), a comma list or one value [days], each
 5-40000 days and at most :data:`MAX_POINTS` of them (a solve is 0.1-0.2 s of CPU; 400 points
 to 100 AU took 83 s); ``--progress`` reports each point on stderr. Every option is checked
@@ -22,13 +27,13 @@ import json
 import math
 import sys
 
+from lowthrust_tui.calculators import transfer_sweep
+from lowthrust_tui.calculators.transfer_sweep import MAX_POINTS, SweepRequest
 from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.quantities import csv_rows_text, format_value, json_safe
 
-#: most trip times per run (200 points to 100 AU: about 40 s of CPU)
-MAX_POINTS = 200
 #: the departure phase [deg] accepted by ``--phase-deg``
-PHASE_RANGE_DEG = (-360.0, 360.0)
+PHASE_RANGE_DEG = (transfer_sweep.PHASE_DEG.minimum, transfer_sweep.PHASE_DEG.maximum)
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -127,7 +132,7 @@ def _radius_syntax(option: str, text: str) -> None:
     try:
         float(text)
     except (TypeError, ValueError):
-        return  # a name: the engine checks it
+        return  # a name: the calculator checks it
     _number(option, text)
 
 
@@ -143,16 +148,13 @@ def _ranged(name: str, text: str, field_path: str) -> float:
     return value
 
 
-def validate(args) -> dict:
-    """Every option of ``transfer`` checked before any solve; the solve's keyword arguments.
-    Raises :class:`UsageError` (or ValueError from the engine's own checks) naming the range."""
-    from lowthrust_tui.engine import transfers as tr
-
+def validate(args) -> SweepRequest:
+    """Every option of ``transfer`` checked before any solve: the sweep to compute. Raises
+    :class:`UsageError` naming the option, or the calculator's LowThrustError naming the
+    solver's range."""
     for option, body in (("--from", args.origin), ("--to", args.target)):
         _radius_syntax(option, body)
-        tr.resolve_radius_au(body)
-    kind, thrust = tr.check_kind_thrust(args.kind, args.thrust)
-    days = [tr.check_trip_days(T) for T in parse_days(args.days)]
+    days = parse_days(args.days)
     phase = None
     if args.phase_deg is not None:
         phase = _number("--phase-deg", args.phase_deg)
@@ -160,9 +162,11 @@ def validate(args) -> dict:
         if not low <= phase <= high:
             raise UsageError(f"--phase-deg must be between {low:g} and {high:g} deg, "
                              f"got {phase:g}")
-    return {"days": days, "kind": kind, "thrust": thrust, "phase_deg": phase,
-            "alpha_w": _ranged("--alpha-w", args.alpha_w, "powerplant.specific_mass_kg_per_kw"),
-            "d": _ranged("--d", args.d, "thruster.efficiency_parameter_km_s")}
+    request = SweepRequest(
+        str(args.origin), str(args.target), args.kind, args.thrust, tuple(days),
+        alpha_w=_ranged("--alpha-w", args.alpha_w, "powerplant.specific_mass_kg_per_kw"),
+        d=_ranged("--d", args.d, "thruster.efficiency_parameter_km_s"), phase_deg=phase)
+    return transfer_sweep.check_request(request)
 
 
 def _progress(i: int, n: int) -> None:
@@ -189,50 +193,10 @@ def _progress_for(args):
     return (_tty_progress if tty else _progress) if wanted else None
 
 
-def _payload(row: dict, alpha_w: float, d: float) -> None:
-    """A constant-thrust row's μ_L at the α_w [kg/kW] and d [km/s] it was sized at: the
-    rocket equation 1/μ₁ = 1 + γ²/(η μ_w), γ² = α_w J/2000, η = 1/(1 + (d/C)²) (Sec. II
-    Eqs. 1-2)."""
-    C, mu_w, J = row.get("C_km_s"), row.get("mu_w"), row.get("J")
-    row["mu_L"] = math.nan
-    if all(isinstance(x, float) and math.isfinite(x) and x > 0 for x in (C, mu_w, J)):
-        eta = 1.0 / (1.0 + (d / C) ** 2)
-        row["mu_L"] = 1.0 / (1.0 + alpha_w * J / 2000.0 / (eta * mu_w)) - mu_w
-
-
 def _compute(args):
-    from lowthrust_tui.computed import transfer_rows
-    from lowthrust_tui.engine import transfers as tr
-    from lowthrust_tui.engine.heliocentric import heliocentric_fits, heliocentric_requirement
-
-    v = validate(args)
-    days, alpha_w, d = v["days"], v["alpha_w"], v["d"]
-    rows = transfer_rows(args.origin, args.target, v["kind"], days, thrust=v["thrust"],
-                         alpha_w=alpha_w, d=d, phase_deg=v["phase_deg"],
-                         progress=_progress_for(args))
-    constant = v["thrust"] == "constant"
-    for row in rows:
-        if not constant:
-            row.pop("C_km_s", None)
-            row.pop("mu_w", None)
-        else:
-            _payload(row, alpha_w, d)
-    fit = tr.fit_power_law([r["T_days"] for r in rows], [r["J"] for r in rows],
-                           [r["T_powered_days"] for r in rows])
-    r0, r1 = tr.resolve_radius_au(args.origin), tr.resolve_radius_au(args.target)
-    # Table IV-1 beside it, where the handbook has the case (Earth departure only)
-    target = str(args.target).strip().casefold()
-    handbook = heliocentric_fits().get(v["kind"], {}).get(target)
-    if handbook is not None and str(args.origin).strip().casefold() == "earth":
-        J_table = heliocentric_requirement(target, v["kind"], [row["T_days"] for row in rows]).J_H
-        for row, value in zip(rows, J_table, strict=True):
-            row["J_table_iv1"] = float(value)
-    payload = {"origin": str(args.origin), "target": str(args.target), "kind": v["kind"],
-               "thrust": v["thrust"], "r0_au": r0, "r1_au": r1, "points": rows,
-               "fit": fit.as_dict(), "table_iv1": handbook}
-    if constant:
-        payload.update(alpha_w_kg_per_kw=alpha_w, d_km_s=d)
-    return payload, fit
+    """(the JSON payload, the power-law fit) of the sweep the options ask for."""
+    result = transfer_sweep.compute(validate(args), progress=_progress_for(args))
+    return result.payload(), result.fit
 
 
 def _fmt(value, spec=".5g") -> str:
@@ -298,8 +262,6 @@ def run(args) -> int:
         if fit.reason:
             print(f"lowthrust transfer: no fit to print: {fit.reason}", file=sys.stderr)
             return 2
-        from lowthrust_tui.engine.transfers import PowerLawFit  # noqa: F401 (type of fit)
-
         print(fit.toml(f"computed {payload['kind']}, {payload['thrust']} thrust, "
                        f"{payload['origin']} -> {payload['target']}"), end="")
     elif args.json:

@@ -24,29 +24,29 @@ from .conftest import SATURN, SIZE, pilot_test, settle
 
 
 def fake_table(delay=0.0, started: threading.Event | None = None):
-    """A deterministic stand-in for heliocentric_table (J ∝ T^-2, a half-turn path)."""
-    def table(origin, target, kind, T_days, thrust="variable", *, progress=None, **_):
+    """A deterministic stand-in for heliocentric_table (J ∝ T^-2, a half-turn path): each
+    point reported through ``on_result`` as the real sweep does."""
+    def table(origin, target, kind, T_days, thrust="variable", *, progress=None,
+              on_result=None, **_):
         T = np.asarray(T_days, dtype=float)
         r0, r1 = transfers.resolve_radius_au(origin), transfers.resolve_radius_au(target)
-        results = []
+        J = 10.0 * (T / 300.0) ** -2.0
         for i in range(T.size):
             if started is not None:
                 started.set()
             time.sleep(delay)
             s = np.linspace(0.0, 1.0, 50)
-            results.append(SimpleNamespace(converged=True, r_au=r0 + (r1 - r0) * s,
-                                           theta_rad=np.pi * s))
+            res = SimpleNamespace(T_days=T[i], J=J[i], T_powered_days=T[i], v_inf_km_s=0.0,
+                                  phase_deg=40.0, transfer_angle_deg=180.0, miss_km=1.0,
+                                  miss_m_s=0.0, converged=True, reason="",
+                                  r_au=r0 + (r1 - r0) * s, theta_rad=np.pi * s)
+            if on_result is not None:
+                on_result(i + 1, T.size, res)
             if progress is not None:
                 progress(i + 1, T.size)
-        J = 10.0 * (T / 300.0) ** -2.0
-        fit = transfers.fit_power_law(T, J, T.copy())
         return SimpleNamespace(T_days=T, J=J, T_powered_days=T.copy(),
-                               v_inf_km_s=np.zeros_like(T), phase_deg=np.full_like(T, 40.0),
-                               transfer_angle_deg=np.full_like(T, 180.0),
-                               miss_km=np.ones_like(T), miss_m_s=np.zeros_like(T),
-                               converged=np.ones(T.shape, dtype=bool),
-                               reason=("",) * T.size, results=tuple(results), fit=fit,
-                               r0_au=r0, r1_au=r1)
+                               v_inf_km_s=np.zeros_like(T), converged=np.ones(T.shape, bool),
+                               reason=("",) * T.size)
     return table
 
 
@@ -429,7 +429,7 @@ async def test_esc_stops_a_sweep_within_a_second(cache, monkeypatch):
         while time.monotonic() < end:
             check_budget()
             time.sleep(0.01)
-        return fake_table()(origin, target, kind, T_days, thrust, progress=progress)
+        return fake_table()(origin, target, kind, T_days, thrust, progress=progress, **_)
 
     monkeypatch.setattr(transfers, "heliocentric_table", slow_table)
     app = LowThrustApp(SATURN)

@@ -272,7 +272,7 @@ class TransfersScreen(ViewScreen):
         bar = self.query_one("#transfers-progress", ProgressBar)
         bar.update(total=len(request.T_days), progress=0)
         self.query_one("#transfers-stop", Button).disabled = False
-        self.say(f"Sweeping {len(request.T_days)} trip times: {escape(request.origin.capitalize())}"
+        self.say(f"Sweeping {len(request.T_days)} trip times: {escape(request.origin_name)}"
                  f" → {escape(request.target_name)} {request.kind}, {request.thrust} thrust…")
         job = runner(self.app).start(self, "transfers", transfer_sweep.compute, request)
         job.request = request  # a running sweep of this screen is superseded
@@ -344,7 +344,7 @@ class TransfersScreen(ViewScreen):
         t, req = self._table, self._request
         fit = t.fit
         n_ok = int(np.count_nonzero(t.converged))
-        lines = [f"[b]{escape(req.origin.capitalize())} → {escape(req.target_name)}[/] "
+        lines = [f"[b]{escape(req.origin_name)} → {escape(req.target_name)}[/] "
                  f"{req.kind}, {req.thrust} thrust: {n_ok} of {len(t.T_days)} converged"]
         if transfer_sweep.fit_ok(fit):
             lines.append(f"fit Ĵ_H = {fit.J_ref:.5g} m²/s³, T̂_H = {fit.T_ref_days:.5g} d, "
