@@ -416,9 +416,12 @@ def _node(J, Tp, vinf, ok: bool, reason, no_payload) -> tuple:
 
 
 def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
-                 progress: Progress | None = None) -> dict[int, tuple]:
+                 progress: Progress | None = None, spent: set | None = None
+                 ) -> dict[int, tuple]:
     """Solve the grid nodes ``ks``; with ``progress``, report before the first node and
-    after each one, and put each node into ``done`` as it is solved (what a cancel keeps)."""
+    after each one, and put each node into ``done`` as it is solved (what a cancel keeps);
+    the nodes stopped at their time budget go into ``spent`` too (not to be cached)."""
+    spent = set() if spent is None else spent
     table = _solver()
     kwargs = {"thrust": case.thrust}
     params = inspect.signature(table).parameters
@@ -435,6 +438,8 @@ def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
             progress(0, len(ks), what)
 
         def on_result(count, total, res):
+            if float(res.T_days) in index and getattr(res, "timed_out", False):
+                spent.add(index[float(res.T_days)])
             if done is not None and float(res.T_days) in index:
                 done[index[float(res.T_days)]] = _row(res)
             if progress is not None:
@@ -454,14 +459,20 @@ def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
     vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()
     conv = np.asarray(res.converged, dtype=bool).ravel()
     reasons = list(np.broadcast_to(np.asarray(res.reason, dtype=object), J.shape))
-    flags = getattr(res, "no_payload", None)
-    no_payload = np.broadcast_to(np.asarray(False if flags is None else flags, dtype=bool),
-                                 J.shape)
+    no_payload, timed_out = (_flags(res, name, J.shape) for name in ("no_payload", "timed_out"))
     out = {}
     for i, k in enumerate(ks):
         ok = bool(conv[i]) and math.isfinite(J[i]) and J[i] > 0 and math.isfinite(Tp[i])
         out[int(k)] = _node(J[i], Tp[i], vinf[i], ok, reasons[i], no_payload[i])
+        if timed_out[i]:
+            spent.add(int(k))
     return out
+
+
+def _flags(table, name: str, shape) -> np.ndarray:
+    """A sweep's per-point flag ``name`` (False everywhere for a solver without it)."""
+    flags = getattr(table, name, None)
+    return np.broadcast_to(np.asarray(False if flags is None else flags, dtype=bool), shape)
 
 
 def _norm_body(body) -> str | float:
@@ -473,7 +484,9 @@ def _norm_body(body) -> str | float:
 def _nodes(case: _Case, wanted: list[int], use_disk: bool = True,
            progress: Progress | None = None):
     """The grid nodes ``wanted`` of ``case`` (memory, then disk, else solved and cached):
-    (every node known {k: row}, the ks solved now, a note for the user or "")."""
+    (every node known {k: row}, the ks solved now, a note for the user or ""). A node
+    stopped at its time budget is answered but not cached (solved again next time: on an
+    idle machine it may converge)."""
     fingerprint = _fingerprint()
     digest = case.digest(fingerprint)
     path = _disk_path(case, fingerprint)
@@ -484,20 +497,22 @@ def _nodes(case: _Case, wanted: list[int], use_disk: bool = True,
         nodes.update({k: v for k, v in on_disk.items() if k not in nodes})
     missing = [k for k in wanted if k not in nodes]
     note = ""
+    spent: set[int] = set()
     if missing:
         done: dict[int, tuple] = {}
         try:
-            nodes.update(_solve_nodes(case, missing, done, progress))
+            nodes.update(_solve_nodes(case, missing, done, progress, spent))
         except SolveInterrupted:
             nodes.update(done)  # keep what was solved: the next run starts from there
             raise
         finally:
+            kept = {k: v for k, v in nodes.items() if k not in spent}
             with _LOCK:
-                _MEMORY.setdefault(digest, {}).update(nodes)
+                _MEMORY.setdefault(digest, {}).update(kept)
             if use_disk:
-                note = _write_disk(path, case, fingerprint, nodes)
-    with _LOCK:
-        _MEMORY.setdefault(digest, {}).update(nodes)
+                note = _write_disk(path, case, fingerprint, kept)
+    with _LOCK:  # the nodes read from disk, for the next call
+        _MEMORY.setdefault(digest, {}).update({k: v for k, v in nodes.items() if k not in spent})
     return nodes, missing, note
 
 
@@ -877,9 +892,13 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
         if progress is not None:
             progress(i + 1, total)
 
+    spent: set[str] = set()  # stopped at their time budget: answered, not cached
+
     def on_result(T: float, res) -> None:
         nonlocal done
         rows[repr(float(T))] = _transfer_row(res)
+        if getattr(res, "timed_out", False):
+            spent.add(repr(float(T)))
         r_au, theta = getattr(res, "r_au", None), getattr(res, "theta_rad", None)
         if res.converged and np.size(r_au) and np.size(theta):
             with _LOCK:
@@ -896,7 +915,8 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
                              on_result)
     finally:
         if use_disk and missing:
-            _write_transfers(path, key, fingerprint, rows)
+            _write_transfers(path, key, fingerprint,
+                             {k: v for k, v in rows.items() if k not in spent})
     out = [dict(rows[repr(T)]) for T in wanted]
     if paths:
         for T, row in zip(wanted, out, strict=True):

@@ -122,3 +122,73 @@ def test_the_screen_takes_the_trip_times_and_radii_the_solver_takes():
     request = transfer_sweep.parse_request("earth", "orbit", "150", "flyby", "variable", "6",
                                            "30000", "2")
     assert request.T_days == pytest.approx((6.0, 30000.0)) and request.target == 150.0
+
+
+class OnceOutOfTime(CountingSweep):
+    """The first solve of 300 d stops at its time budget (a loaded machine); later ones
+    converge."""
+
+    def __call__(self, origin, target, kind, T_days, thrust="variable", *, on_result=None,
+                 **kwargs):
+        first = 300.0 not in self.solved
+
+        def report(i, n, res):
+            if res.T_days == 300.0 and first:
+                res = SimpleNamespace(**{**vars(res), "J": math.nan, "converged": False,
+                                         "reason": "stopped at its time budget of 60 s",
+                                         "timed_out": True})
+            on_result(i, n, res)
+
+        super().__call__(origin, target, kind, T_days, thrust, on_result=report, **kwargs)
+        T = np.asarray(T_days, dtype=float)
+        ok = ~((T == 300.0) & first)
+        return SimpleNamespace(T_days=T, J=np.where(ok, 10.0 * (T / 300.0) ** -2.0, math.nan),
+                               T_powered_days=0.8 * T, v_inf_km_s=np.zeros_like(T),
+                               converged=ok, reason=np.where(ok, "", "stopped"),
+                               timed_out=~ok)
+
+
+@pytest.fixture
+def loaded(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    computed.clear_memory_cache()
+    fake = OnceOutOfTime()
+    monkeypatch.setattr(transfers, "heliocentric_table", fake)
+    yield fake
+    computed.clear_memory_cache()
+
+
+def test_a_transfer_stopped_at_its_time_budget_is_answered_but_not_cached(loaded):
+    first = computed.transfer_rows("earth", "mars", "rendezvous", [200.0, 300.0])
+    assert [r["converged"] for r in first] == [True, False]
+    assert first[1]["reason"] == "stopped at its time budget of 60 s"
+    computed.clear_memory_cache()  # a new process, on an idle machine: 300 d solved again
+    again = computed.transfer_rows("earth", "mars", "rendezvous", [200.0, 300.0])
+    assert loaded.solved == [200.0, 300.0, 300.0]
+    assert [r["converged"] for r in again] == [True, True]
+
+
+def test_a_curve_node_stopped_at_its_time_budget_is_solved_again_next_time(monkeypatch,
+                                                                           tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    computed.clear_memory_cache()
+    calls: list[np.ndarray] = []
+
+    def table(origin, target, kind, T_days, thrust="variable", *, on_result=None, **_):
+        T = np.asarray(T_days, dtype=float)
+        calls.append(T)
+        # the first sweep's middle node stops at its time budget (a loaded machine)
+        spent = np.arange(T.size) == T.size // 2 if len(calls) == 1 else np.zeros(T.size, bool)
+        J = np.where(spent, math.nan, 10.0 * (T / 300.0) ** -2.0)
+        return SimpleNamespace(T_days=T, J=J, T_powered_days=np.where(spent, math.nan, T),
+                               v_inf_km_s=np.zeros_like(T), converged=~spent,
+                               reason=np.where(spent, "stopped at its time budget of 60 s", ""),
+                               timed_out=spent)
+
+    monkeypatch.setattr(transfers, "heliocentric_table", table)
+    curve = computed.computed_curve("earth", "mars", "rendezvous", 250.0, 350.0)
+    assert [f.reason for f in curve.failed] == ["stopped at its time budget of 60 s"]
+    computed.clear_memory_cache()  # a new process, on an idle machine
+    again = computed.computed_curve("earth", "mars", "rendezvous", 250.0, 350.0)
+    assert again.failed == () and again.solved == 1 and calls[1].size == 1
+    computed.clear_memory_cache()

@@ -22,14 +22,14 @@ from lowthrust_tui.engine.planets import get_planet
 def test_a_point_out_of_its_budget_is_nan_with_the_reason(thrust):
     r = transfers.min_J_transfer("earth", "jupiter", 700.0, thrust=thrust, budget_s=1e-3)
     assert not r.converged and math.isnan(r.J) and math.isnan(r.T_powered_days)
-    assert r.reason == "stopped at its time budget of 0.001 s"
+    assert r.reason == "stopped at its time budget of 0.001 s" and r.timed_out
     assert r.thrust == thrust and r.T_days == 700.0 and r.r1_au == pytest.approx(5.202887)
 
 
 def test_the_default_budget_is_a_minute_and_an_ordinary_solve_fits_in_it():
     assert transfers.DEFAULT_BUDGET_S == 60.0
     r = transfers.min_J_transfer("earth", "mars", 250.0)
-    assert r.converged and r.reason == ""
+    assert r.converged and r.reason == "" and not r.timed_out
 
 
 def test_constant_thrust_transfer_has_its_own_budget():
@@ -37,6 +37,7 @@ def test_constant_thrust_transfer_has_its_own_budget():
                                            get_planet("jupiter").distance_au, 600.0,
                                            budget_s=1e-3)
     assert not r.converged and r.reason == "stopped at its time budget of 0.001 s"
+    assert r.timed_out
 
 
 def test_a_sweep_answers_every_point_even_when_each_runs_out():
@@ -44,6 +45,7 @@ def test_a_sweep_answers_every_point_even_when_each_runs_out():
                                        budget_s=1e-3)
     assert not tab.converged.any()
     assert tab.reason == ("stopped at its time budget of 0.001 s",) * 2
+    assert tab.timed_out.all() and not tab.no_payload.any()
     assert tab.fit.reason   # no fit, a reason
 
 

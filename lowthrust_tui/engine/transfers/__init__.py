@@ -231,4 +231,5 @@ def _table(origin, target, kind, thrust, r0, r1, T_list, results) -> TransferTab
         converged=np.array([r.converged for r in results], dtype=bool),
         reason=tuple(r.reason for r in results), results=tuple(results),
         fit=fit_power_law(T_list, J, Tp),
-        no_payload=np.array([r.no_payload for r in results], dtype=bool))
+        no_payload=np.array([r.no_payload for r in results], dtype=bool),
+        timed_out=np.array([r.timed_out for r in results], dtype=bool))

@@ -14,7 +14,7 @@ façade (``engine.transfers``) import it; it imports no solver.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -68,6 +68,9 @@ class TransferResult(EngineResult):
         True when the transfer failed only for want of payload: at the αw [kg/kW] and d
         [km/s] it was sized at, the powerplant outweighs what is left (constant thrust);
         what a caller tests instead of reading ``reason``.
+    timed_out : bool
+        True when the solve was stopped at its own time budget (``budget_s``): an answer
+        that depends on the machine's load, which a cache must not keep.
     kind : str
         "rendezvous" or "flyby".
     thrust : str
@@ -103,6 +106,7 @@ class TransferResult(EngineResult):
     C_km_s: float = float("nan")
     mu_w: float = float("nan")
     no_payload: bool = False
+    timed_out: bool = False
     t_days: np.ndarray = history_field()
     r_au: np.ndarray = history_field()
     theta_rad: np.ndarray = history_field()
@@ -288,8 +292,9 @@ class TransferTable(EngineResult):
     converged : numpy bool array
     reason : tuple of str
         Per point ('' when converged).
-    no_payload : numpy bool array
-        Per point: failed only for want of payload (:attr:`TransferResult.no_payload`).
+    no_payload, timed_out : numpy bool arrays
+        Per point: failed only for want of payload, stopped at its time budget
+        (:attr:`TransferResult.no_payload`, :attr:`TransferResult.timed_out`).
     results : tuple of TransferResult
         The full results (histories included).
     fit : PowerLawFit
@@ -315,6 +320,7 @@ class TransferTable(EngineResult):
     results: tuple = field(repr=False)
     fit: PowerLawFit = None
     no_payload: np.ndarray = None
+    timed_out: np.ndarray = None
 
     def toml(self) -> str:
         """The fit's ``[heliocentric]`` block, with the case named in a comment."""
@@ -351,8 +357,8 @@ def failed_result(r0_au, r1_au, T_days, kind, thrust, reason, **extra) -> Transf
 def within_budget(seconds, solve, failed):
     """``solve()`` with a time budget of ``seconds`` [s] of its own (None: the caller's
     only). When that budget runs out the answer is ``failed(reason)``, the reason being
-    "stopped at its time budget of N s", instead of the exception; a cancel, or the caller's
-    own budget running out, propagates (the caller stops its work)."""
+    "stopped at its time budget of N s" and ``timed_out`` True, instead of the exception; a
+    cancel, or the caller's own budget running out, propagates (the caller stops its work)."""
     if seconds is None:
         return solve()
     outer = current_budget()
@@ -362,4 +368,4 @@ def within_budget(seconds, solve, failed):
     except BudgetExceeded as exc:
         if outer is not None and outer.remaining_s() <= 0:
             raise
-        return failed(str(exc))
+        return replace(failed(str(exc)), timed_out=True)
