@@ -237,6 +237,9 @@ def _fit_beside(split, replaced: dict, warnings: list[str], extra: dict) -> None
 
 
 def _range_warnings(split, checks, warnings: list[str], replaced=()) -> None:
+    """Warnings for the fits used at the split's times: Table IV-1 extrapolated (checks[0],
+    None where J_H is not the table's), a Table IV-3 spiral interpolated between its radii
+    (the phases in ``replaced`` use the integrated spiral instead)."""
     helio_check, check_D, check_C = checks
     if helio_check is not None:
         r = helio_check(split.T_H_days)
@@ -467,8 +470,9 @@ def _split_until_valid(m: dict, J_H, T_HP, curves: dict, checks, sources: dict,
         _fit_beside(split, replaced, notes, extra)
         if table_note is not None:
             _table_beside(split, table_note, checks[0], notes, extra)
-    if J_H is not None and split.feasible:
-        _range_warnings(split, checks, notes, replaced)
+    if split.feasible:  # Table IV-1's range only where its J_H is used (not computed)
+        _range_warnings(split, checks if J_H is not None else (None, *checks[1:]), notes,
+                        replaced)
     return split, notes, extra
 
 
@@ -490,8 +494,9 @@ def _dated_until_valid(m: dict, curves: dict, checks, sources: dict, progress=No
         replaced.update(new)
         if not new:
             break
-    if split.feasible:
+    if split.feasible:  # the spirals' ranges as the circular split's (J_H: the real orbits)
         _fit_beside(split, replaced, notes, extra)
+        _range_warnings(split, (None, *checks[1:]), notes, replaced)
     return split, notes, extra
 
 

@@ -24,6 +24,13 @@ __all__ = ["is_dated", "dated_split", "target_body", "launch_range"]
 #: Shortest heliocentric time the split searches, as a fraction of the mission time (as the
 #: computed circular curves).
 LOWEST_FRACTION = 0.25
+#: The shortest heliocentric times searched in turn: the search is widened once when its
+#: optimum sits at the shortest (as the circular split's computed curves,
+#: ``analysis._COMPUTED_RANGES``), and a warning says so when it still does.
+SEARCH_FRACTIONS = (LOWEST_FRACTION, 0.08)
+#: An optimum T_H this close [days] to the shortest searched is at that edge (the bounded
+#: searches stop within their 0.5 d tolerance of it).
+EDGE_DAYS = 1.0
 #: Launch dates tried across a window, at most (then a bounded search around the best).
 WINDOW_SAMPLES = 40
 
@@ -90,8 +97,9 @@ def _surface(m: dict):
     return surface(case, (origin, target))
 
 
-def _split_at(surf, launch: float, T: float, J_D, J_C):
-    """The best split for one launch date: (J total, T_D, T_H, T_C, node values)."""
+def _split_at(surf, launch: float, T: float, J_D, J_C, lowest: float = LOWEST_FRACTION):
+    """The best split for one launch date, T_H searched from ``lowest`` T to T: (J total,
+    T_D, T_H, T_C, node values)."""
     from scipy.optimize import minimize_scalar
 
     tiny = 1e-6 * T
@@ -120,7 +128,7 @@ def _split_at(surf, launch: float, T: float, J_D, J_C):
         total = values["J"] if math.isfinite(values["J"]) else math.inf
         return total, 0.0, T, 0.0, values
     else:
-        lo = LOWEST_FRACTION * T
+        lo = lowest * T
         res = minimize_scalar(lambda t_h: inner(t_h)[1], bounds=(lo, T - tiny),
                               method="bounded", options={"xatol": 0.5})
         t_h = float(res.x)
@@ -149,7 +157,10 @@ def dated_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list,
         what = f"dated {m['mission']['heliocentric']} to {m['mission']['target']}"
         surf.listener = lambda done: progress(done, max(estimate, done + 1), what)
     try:
-        launch, best = _best_launch(surf, first, last, T, J_D, J_C, payload)
+        for lowest in SEARCH_FRACTIONS:
+            launch, best = _best_launch(surf, first, last, T, J_D, J_C, payload, lowest)
+            if not _at_edge(best, lowest * T, J_D, J_C):
+                break
     except LowThrustError as exc:
         return _infeasible_split(f"dated transfer: {exc.message}"), {}
     finally:
@@ -169,18 +180,30 @@ def dated_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list,
     if m["mission"]["heliocentric"] == "flyby":
         extra["v_inf_km_s"] = values["v_inf"]
     _describe(m, surf, first, last, launch, sources, warnings)
+    if _at_edge(best, lowest * T, J_D, J_C):
+        warnings.append(f"the optimum T_H = {t_h:.1f} d is at the shortest trip time "
+                        f"searched ({lowest * T:.1f} d)")
     return split, extra
 
 
-def _best_launch(surf, first, last, T, J_D, J_C, payload):
-    """(launch date, split) of the best payload over [first, last] (one date: itself)."""
+def _at_edge(best, lo: float, J_D, J_C) -> bool:
+    """The split ``best`` (of :func:`_split_at`) has its T_H at the shortest searched, lo
+    [days] (only a split with a spiral searches T_H)."""
+    total, _, t_h, _, _ = best
+    return (J_D is not None or J_C is not None) and math.isfinite(total) and \
+        t_h <= lo + EDGE_DAYS
+
+
+def _best_launch(surf, first, last, T, J_D, J_C, payload, lowest=LOWEST_FRACTION):
+    """(launch date, split) of the best payload over [first, last] (one date: itself), T_H
+    searched from ``lowest`` T."""
     from scipy.optimize import minimize_scalar
 
     if last <= first:
-        return first, _split_at(surf, first, T, J_D, J_C)
+        return first, _split_at(surf, first, T, J_D, J_C, lowest)
 
     def score(launch):
-        split = _split_at(surf, launch, T, J_D, J_C)
+        split = _split_at(surf, launch, T, J_D, J_C, lowest)
         total, t_d, t_h, t_c, values = split
         if not math.isfinite(total):
             return -math.inf, split

@@ -6,7 +6,7 @@ import datetime
 
 import pytest
 
-from lowthrust_tui import analysis, dated_curves, missionfile, schema
+from lowthrust_tui import analysis, dated_curves, engine, missionfile, schema
 from lowthrust_tui.engine.dated import dated_transfer
 from lowthrust_tui.errors import MissionError
 
@@ -141,3 +141,63 @@ def test_launch_energy_helps_a_dated_mission():
     low = analysis.solve(mission(departure__c3_km2_s2=0.0)).trajectory["J"]
     high = analysis.solve(mission(departure__c3_km2_s2=16.0)).trajectory["J"]
     assert high < low
+
+
+def test_a_dated_capture_spiral_between_table_radii_is_marked_as_the_circular_one():
+    """The dated split said nothing of the Table IV-3 fit it used between the listed radii
+    (the shipped preset captures to 1.2 Mars radii, between 1.05 and 2): the circular
+    split marks that phase (analysis._range_warnings), the dated one now does too."""
+    words = "capture spiral fit interpolated between Table IV-3 radii"
+    dated = analysis.solve(missionfile.load(missionfile.preset_path("mars-orbiter-dated-2028")))
+    t = dated.trajectory
+    fit = engine.spiral_requirement("mars", 1.2, t["T_C_days"])
+    assert fit.interpolated and fit.valid  # interpolated, inside its validity: kept
+    assert t["sources"]["J_C"] == "Table IV-3 (Mars, r_p = 1.2)"
+    assert t["J_C"] == pytest.approx(float(fit.J), rel=1e-12)
+    assert words in dated.warnings
+    circular = missionfile.load(missionfile.preset_path("mars-orbiter"))  # J_H computed
+    circular["arrival"]["parking_radius"] = 1.2
+    assert words in analysis.solve(circular).warnings
+    listed = mission(arrival__mode="spiral", arrival__parking_radius=2.0,
+                     mission__duration_days=600.0)  # a listed radius: no word
+    assert not any("interpolated" in w for w in analysis.solve(listed).warnings)
+
+
+class _Surface:
+    """A stand-in for a dated J_H surface: J_H = B/T_H [m²/s³, days], at any start date."""
+
+    def __init__(self, B):
+        self.B, self.listener, self.solved, self.cached = B, None, 0, 0
+        self.case = dated_curves.DatedCase("earth", "mars", "rendezvous", "variable", 0.0)
+
+    def values(self, start, T_H):
+        return {"J": self.B / T_H, "T_HP": T_H, "v_inf": 0.0, "revolutions": 0}
+
+    def save(self):
+        pass
+
+
+@pytest.mark.parametrize("share", [0.15, 0.04])
+def test_the_dated_split_widens_its_search_and_says_when_t_h_is_at_its_edge(share,
+                                                                          monkeypatch):
+    """J_H = B/T_H with J_C = A/T_C has its optimum at T_H/T = √B/(√A + √B). The dated
+    split searched T_H from 0.25 T only and said nothing when the optimum sat there; it
+    now widens to 0.08 T as the circular split does, and warns as it does when the
+    optimum is still at the edge."""
+    from lowthrust_tui import dated_mission
+
+    T, A = 1000.0, 100.0
+    B = A * (share / (1 - share)) ** 2
+    monkeypatch.setattr(dated_mission, "_surface", lambda m: _Surface(B))
+    warnings: list[str] = []
+    split, _ = dated_mission.dated_split(mission(arrival__mode="spiral"), T, None,
+                                         lambda t: A / t, {}, warnings, payload=None)
+    assert split.feasible and split.T_H_days + split.T_C_days == pytest.approx(T)
+    edge = [w for w in warnings if "shortest trip time searched" in w]
+    if share > 0.08:
+        assert split.T_H_days == pytest.approx(share * T, abs=1.0) and not edge
+        assert split.J == pytest.approx(B / (share * T) + A / ((1 - share) * T), rel=1e-6)
+    else:
+        assert split.T_H_days == pytest.approx(0.08 * T, abs=1.0)
+        assert edge == [f"the optimum T_H = {split.T_H_days:.1f} d is at the shortest trip "
+                        "time searched (80.0 d)"]
