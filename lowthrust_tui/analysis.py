@@ -27,6 +27,7 @@ from .schema import (
     defaults,
     heliocentric_source,
     parse_number,
+    solar_value,
 )
 
 
@@ -977,8 +978,34 @@ def _vehicle_effect(m: dict, key: str) -> str:
     return ""
 
 
+def _launch_effect(m: dict, key: str) -> str:
+    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' and
+    the ideal engine; departure.v_inf_km_s only with real thrusters (solar_mission)."""
+    from .dated_mission import is_dated
+
+    model = solar_value(m, "thruster.model")
+    if key == "c3_km2_s2":
+        if m["mission"].get("kind") == "orbit-transfer":
+            return "has no effect: an orbit transfer has no launch vehicle"
+        if not is_dated(m):
+            return ("has no effect: the mission has no launch date (a launch vehicle's C3 "
+                    "needs mission.launch or launch_window and departure.mode = 'launch')")
+        if m["departure"].get("mode") != "launch":
+            return (f"has no effect: departure.mode = {m['departure'].get('mode')!r} has no "
+                    "launch vehicle (departure.mode = 'launch' has)")
+        if model != "ideal":
+            return (f"has no effect: real thrusters (thruster.model = {model!r}) start "
+                    "from departure.v_inf_km_s")
+    if key == "v_inf_km_s" and model == "ideal":
+        return ("has no effect: thruster.model = 'ideal' (a launch excess speed is flown with "
+                "real thrusters; the ideal engine's launch vehicle gives departure.c3_km2_s2)")
+    return ""
+
+
 def _phase_effect(m: dict, section: str, key: str) -> str:
     interplanetary = m["mission"].get("kind", "interplanetary") != "orbit-transfer"
+    if section == "departure" and key in ("c3_km2_s2", "v_inf_km_s"):
+        return _launch_effect(m, key)
     if section in ("departure", "arrival") and key in _SPIRAL_KEYS and interplanetary:
         mode = m[section].get("mode")
         if mode != "spiral":

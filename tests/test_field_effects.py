@@ -97,3 +97,37 @@ def test_a_field_that_changes_only_variation_a_says_which_it_cannot_change():
     assert b.variations["C"]["mu_L"] == a.variations["C"]["mu_L"]
     assert b.variations["A"]["mu_L"] != a.variations["A"]["mu_L"]
     assert analysis.solve(m).to_dict()["no_effect"]["vehicle.tank_fraction"] == why
+
+
+def test_a_launch_c3_without_a_launch_date_changes_nothing_and_says_so():
+    """``sweep --field departure.c3_km2_s2`` on a mission without a launch date gave the same
+    rows with no reason: the C3 acts only on a dated mission with departure.mode = 'launch'
+    (dated_mission._surface); the ideal engine never reads departure.v_inf_km_s."""
+    m = _preset("mars-orbiter")
+    why = analysis.field_effect(m, "departure.c3_km2_s2")
+    assert why.startswith("has no effect: the mission has no launch date") and \
+        "mission.launch" in why and "departure.mode = 'launch'" in why
+    assert analysis.inert_fields(m)["departure.c3_km2_s2"] == why
+    base = _numbers(analysis.solve(m))
+    for c3 in (0.0, 9.0):
+        trial = {s: dict(v) for s, v in m.items()}
+        trial["departure"]["c3_km2_s2"] = c3
+        assert _numbers(analysis.solve(trial)) == pytest.approx(base, rel=1e-12, nan_ok=True)
+    assert "no launch vehicle" in analysis.field_effect(
+        _preset("earth-orbit-raising-synchronous"), "departure.c3_km2_s2")
+    assert "thruster.model = 'ideal'" in analysis.field_effect(m, "departure.v_inf_km_s")
+    flown = {**m, "thruster": {**m.get("thruster", {}), "model": "nstar"}}
+    assert analysis.field_effect(flown, "departure.v_inf_km_s") == ""
+
+
+def test_a_launch_c3_on_a_dated_mission_acts_only_with_a_launch_vehicle():
+    dated = _preset("mars-orbiter-dated-2028")  # C3 = 4 km²/s², mode 'launch': it acts
+    assert analysis.field_effect(dated, "departure.c3_km2_s2") == ""
+    assert "departure.c3_km2_s2" not in analysis.inert_fields(dated)
+    spiral = {**dated, "departure": {"mode": "spiral", "planet": "earth"}}
+    assert analysis.field_effect(spiral, "departure.c3_km2_s2") == (
+        "has no effect: departure.mode = 'spiral' has no launch vehicle (departure.mode = "
+        "'launch' has)")
+    flown = {**dated, "thruster": {"model": "nstar"}}
+    assert "real thrusters (thruster.model = 'nstar') start from departure.v_inf_km_s" in \
+        analysis.field_effect(flown, "departure.c3_km2_s2")

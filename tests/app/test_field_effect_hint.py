@@ -44,3 +44,18 @@ async def test_a_field_that_changes_only_variation_a_says_which_it_cannot_change
         app.screen.query_one("#vehicle-tank_fraction").focus()
         await settle(pilot)
         assert "has no effect on variations B-D" in cell_text(app, "message-line")
+
+
+@pilot_test
+async def test_a_launch_c3_without_a_launch_date_says_so_on_the_message_line():
+    path = missionfile.preset_path("mars-orbiter")
+    why = analysis.field_effect(missionfile.load(path), "departure.c3_km2_s2")
+    assert why.startswith("has no effect: the mission has no launch date")
+    app = LowThrustApp(path)
+    async with app.run_test(size=(200, 40)) as pilot:
+        await settle(pilot)
+        app.screen.query_one("#departure-c3_km2_s2").focus()
+        await settle(pilot)
+        assert "has no effect: the mission has no launch date" in \
+            cell_text(app, "message-line").replace("\n", " ")
+        assert app.session.report["no_effect"]["departure.c3_km2_s2"] == why

@@ -86,3 +86,18 @@ def test_progress_on_stderr_when_asked_and_silent_when_not(capsys):
     assert err == ""
     code, out, err = _run(["sweep", SATURN, "--values", "10,20,30"], capsys)
     assert err == ""  # stderr is not a terminal here
+
+
+def test_a_c3_sweep_without_a_launch_date_says_why_it_changes_nothing(capsys):
+    # the rows were the same with only "every row is the same": now the reason
+    why = analysis.field_effect(missionfile.load(missionfile.resolve("mars-orbiter")),
+                                "departure.c3_km2_s2")
+    assert why.startswith("has no effect: the mission has no launch date")
+    code, out, _ = _run(["sweep", "mars-orbiter", "--field", "departure.c3_km2_s2",
+                         "--values", "0,9"], capsys)
+    assert code == 0 and f"Note: departure.c3_km2_s2 {why}" in out
+    assert "every row is the same" not in out
+    code, out, _ = _run(["sweep", "mars-orbiter", "--field", "departure.c3_km2_s2",
+                         "--values", "0,9", "--json"], capsys)
+    data = json.loads(out)
+    assert data["no_effect"] == why and data["rows"][0][1:] == data["rows"][1][1:]
