@@ -27,6 +27,7 @@ from .schema import (
     defaults,
     heliocentric_source,
     parse_number,
+    solar_value,
 )
 
 
@@ -237,6 +238,9 @@ def _fit_beside(split, replaced: dict, warnings: list[str], extra: dict) -> None
 
 
 def _range_warnings(split, checks, warnings: list[str], replaced=()) -> None:
+    """Warnings for the fits used at the split's times: Table IV-1 extrapolated (checks[0],
+    None where J_H is not the table's), a Table IV-3 spiral interpolated between its radii
+    (the phases in ``replaced`` use the integrated spiral instead)."""
     helio_check, check_D, check_C = checks
     if helio_check is not None:
         r = helio_check(split.T_H_days)
@@ -468,8 +472,9 @@ def _split_until_valid(m: dict, J_H, T_HP, curves: dict, checks, sources: dict,
         _fit_beside(split, replaced, notes, extra)
         if table_note is not None:
             _table_beside(split, table_note, checks[0], notes, extra)
-    if J_H is not None and split.feasible:
-        _range_warnings(split, checks, notes, replaced)
+    if split.feasible:  # Table IV-1's range only where its J_H is used (not computed)
+        _range_warnings(split, checks if J_H is not None else (None, *checks[1:]), notes,
+                        replaced)
     return split, notes, extra
 
 
@@ -491,8 +496,9 @@ def _dated_until_valid(m: dict, curves: dict, checks, sources: dict, progress=No
         replaced.update(new)
         if not new:
             break
-    if split.feasible:
+    if split.feasible:  # the spirals' ranges as the circular split's (J_H: the real orbits)
         _fit_beside(split, replaced, notes, extra)
+        _range_warnings(split, (None, *checks[1:]), notes, replaced)
     return split, notes, extra
 
 
@@ -973,8 +979,34 @@ def _vehicle_effect(m: dict, key: str) -> str:
     return ""
 
 
+def _launch_effect(m: dict, key: str) -> str:
+    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' and
+    the ideal engine; departure.v_inf_km_s only with real thrusters (solar_mission)."""
+    from .dated_mission import is_dated
+
+    model = solar_value(m, "thruster.model")
+    if key == "c3_km2_s2":
+        if m["mission"].get("kind") == "orbit-transfer":
+            return "has no effect: an orbit transfer has no launch vehicle"
+        if not is_dated(m):
+            return ("has no effect: the mission has no launch date (a launch vehicle's C3 "
+                    "needs mission.launch or launch_window and departure.mode = 'launch')")
+        if m["departure"].get("mode") != "launch":
+            return (f"has no effect: departure.mode = {m['departure'].get('mode')!r} has no "
+                    "launch vehicle (departure.mode = 'launch' has)")
+        if model != "ideal":
+            return (f"has no effect: real thrusters (thruster.model = {model!r}) start "
+                    "from departure.v_inf_km_s")
+    if key == "v_inf_km_s" and model == "ideal":
+        return ("has no effect: thruster.model = 'ideal' (a launch excess speed is flown with "
+                "real thrusters; the ideal engine's launch vehicle gives departure.c3_km2_s2)")
+    return ""
+
+
 def _phase_effect(m: dict, section: str, key: str) -> str:
     interplanetary = m["mission"].get("kind", "interplanetary") != "orbit-transfer"
+    if section == "departure" and key in ("c3_km2_s2", "v_inf_km_s"):
+        return _launch_effect(m, key)
     if section in ("departure", "arrival") and key in _SPIRAL_KEYS and interplanetary:
         mode = m[section].get("mode")
         if mode != "spiral":
