@@ -372,7 +372,7 @@ FIELDS: tuple[Field, ...] = (
           help="spiral: electric spiral from the parking orbit; escape: high-thrust escape.",
           reference="Sec. V"),
     Field("departure", "c3_km2_s2", "Launch energy", symbol="C₃", unit="km²/s²",
-          minimum=0.0, maximum=400.0,
+          minimum=ranges.LAUNCH_C3_KM2_S2.minimum, maximum=ranges.LAUNCH_C3_KM2_S2.maximum,
           help="C3 = V∞² the launch vehicle gives (mode = 'launch'); its direction is "
                "optimised. 0 to 400 km²/s² (20 km/s; a Falcon Heavy gives ~10-100).",
           reference="docs/dated.md"),

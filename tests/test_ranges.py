@@ -21,6 +21,7 @@ SCHEMA_FIELDS = {
     "thruster.efficiency_parameter_km_s": ranges.EFFICIENCY_PARAMETER_KM_S,
     "escape_spiral.alpha": ranges.ESCAPE_ALPHA,
     "capture_guidance.alpha": ranges.CAPTURE_ALPHA,
+    "departure.c3_km2_s2": ranges.LAUNCH_C3_KM2_S2,
 }
 
 
@@ -83,3 +84,37 @@ def test_escape_alpha_is_refused_alike_on_the_command_line_and_in_a_file(capsys)
     with pytest.raises(LowThrustError, match="allowed 1e-05 <= value <= 10"):
         missionfile.loads(text)
     assert main(["escape", "--alpha", "10", "--json"]) == 0
+
+
+def test_the_calculators_read_the_engine_ranges():
+    """The Transfers screen and ``lowthrust transfer`` (one calculator), the porkchop and the
+    coast-linked transfer take what the solvers take."""
+    from lowthrust_tui.calculators import coast_linked, porkchop, transfer_sweep
+
+    def ends(rng):
+        return (rng.minimum, rng.maximum)
+
+    assert ends(transfer_sweep.DAYS) == ends(ranges.TRIP_TIME_DAYS)
+    assert ends(transfer_sweep.RADIUS) == ends(coast_linked.RADIUS) == ends(
+        ranges.ORBIT_RADIUS_AU)
+    assert ends(porkchop.C3) == ends(ranges.LAUNCH_C3_KM2_S2)
+
+
+@pytest.mark.parametrize("c3, T, words", [
+    (400.0 * 1.001, 300.0, "C3 must be between 0 and 400 km²/s²"),
+    (-1e-9, 300.0, "C3 must be between 0 and 400 km²/s²"),
+    (9.0, 40000.0 * 1.001, "trip time must be between 5 and 40000 days"),
+    (9.0, 4.99, "trip time must be between 5 and 40000 days"),
+])
+def test_the_dated_solver_checks_the_same_ranges(c3, T, words):
+    from lowthrust_tui.engine import min_J_transfer
+
+    with pytest.raises(LowThrustError, match=words):
+        min_J_transfer("earth", "mars", T, launch="2030-01-01", c3=c3)
+
+
+def test_the_porkchop_grid_checks_the_trip_time_range():
+    from lowthrust_tui.engine import porkchop
+
+    with pytest.raises(LowThrustError, match="between 5 and 40000 days"):
+        porkchop("earth", "mars", ["2030-01-01"], [200.0, 40001.0])

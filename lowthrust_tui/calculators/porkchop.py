@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from lowthrust_tui import schema
+from lowthrust_tui.engine.ranges import LAUNCH_C3_KM2_S2
 from lowthrust_tui.errors import LowThrustError
 from lowthrust_tui.schema import NumberRange
 
@@ -29,8 +30,8 @@ __all__ = ["BANDS", "C3", "Cell", "KINDS", "MAX_CELLS", "PALETTE", "PorkchopRequ
 
 #: most launch dates × trip times one porkchop solves (a cell is 0.05-0.5 s of CPU)
 MAX_CELLS = 1600
-#: the launch C3 accepted [km²/s²] (a Falcon Heavy to ~100; 400 = 20 km/s)
-C3 = NumberRange(0.0, 400.0)
+#: the launch C3 accepted [km²/s²]: the engine's (``engine.ranges.LAUNCH_C3_KM2_S2``)
+C3 = NumberRange(LAUNCH_C3_KM2_S2.minimum, LAUNCH_C3_KM2_S2.maximum)
 #: trip times [days] (a mission's duration is at most 20,000 days)
 TRIP_DAYS = NumberRange(5.0, 20000.0)
 #: a step of the launch dates or trip times [days]

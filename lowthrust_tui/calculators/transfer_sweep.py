@@ -28,7 +28,6 @@ from lowthrust_tui.engine.ranges import (
     EFFICIENCY_PARAMETER_KM_S,
     ORBIT_RADIUS_AU,
     SPECIFIC_MASS_KG_PER_KW,
-    TRIP_TIME_DAYS,
 )
 from lowthrust_tui.errors import LowThrustError
 from lowthrust_tui.schema import NumberRange
@@ -39,7 +38,7 @@ __all__ = ["DAYS", "FIT_PATHS", "MAX_POINTS", "PHASE_DEG", "POINTS", "RADIUS", "
            "parse_case", "parse_request", "path_plot", "target_values"]
 
 #: the trip times a sweep may ask for [days]: the solver's own (engine.ranges)
-DAYS = NumberRange(TRIP_TIME_DAYS.minimum, TRIP_TIME_DAYS.maximum)
+DAYS = schema.TRIP_TIME_RANGE
 #: how many trip times the Transfers screen solves (its table shows one row each)
 POINTS = NumberRange(2, 60)
 #: most trip times one sweep solves (``lowthrust transfer``; 200 points to 100 AU are

@@ -38,6 +38,7 @@ from .constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
 from .ephemeris import body_state, resolve_body
 from .epochs import EpochError, iso_date, mjd2000
 from .power import resolve_power
+from .ranges import LAUNCH_C3_KM2_S2, TRIP_TIME_DAYS
 
 __all__ = ["DatedTransferResult", "dated_transfer", "DATED_KINDS"]
 
@@ -627,15 +628,15 @@ def _inputs(origin, target, launch, T_days, c3, kind):
     except (TypeError, ValueError):
         raise EpochError(f"trip time must be a number of days, got {T_days!r}",
                          "T_days") from None
-    if not (math.isfinite(T) and 5.0 <= T <= 40000.0):
-        raise EpochError(f"trip time must be between 5 and 40000 days, got {T_days!r}",
+    if not TRIP_TIME_DAYS.contains(T):
+        raise EpochError(f"trip time must be {TRIP_TIME_DAYS.text()}, got {T_days!r}",
                          "T_days")
     try:
         c3 = float(c3)
     except (TypeError, ValueError):
         raise EpochError(f"C3 must be a number of km²/s², got {c3!r}", "c3") from None
-    if not (math.isfinite(c3) and 0.0 <= c3 <= 400.0):
-        raise EpochError(f"C3 must be between 0 and 400 km²/s², got {c3!r}", "c3")
+    if not LAUNCH_C3_KM2_S2.contains(c3):
+        raise EpochError(f"C3 must be {LAUNCH_C3_KM2_S2.text()}, got {c3!r}", "c3")
     k = str(kind).strip().casefold()
     if k not in DATED_KINDS:
         raise EpochError(f"kind must be 'rendezvous' or 'flyby', got {kind!r}", "kind")

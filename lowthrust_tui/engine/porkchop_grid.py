@@ -27,6 +27,7 @@ from .dated import _check_thrust, _inputs, solve_checked
 from .ephemeris import body_state
 from .epochs import EpochError, iso_date, mjd2000
 from .power import resolve_power
+from .ranges import TRIP_TIME_DAYS
 
 __all__ = ["PorkchopResult", "porkchop", "PARALLEL_MIN_CELLS", "MAX_CELLS"]
 
@@ -107,8 +108,8 @@ def _trip_times(T_days) -> np.ndarray:
                          "T_days") from None
     if values.ndim != 1 or values.size == 0:
         raise EpochError("give at least one trip time", "T_days")
-    if not np.all(np.isfinite(values) & (values >= 5.0) & (values <= 40000.0)):
-        raise EpochError("trip times must be between 5 and 40000 days", "T_days")
+    if not all(TRIP_TIME_DAYS.contains(float(T)) for T in values):
+        raise EpochError(f"trip times must be {TRIP_TIME_DAYS.text()}", "T_days")
     return values
 
 

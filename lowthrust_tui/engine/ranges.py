@@ -25,6 +25,8 @@ range is chosen as a mission analyst would, and says why:
   1000 kg/kW (a 1960s solar array is ~100).
 - ``EFFICIENCY_PARAMETER_KM_S``, the thruster's d in η = 1/(1 + (d/C)²): 0 (ideal) to
   200 km/s (the handbook's thrusters have 10-40).
+- ``LAUNCH_C3_KM2_S2``, the launch vehicle's C3 = V∞² of a dated departure: 0 to 400 km²/s²
+  (V∞ = 20 km/s; a Falcon Heavy gives ~10-100 to an electric spacecraft's masses).
 
 >>> TRIP_TIME_DAYS.check(300, "trip time")
 300.0
@@ -40,7 +42,7 @@ import math
 from dataclasses import dataclass
 
 __all__ = ["Range", "TRIP_TIME_DAYS", "ORBIT_RADIUS_AU", "ESCAPE_ALPHA", "CAPTURE_ALPHA",
-           "SPECIFIC_MASS_KG_PER_KW", "EFFICIENCY_PARAMETER_KM_S"]
+           "SPECIFIC_MASS_KG_PER_KW", "EFFICIENCY_PARAMETER_KM_S", "LAUNCH_C3_KM2_S2"]
 
 
 @dataclass(frozen=True)
@@ -76,3 +78,4 @@ ESCAPE_ALPHA = Range(1e-5, 10.0, "", "escape spiral thrust/gravity α")
 CAPTURE_ALPHA = Range(1e-4, 10.0, "", "capture guidance thrust/gravity α")
 SPECIFIC_MASS_KG_PER_KW = Range(0.1, 1000.0, "kg/kW", "powerplant specific mass αw")
 EFFICIENCY_PARAMETER_KM_S = Range(0.0, 200.0, "km/s", "thruster efficiency parameter d")
+LAUNCH_C3_KM2_S2 = Range(0.0, 400.0, "km²/s²", "launch energy C3")
