@@ -786,7 +786,8 @@ def _variation_c(c, alpha_w, J, m_w, gross, d, mean, timing) -> dict:
 def _thruster_report(m: dict) -> Report:
     """A mission flown with real thrusters (:mod:`.solar_mission`): its legs and payload."""
     trajectory, sections, warnings = solar_mission.solve_thruster_mission(m)
-    report = Report(mission=_echo(m), trajectory=trajectory, warnings=warnings)
+    report = Report(mission=_echo(m), trajectory=trajectory, warnings=warnings,
+                    no_effect=inert_fields(m, partial=True))
     report.variations.update(sections)
     return report
 
@@ -968,6 +969,8 @@ def _power_effect(m: dict, key: str) -> str:
 
 
 def _vehicle_effect(m: dict, key: str) -> str:
+    if solar_mission.uses_thrusters(m):  # the flown payload reads them (not net_mass_kg)
+        return ""
     power = m["powerplant"]
     has_power = power.get("mass_kg") is not None or power.get("power_kw") is not None
     if key in ("gross_mass_kg", "net_mass_kg") and not has_power:
@@ -980,8 +983,9 @@ def _vehicle_effect(m: dict, key: str) -> str:
 
 
 def _launch_effect(m: dict, key: str) -> str:
-    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' and
-    the ideal engine; departure.v_inf_km_s only with real thrusters (solar_mission)."""
+    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' (and
+    the ideal engine: :func:`_flown_effect`); departure.v_inf_km_s only with real thrusters
+    (solar_mission)."""
     from .dated_mission import is_dated
 
     model = solar_value(m, "thruster.model")
@@ -994,9 +998,6 @@ def _launch_effect(m: dict, key: str) -> str:
         if m["departure"].get("mode") != "launch":
             return (f"has no effect: departure.mode = {m['departure'].get('mode')!r} has no "
                     "launch vehicle (departure.mode = 'launch' has)")
-        if model != "ideal":
-            return (f"has no effect: real thrusters (thruster.model = {model!r}) start "
-                    "from departure.v_inf_km_s")
     if key == "v_inf_km_s" and model == "ideal":
         return ("has no effect: thruster.model = 'ideal' (a launch excess speed is flown with "
                 "real thrusters; the ideal engine's launch vehicle gives departure.c3_km2_s2)")
@@ -1027,12 +1028,80 @@ def _mission_effect(m: dict, key: str) -> str:
     return ""
 
 
+#: why each field a mission flown with real thrusters does not read
+#: (:func:`solar_mission.solve_thruster_mission`) cannot change its results: found by reading
+#: that path and checked by changing each one (tests/test_field_effects.py)
+_NOT_FLOWN = {
+    **dict.fromkeys(
+        ("mission.launch", "mission.launch_window",
+         *(f"target_elements.{k}" for k in ("name", "a_au", "e", "i_deg", "raan_deg",
+                                            "argp_deg", "M_deg", "epoch"))),
+        "the transfer is flown between circular coplanar orbits, at no date"),
+    "departure.c3_km2_s2": "they start from departure.v_inf_km_s (a launch vehicle's C3 is "
+                           "the ideal engine's)",
+    **dict.fromkeys(
+        (f"{s}.{k}" for s in ("departure", "arrival") for k in ("J_ref", "T_ref_days", "m")),
+        "a spiral is flown on the thrusters' own curve, not read from a J(T) fit"),
+    **dict.fromkeys(
+        (f"heliocentric.{k}" for k in ("source", "thrust", "J_ref", "T_ref_days", "m",
+                                       "Tp_ref_days", "m_p")),
+        "the heliocentric transfer is flown (multiple shooting), not read from a J_H(T_H) "
+        "table, fit or computed curve"),
+    **dict.fromkeys(
+        ("powerplant.mass_kg", "powerplant.power_kw"),
+        "the array is powerplant.power_1au_kw at 1 AU and weighs α_w times that"),
+    **dict.fromkeys(
+        ("thruster.efficiency_parameter_km_s", "thruster.efficiency_table_C_km_s",
+         "thruster.efficiency_table_eta"),
+        "the thruster's own curve gives its thrust and Isp at each power, not the "
+        "handbook's efficiency η(C)"),
+    "thruster.specific_mass_model": "the thrusters weigh thruster.count × "
+                                    "thruster.mass_per_thruster_kg",
+    "vehicle.net_mass_kg": "the payload is what vehicle.gross_mass_kg leaves (no "
+                           "variation D)",
+    "options.mean": "no handbook sizing (variations A-D) is done, so no mean acceleration "
+                    "(GM or AM) is chosen",
+}
+#: a custom thruster's fields (schema._CUSTOM_FIT, _CUSTOM_TABLE and their options)
+_CUSTOM_FIT_KEYS = ("thrust_coefficients_mN", "mass_flow_coefficients_mg_s", "min_power_kw",
+                    "max_power_kw", "coefficient_order", "coefficient_power_unit")
+_CUSTOM_TABLE_KEYS = ("table_power_kw", "table_thrust_mN", "table_isp_s", "table_path")
+
+
+def _flown_effect(m: dict, path: str) -> str:
+    """Why ``path`` cannot change a mission flown with real thrusters, or "" (also for a
+    mission the handbook's ideal thruster sizes)."""
+    model = solar_value(m, "thruster.model")
+    if model == "ideal":
+        return ""
+    head = f"has no effect: the mission is flown with real thrusters (thruster.model = " \
+           f"{model!r}): "
+    if path in _NOT_FLOWN:
+        return head + _NOT_FLOWN[path]
+    section, key = path.split(".", 1)
+    if section != "thruster" or key not in _CUSTOM_FIT_KEYS + _CUSTOM_TABLE_KEYS:
+        return ""
+    if model != "custom":
+        return head + ("a library thruster flies on its published curve; this field "
+                       "describes thruster.model = 'custom'")
+    table = m["thruster"].get("table_power_kw") is not None
+    if table and key in ("coefficient_order", "coefficient_power_unit"):
+        return head + "the custom thruster is the throttle table (thruster.table_*), not a fit"
+    if not table and key == "table_path":
+        return head + ("the custom thruster is the fit (thruster.thrust_coefficients_mN ...), "
+                       "not a throttle table")
+    return ""
+
+
 def field_effect(mission: dict, path: str) -> str:
     """Why the mission-file field ``path`` cannot change any result of ``mission`` (a
     sentence starting "has no effect: ..."), or which variations it cannot change ("has no
     effect on variations B-D: ..."), or "" when it changes them all. For ``sweep`` (which
     says so beside its rows) and for the form, where the field is edited (the report's
-    ``no_effect`` holds them all). Textual-free; cheap (no solve).
+    ``no_effect`` holds them all). Textual-free; cheap (no solve). A mission flown with real
+    thrusters reads fewer fields than the handbook's sizing: those it does not read say
+    "has no effect: the mission is flown with real thrusters (thruster.model = ...): ..."
+    (:data:`_NOT_FLOWN`).
 
     >>> from lowthrust_tui import missionfile
     >>> m = missionfile.load(missionfile.preset_path("saturn-flyby-snap50"))
@@ -1046,6 +1115,9 @@ def field_effect(mission: dict, path: str) -> str:
     if section in CALCULATOR_SECTIONS.values():
         return ("has no effect on the sizing: an input of the F8 calculator "
                 f"({section.replace('_', ' ')}) only")
+    flown = _flown_effect(m, path)
+    if flown:
+        return flown
     if section == "thruster" and key == "efficiency_parameter_km_s" and \
             _efficiency_table(m) is not None:
         return "has no effect: d is fitted to the efficiency table (thruster.efficiency_table_*)"
@@ -1069,7 +1141,8 @@ def inert_fields(mission: dict, partial: bool = False) -> dict[str, str]:
     out = {}
     for f in FILE_FIELDS:
         why = field_effect(mission, f.path)
-        if why and (partial or f.path not in _ONLY_A):  # those change variation A
+        # those of _ONLY_A change variation A (unless nothing is sized by the handbook)
+        if why and (partial or f.path not in _ONLY_A or why.startswith("has no effect:")):
             out[f.path] = why
     return out
 

@@ -129,5 +129,158 @@ def test_a_launch_c3_on_a_dated_mission_acts_only_with_a_launch_vehicle():
         "has no effect: departure.mode = 'spiral' has no launch vehicle (departure.mode = "
         "'launch' has)")
     flown = {**dated, "thruster": {"model": "nstar"}}
-    assert "real thrusters (thruster.model = 'nstar') start from departure.v_inf_km_s" in \
-        analysis.field_effect(flown, "departure.c3_km2_s2")
+    assert analysis.field_effect(flown, "departure.c3_km2_s2").startswith(
+        "has no effect: the mission is flown with real thrusters (thruster.model = 'nstar'): "
+        "they start from departure.v_inf_km_s")
+
+
+# --- missions flown with real thrusters -------------------------------------------------
+
+#: Dawn's spacecraft (one NSTAR on a 10-kW array, 1218 kg, launched at 3.3 km/s) to Mars in
+#: 800 days: a flown mission that converges in about two seconds
+FLOWN = {
+    "mission": {"name": "Dawn-like to Mars", "duration_days": 800.0, "target": "mars",
+                "heliocentric": "rendezvous"},
+    "departure": {"mode": "escape", "planet": "earth", "v_inf_km_s": 3.3},
+    "arrival": {"mode": "none"},
+    "powerplant": {"specific_mass_kg_per_kw": 10.0, "kind": "solar", "power_1au_kw": 10.0},
+    "thruster": {"model": "nstar", "count": 1.0, "duty_cycle": 0.95},
+    "vehicle": {"gross_mass_kg": 1218.0},
+}
+#: the handbook's inputs a flown mission may carry: its own fit constants, an efficiency
+#: table, a launch date
+_HANDBOOK_INPUTS = (
+    {"departure": {"J_ref": 1.0, "T_ref_days": 100.0, "m": -1.0},
+     "arrival": {"J_ref": 1.0, "T_ref_days": 100.0, "m": -1.0},
+     "heliocentric": {"J_ref": 10.0, "T_ref_days": 500.0, "m": -1.0, "Tp_ref_days": 400.0,
+                      "m_p": 1.0},
+     "thruster": {"efficiency_table_C_km_s": [20.0, 40.0, 80.0],
+                  "efficiency_table_eta": [0.5, 0.7, 0.8]},
+     "powerplant": {"mass_kg": 100.0, "power_kw": 10.0}, "vehicle": {"net_mass_kg": 500.0}},
+    {"mission": {"launch": "2030-01-01"}, "departure": {"c3_km2_s2": 9.0}},
+)
+FLOWN_HEAD = "has no effect: the mission is flown with real thrusters (thruster.model = "
+
+
+def _with(mission: dict, *edits: dict) -> dict:
+    out = {s: dict(v) for s, v in mission.items()}
+    for edit in edits:
+        for section, values in edit.items():
+            out.setdefault(section, {}).update(values)
+    return out
+
+
+def _results(report) -> str:
+    """Every result of a report (not the inputs echoed, not the notes on them), exactly."""
+    import json
+
+    from lowthrust_tui.quantities import json_safe
+
+    d = report.to_dict()
+    return json.dumps(json_safe({k: v for k, v in d.items()
+                                 if k not in ("mission", "no_effect")}), sort_keys=True)
+
+
+def _others(field, value) -> list:
+    """Valid values of ``field`` other than ``value``."""
+    if field.kind == "float":
+        return [_other_value(field, value if value else 1.0)]
+    if field.kind == "floats":
+        return [[x * 1.1 for x in value] if value else [1.0, 2.0, 3.0]]
+    if field.kind == "choice":
+        return [c for c in field.choices if c != value]
+    if field.kind == "date":
+        return ["2031-06-01" if value else "2030-01-01"]
+    if field.kind == "dates":
+        return [["2030-01-01", "2030-03-01"]]
+    return [f"{value} (renamed)"]
+
+
+def _flown_inert_is_inert(base: dict, paths) -> set:
+    """Change each of ``paths`` in ``base`` (or in ``base`` with one of the handbook inputs,
+    to the first value the file's checks accept) and check the results do not move; the
+    paths changed."""
+    reference = _results(analysis.solve(base))
+    changed = set()
+    for path in paths:
+        field = schema.FIELDS_BY_PATH[path]
+        section, key = path.split(".")
+        for extra in ({}, *_HANDBOOK_INPUTS):
+            start = _with(base, extra)
+            if schema.cross_check(start):
+                continue
+            here = start.get(section, {}).get(key, field.default)
+            trials = [_with(start, {section: {key: v}}) for v in _others(field, here)]
+            trial = next((t for t in trials if not schema.cross_check(t)), None)
+            if trial is None:
+                continue
+            assert _results(analysis.solve(start)) == reference, (path, extra)
+            assert _results(analysis.solve(trial)) == reference, path
+            changed.add(path)
+            break
+    return changed
+
+
+def test_every_field_a_flown_mission_does_not_read_says_so_and_changes_nothing():
+    """The flown path (solar_mission.solve_thruster_mission) reads no handbook sizing input
+    (d, the efficiency table, the thruster mass model, the mean, the fit constants, the
+    heliocentric source, the powerplant mass or power, the net mass, a launch date or C3):
+    each says so, with the thruster, and changing it leaves every result as it was."""
+    inert = {p: why for p, why in analysis.inert_fields(FLOWN).items()
+             if why.startswith(FLOWN_HEAD)}
+    assert all(why.startswith(FLOWN_HEAD + "'nstar'): ") for why in inert.values())
+    handbook = {"thruster.efficiency_parameter_km_s", "thruster.efficiency_table_C_km_s",
+                "thruster.efficiency_table_eta", "thruster.specific_mass_model",
+                "options.mean", "heliocentric.source", "heliocentric.thrust",
+                "heliocentric.J_ref", "heliocentric.m_p", "departure.J_ref", "arrival.m",
+                "powerplant.mass_kg", "powerplant.power_kw", "vehicle.net_mass_kg",
+                "mission.launch", "mission.launch_window", "departure.c3_km2_s2",
+                "target_elements.a_au", "thruster.table_power_kw",
+                "thruster.thrust_coefficients_mN"}
+    assert handbook <= set(inert), handbook - set(inert)
+    assert "thruster.model = 'custom'" in inert["thruster.table_isp_s"]
+    assert "not the handbook's efficiency η(C)" in inert["thruster.efficiency_parameter_km_s"]
+    changed = _flown_inert_is_inert(FLOWN, inert)
+    # every one of them changed (target_elements.epoch and the like included)
+    assert changed == set(inert), set(inert) - changed
+    # the report carries them (the app's message line, the JSON)
+    report = analysis.solve(FLOWN).to_dict()
+    assert report["no_effect"]["options.mean"] == inert["options.mean"]
+    assert set(inert) <= set(report["no_effect"])
+
+
+def test_a_field_the_flown_mission_reads_is_not_said_to_have_no_effect():
+    base = analysis.solve(FLOWN)
+    read = ("powerplant.specific_mass_kg_per_kw", "powerplant.power_1au_kw",
+            "thruster.duty_cycle", "thruster.count", "thruster.mass_per_thruster_kg",
+            "vehicle.gross_mass_kg", "vehicle.tank_fraction", "vehicle.structure_factor",
+            "departure.v_inf_km_s", "mission.duration_days", "powerplant.margin")
+    for path in read:
+        assert analysis.field_effect(FLOWN, path) == "", path
+        assert path not in base.no_effect, path
+    # and by a solve: the tank fraction (read only by the flown payload) moves it
+    tanks = analysis.solve(_with(FLOWN, {"vehicle": {"tank_fraction": 0.9}}))
+    assert tanks.variations["thrusters"]["m_L_kg"] < base.variations["thrusters"]["m_L_kg"]
+    # the ideal thruster reads them again
+    ideal = _with(FLOWN, {"thruster": {"model": "ideal"}})
+    assert analysis.field_effect(ideal, "thruster.efficiency_parameter_km_s") == ""
+    assert analysis.field_effect(ideal, "options.mean") == ""
+
+
+@pytest.mark.parametrize("curve,inert,read", [
+    ({"table_power_kw": [0.5, 1.0, 1.5, 2.3], "table_thrust_mN": [20.0, 40.0, 60.0, 92.0],
+      "table_isp_s": [1900.0, 2500.0, 2900.0, 3100.0]},
+     ("thruster.coefficient_order", "thruster.coefficient_power_unit"), "thruster.table_path"),
+    ({"thrust_coefficients_mN": [0.0, 40.0], "mass_flow_coefficients_mg_s": [0.5, 1.2],
+      "min_power_kw": 0.5, "max_power_kw": 2.3},
+     ("thruster.table_path",), "thruster.coefficient_power_unit"),
+])
+def test_a_custom_thruster_reads_only_its_own_curve(curve, inert, read):
+    """A custom thruster given as a table does not read the fit's options, one given as a
+    fit the table's path."""
+    custom = _with(FLOWN, {"thruster": {"model": "custom", **curve}})
+    for path in inert:
+        why = analysis.field_effect(custom, path)
+        assert why.startswith(FLOWN_HEAD + "'custom'): the custom thruster is "), path
+    assert analysis.field_effect(custom, read) == ""
+    assert _flown_inert_is_inert(custom, inert) == set(inert)

@@ -4,6 +4,8 @@ same words ``lowthrust sweep`` prints beside its rows."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from lowthrust_tui import analysis, missionfile
 from lowthrust_tui.app import LowThrustApp
 
@@ -59,3 +61,31 @@ async def test_a_launch_c3_without_a_launch_date_says_so_on_the_message_line():
         assert "has no effect: the mission has no launch date" in \
             cell_text(app, "message-line").replace("\n", " ")
         assert app.session.report["no_effect"]["departure.c3_km2_s2"] == why
+
+
+@pilot_test
+async def test_a_handbook_cell_of_a_flown_mission_says_it_cannot_change_it():
+    """examples/dawn-like.toml is flown with an NSTAR: d, the thruster mass model and the
+    mean are the handbook sizing's, which the flown mission does not do; the array's power
+    and the duty cycle it reads."""
+    path = Path(__file__).parents[2] / "examples" / "dawn-like.toml"
+    mission = missionfile.load(path)
+    why = analysis.field_effect(mission, "thruster.efficiency_parameter_km_s")
+    assert why.startswith("has no effect: the mission is flown with real thrusters "
+                          "(thruster.model = 'nstar'): the thruster's own curve")
+    app = LowThrustApp(path)
+    async with app.run_test(size=(200, 40)) as pilot:
+        await settle(pilot)
+        assert app.session.report["no_effect"]["thruster.efficiency_parameter_km_s"] == why
+        for cell in ("thruster-efficiency_parameter_km_s", "thruster-specific_mass_model",
+                     "options-mean", "heliocentric-source"):
+            app.screen.query_one(f"#{cell}").focus()
+            await settle(pilot)
+            text = cell_text(app, "message-line").replace("\n", " ")
+            assert "has no effect: the mission is flown with real thrusters (thruster.model "\
+                   "= 'nstar')" in text, cell
+        for cell in ("powerplant-power_1au_kw", "thruster-duty_cycle",
+                     "powerplant-specific_mass_kg_per_kw", "vehicle-gross_mass_kg"):
+            app.screen.query_one(f"#{cell}").focus()
+            await settle(pilot)
+            assert "no effect" not in cell_text(app, "message-line"), cell
