@@ -834,6 +834,10 @@ SWEEP_KEYS = ("C_km_s", "mu_w", "mu_L", "mu_1", "m_0_kg", "m_L_kg", "delta_v_km_
               "thrust_N")
 #: the trajectory quantities :func:`sweep_variations` returns
 SWEEP_TRAJECTORY_KEYS = ("J", "T_p_days", "T_D_days", "T_H_days", "T_C_days", "T_HP_days")
+#: the blocks of results :func:`sweep_variations` may return beside the trajectory: the
+#: handbook's variations, or ``thrusters`` for a mission flown with real thrusters (its
+#: masses, payload and totals; it has no variations)
+SWEEP_BLOCKS = (*VARIATION_TITLES, "thrusters")
 
 
 def sweep_variations(mission: dict, path: str, values,
@@ -860,10 +864,22 @@ def sweep_variations(mission: dict, path: str, values,
     cache: dict = {}
     with _sweep_reference(mission, path):
         _sweep_points(mission, section, key, values, on_point, out, notes, cache, progress)
-    result: dict = {name: out[name] for name in ("trajectory", *VARIATION_TITLES, "thrusters")
-                    if name in out}
+    result: dict = {name: out[name] for name in ("trajectory", *SWEEP_BLOCKS) if name in out}
     result["warnings"] = notes
     return result
+
+
+def sweep_optimum(values, swept: dict) -> dict | None:
+    """The largest payload of a sweep of a mission flown with real thrusters (``swept``:
+    :func:`sweep_variations`'s result): ``{"value": the swept value there, "m_L_kg": the
+    payload [kg]}``, refined by the parabola through the best point and its neighbours
+    (:func:`lowthrust_tui.solar_mission.payload_optimum`; NaN, NaN when no point has a
+    payload); None for the handbook's variations."""
+    block = swept.get("thrusters") or {}
+    if "m_L_kg" not in block:
+        return None
+    value, m_L = solar_mission.payload_optimum(values, block["m_L_kg"])
+    return {"value": value, "m_L_kg": m_L}
 
 
 def _sweep_reference(mission: dict, path: str):

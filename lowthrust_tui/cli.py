@@ -286,7 +286,7 @@ def _cmd_sweep(args) -> int:
             note = "has no effect on these results: every row is the same"
     warnings = [list(w) for w in out.get("warnings", [])]
     columns = [args.field, *SWEEP_COLUMNS]
-    best = _payload_optimum(values, out.get("thrusters") or {})
+    best = analysis.sweep_optimum(values, out)
     if args.format == "json":
         extra = {"m_L_kg": json_safe(out["thrusters"]["m_L_kg"]),
                  "optimum": json_safe(best)} if best else {}
@@ -361,16 +361,6 @@ def _progress(args, what: str):
         yield shown
     finally:
         shown.close()
-
-
-def _payload_optimum(values, out: dict) -> dict | None:
-    """A real-thruster sweep's largest payload m_L [kg] and where (None otherwise)."""
-    if "m_L_kg" not in out:
-        return None
-    from lowthrust_tui.solar_mission import payload_optimum
-
-    value, m_L = payload_optimum(values, out["m_L_kg"])
-    return {"value": value, "m_L_kg": m_L}
 
 
 def _new_file(name: str | None) -> bool:

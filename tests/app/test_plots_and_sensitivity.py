@@ -7,6 +7,7 @@ import asyncio
 import math
 import re
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -314,3 +315,62 @@ async def test_variations_and_sensitivity_are_in_the_command_palette(tmp_path):
         await settle(pilot)
         assert app.current_mode == "sensitivity"
         assert "all.toml" in f"{app.title} {app.sub_title}" and not app.screen.sub_title
+
+
+DAWN = Path(__file__).parents[2] / "examples" / "dawn-like.toml"
+POWER = "powerplant.power_1au_kw"
+
+
+@pilot_test
+async def test_a_flown_mission_sweeps_its_payload_against_array_power():
+    """F10 on a mission flown with real thrusters offered variation A, which it does not
+    have, and drew no curve; ``lowthrust sweep`` gives its ``thrusters`` block (the payload
+    against array power). Three points: each is flown."""
+    app = LowThrustApp(DAWN)
+    async with app.run_test(size=(120, 40)) as pilot:
+        screen = await _open_sensitivity(pilot)
+        chooser = screen.query_one("#sens-variation", Select)
+        assert chooser.value == "thrusters"
+        assert [value for _, value in chooser._options if value != Select.BLANK] == \
+            ["thrusters"]
+        # an invalid step count first, so that no sweep runs until the range is set
+        for name, text in (("steps", "1"), ("field", POWER), ("from", "9"), ("to", "11"),
+                           ("steps", "3")):
+            widget = screen.query_one(f"#sens-{name}")
+            widget.value = text
+            await pilot.pause()
+        await settle(pilot)
+        values = [9.0, 10.0, 11.0]
+        expected = analysis.sweep_variations(missionfile.load(DAWN), POWER, values)
+        flown = expected["thrusters"]
+        assert np.isfinite(flown["m_L_kg"]).all() and len(set(flown["m_L_kg"])) == 3
+        table = screen.query_one("#sens-table", DataTable)
+        assert table.row_count == 3
+        heads = [str(c.label) for c in table.columns.values()]
+        assert heads == ["P₀ [kW]", "C_m [km/s]", "μ_w", "μ₁", "μ_L", "m₀ [kg]", "m_L [kg]",
+                         "ΔV [km/s]"], heads
+        for i, P in enumerate(values):
+            row = [str(c) for c in table.get_row_at(i)]
+            assert float(row[0]) == P
+            assert row[1] == format_value(flown["C_km_s"][i], ".3f")
+            assert row[2] == format_value(flown["mu_w"][i], ".5f")
+            assert row[4] == format_value(flown["mu_L"][i], ".5f")
+            assert row[6] == format_value(flown["m_L_kg"][i], ",.0f")
+            assert row[7] == format_value(flown["delta_v_km_s"][i], ".3f")
+        # the curves drawn are the sweep's numbers
+        plot = screen.query_one("#sens-chart", StablePlot)
+        for plotted, keys in (("fractions", ("mu_L", "mu_w")), ("masses", ("m_0_kg", "m_L_kg"))):
+            screen.query_one("#sens-plot-choice", Select).value = plotted
+            await settle(pilot)
+            assert set(screen.plotted) == set(keys)
+            for key in keys:
+                x, y = screen.plotted[key]
+                np.testing.assert_array_equal(x, values)
+                np.testing.assert_array_equal(y, flown[key], err_msg=key)
+            assert plot.layout_spec.extent is not None and BRAILLE.search(str(plot.render()))
+            assert "(flown)" in plot.layout_spec.title
+        best = analysis.sweep_optimum(values, expected)
+        status = str(screen.query_one("#sens-status", Static).render())
+        assert status.startswith("Flown with real thrusters: 3 of 3 points feasible")
+        assert f"largest payload m_L = {best['m_L_kg']:,.1f} kg at P₀ = " \
+               f"{best['value']:.4g} kW" in status, status

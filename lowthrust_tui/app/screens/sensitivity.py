@@ -2,10 +2,13 @@
 
 Choose any numeric mission input (from the schema), its range and the number of steps; the
 table shows the sizing results (C, μ_w, μ₁, μ_L, m₀, m_L) and J of the chosen system
-variation at each value and the plot shows the fractions, C or the masses against it. The
-numbers are :func:`lowthrust_tui.analysis.sweep_variations` (the engine of ``lowthrust
-sweep``), the values are checked as the CLI checks them (:func:`lowthrust_tui.analysis.
-sweep_values`: the field's range, a consistent mission). The sweep runs as a job: after
+variation at each value and the plot shows the fractions, C or the masses against it. A
+mission flown with real thrusters has no variations: its block is ``thrusters`` (the same
+quantities, ΔV in place of J, and the largest payload on the status line: with
+``powerplant.power_1au_kw`` the payload against array power). The numbers are
+:func:`lowthrust_tui.analysis.sweep_variations` (the engine of ``lowthrust sweep``), the
+values are checked as the CLI checks them (:func:`lowthrust_tui.analysis.sweep_values`: the
+field's range, a consistent mission). The sweep runs as a job: after
 :data:`SHOW_PROGRESS_S` the status line says how far it is, and Esc stops it.
 """
 
@@ -31,7 +34,7 @@ from lowthrust_tui.app.widgets.footer import QuietFooter
 from lowthrust_tui.app.widgets.header import Header
 from lowthrust_tui.app.widgets.plot import Line, Mark, StablePlot, draw
 from lowthrust_tui.errors import LowThrustError
-from lowthrust_tui.quantities import VARIATION_TITLES, format_value, quantity
+from lowthrust_tui.quantities import SECTION_TITLES, format_value, quantity
 
 __all__ = ["SensitivityScreen", "numeric_fields"]
 
@@ -45,6 +48,8 @@ COLUMNS = (("C_km_s", ".3f"), ("mu_w", ".5f"), ("mu_1", ".5f"), ("mu_L", ".5f"),
 #: what the plot can show: label -> quantity keys
 PLOTS = {"fractions": ("mu_L", "mu_w"), "C": ("C_km_s",), "masses": ("m_0_kg", "m_L_kg")}
 PLOT_LABELS = {"fractions": "μ_L, μ_w", "C": "C [km/s]", "masses": "m₀, m_L [kg]"}
+#: the table's last column, by block: J, or ΔV for a flown mission (it has no J)
+LAST_COLUMN = {"thrusters": ("delta_v_km_s", ".3f")}
 
 HELP = """\
 # Sensitivity
@@ -56,6 +61,12 @@ velocity C [km/s], the powerplant fraction μ_w, the terminal fraction μ₁, th
 the gross and net masses m₀, m_L [kg] (when a mass is given) and the trajectory
 characteristic J [m²/s³]; the plot shows μ_L and μ_w, C or the masses against the input, the
 current mission marked ◆. A dash is an infeasible point (e.g. α_w above α_w,max).
+
+A mission flown with real thrusters has no variations: the chooser offers its **flown**
+block, the same quantities (C the mean exhaust velocity, μ_w the array and thrusters) with
+the ΔV [km/s] in place of J, and the status line gives the largest payload and where. Sweep
+the array's power at 1 AU for the payload against array power (each point is flown: a few
+seconds each).
 
 The sweep starts on every valid change and runs in the background; a long one shows its
 progress and Esc stops it. The range starts at a quarter to three times the current value,
@@ -142,6 +153,8 @@ class SensitivityScreen(ViewScreen):
         self._ranged = False
         self._swept_for: tuple | None = None
         self._fields = {f.path: f for f in numeric_fields()}
+        #: what the plot shows: {quantity key: (values swept, the quantity there)}
+        self.plotted: dict[str, tuple[np.ndarray, np.ndarray]] = {}
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -165,7 +178,7 @@ class SensitivityScreen(ViewScreen):
                              id="sens-plot-choice")
             with Horizontal(classes="sens-row"):
                 yield Label("Variation", classes="sens-label")
-                yield Select([(VARIATION_TITLES["A"], "A")], value="A", allow_blank=False,
+                yield Select([(SECTION_TITLES["A"], "A")], value="A", allow_blank=False,
                              compact=True, id="sens-variation")
         yield Static("", id="sens-status")
         with Horizontal(id="sens-body"):
@@ -193,12 +206,15 @@ class SensitivityScreen(ViewScreen):
             self.query_one("#sens-to", Input).value = f"{hi:g}"
 
     def _variations(self) -> None:
-        """The variation chooser offers what the mission reports."""
+        """The variation chooser offers the blocks the sweep gives for what the mission
+        reports (A-D, or a flown mission's ``thrusters``)."""
+        from lowthrust_tui.analysis import SWEEP_BLOCKS
+
         report = self.view.report or {}
-        shown = [v for v in VARIATION_TITLES if v in report] or ["A"]
+        shown = [v for v in SWEEP_BLOCKS if v in report] or ["A"]
         select = self.query_one("#sens-variation", Select)
-        current = select.value if select.value in shown else "A"
-        options = [(VARIATION_TITLES[v], v) for v in shown]
+        current = select.value if select.value in shown else shown[0]
+        options = [(SECTION_TITLES[v], v) for v in shown]
         if [v for _, v in options] != list(getattr(self, "_offered", [])):
             self._offered = shown
             with self.prevent(Select.Changed):
@@ -313,30 +329,49 @@ class SensitivityScreen(ViewScreen):
         field = self._fields[result.path]
         variation = str(self.query_one("#sens-variation", Select).value)
         block = result.results.get(variation, {})
-        J = result.results.get("trajectory", {}).get("J", np.full(result.values.shape, np.nan))
+        last, last_format = LAST_COLUMN.get(variation, ("J", ".4f"))
+        source = result.results.get("trajectory", {}) if last == "J" else block
+        last_values = source.get(last, np.full(result.values.shape, np.nan))
         table = self.query_one("#sens-table", DataTable)
         table.clear(columns=True)
         head = f"{field.symbol or field.key}" + (f" [{field.unit}]" if field.unit else "")
         table.add_column(Text(head), key="x")
-        for key, _ in COLUMNS:
+        for key in (*(k for k, _ in COLUMNS), last):
             q = quantity(variation, key)
             table.add_column(Text(q.symbol + (f" [{q.unit}]" if q.unit else ""),
                                   justify="right"), key=key)
-        table.add_column(Text("J [m²/s³]", justify="right"), key="J")
         for i, x in enumerate(result.values):
             cells = [Text(f"{x:.6g}", justify="right")]
             for key, fmt in COLUMNS:
                 values = block.get(key)
                 cells.append(Text(format_value(values[i] if values is not None else None, fmt),
                                   justify="right"))
-            cells.append(Text(format_value(J[i], ".4f"), justify="right"))
+            cells.append(Text(format_value(last_values[i], last_format), justify="right"))
             table.add_row(*cells)
         self._plot(field, variation, result, block)
+        self.query_one("#sens-status", Static).update(self._summary(field, variation, result))
+
+    @staticmethod
+    def _summary(field, variation: str, result: Swept) -> str:
+        """The status line: how many points are feasible, over what range; for a flown
+        mission its largest payload and where (:func:`lowthrust_tui.analysis.sweep_optimum`,
+        as ``lowthrust sweep`` prints it)."""
+        from lowthrust_tui import analysis
+
+        block = result.results.get(variation, {})
         feasible = int(np.isfinite(block.get("mu_L", np.array([np.nan]))).sum())
-        self.query_one("#sens-status", Static).update(
-            f"Variation {variation}: {feasible} of {len(result.values)} points feasible "
-            f"({field.symbol or field.key} = {result.values[0]:g}…{result.values[-1]:g}"
-            + (f" {field.unit}" if field.unit else "") + "; — = infeasible)")
+        unit = f" {field.unit}" if field.unit else ""
+        name = field.symbol or field.key
+        what = "Flown with real thrusters" if variation == "thrusters" else \
+            f"Variation {variation}"
+        text = (f"{what}: {feasible} of {len(result.values)} points feasible ({name} = "
+                f"{result.values[0]:g}…{result.values[-1]:g}{unit}; — = infeasible)")
+        best = analysis.sweep_optimum(result.values, result.results) \
+            if variation == "thrusters" else None
+        if best and np.isfinite(best["m_L_kg"]):
+            text += (f"; largest payload m_L = {best['m_L_kg']:,.1f} kg at {name} = "
+                     f"{best['value']:.4g}{unit}")
+        return text
 
     def _plot(self, field, variation: str, result: Swept, block: dict) -> None:
         choice = str(self.query_one("#sens-plot-choice", Select).value)
@@ -344,10 +379,13 @@ class SensitivityScreen(ViewScreen):
         here = report.get("mission", {}).get(field.path)
         point = report.get(variation, {})
         items: list = []
+        self.plotted = {}
+        nan = np.full(result.values.shape, np.nan)  # a block the sweep did not give: no line
         for key in PLOTS.get(choice, PLOTS["fractions"]):
-            items.append(Line(quantity(variation, key).symbol, result.values,
-                              block.get(key, [])))
+            self.plotted[key] = (result.values, np.asarray(block.get(key, nan), dtype=float))
+            items.append(Line(quantity(variation, key).symbol, *self.plotted[key]))
             items.append(Mark(here, point.get(key), marker="◆"))
         xlabel = f"{field.symbol or field.key}" + (f" [{field.unit}]" if field.unit else "")
+        which = "flown" if variation == "thrusters" else variation
         draw(self.query_one("#sens-chart", StablePlot), items, xlabel=xlabel,
-             title=f"{PLOT_LABELS[choice]} vs {field.symbol or field.label} ({variation})")
+             title=f"{PLOT_LABELS[choice]} vs {field.symbol or field.label} ({which})")
