@@ -282,12 +282,7 @@ def _computed_source(m: dict, sources: dict, warnings: list[str]) -> None:
         sources["J_H"] = (f"computed: {describe(origin, target, kind, 'variable')}, "
                           f"solar-electric J_eff = ∫a²/s dt ({solar_mission.describe_power(m)})"
                           ", free phase")
-        if thrust == "constant":
-            warnings.append("solar power: J_eff is computed for the ideal engine (variable "
-                            "thrust); heliocentric.thrust = 'constant' is not used")
-        inner = solar_mission.inner_orbit_warning(m)
-        if inner:
-            warnings.append(inner)
+        warnings.extend(solar_mission.solar_warnings(m))
 
 
 def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[str],

@@ -80,6 +80,9 @@ class DatedCase:
     c3_km2_s2: float
     alpha_w: float = 5.0
     d: float = 20.0
+    #: the power weight's numbers in words ("" without one: J = ∫a² dt), the surface's
+    #: ``power`` the weight itself (J = ∫a²/s dt)
+    power: str = ""
 
     def key(self) -> dict:
         out = {"origin": self.origin, "target": self.target, "kind": self.kind,
@@ -87,6 +90,8 @@ class DatedCase:
                "nodes_per_decade": NODES_PER_DECADE}
         if self.thrust == "constant":
             out.update(alpha_w_kg_per_kw=self.alpha_w, d_km_s=self.d)
+        if self.power:
+            out["power"] = self.power
         return out
 
     def digest(self) -> str:
@@ -121,6 +126,8 @@ class DatedSurface:
     solved: int = 0
     listener: object = None
     used: set = field(default_factory=set)
+    #: the power weight the transfers take (``case.power`` says its numbers), or None
+    power: object = None
 
     @property
     def cached(self) -> int:
@@ -162,7 +169,7 @@ class DatedSurface:
         c = self.case
         res = dated_transfer(self.bodies[0], self.bodies[1], start, T,
                              c3=c.c3_km2_s2, kind=c.kind, thrust=c.thrust, alpha_w=c.alpha_w,
-                             d=c.d)
+                             d=c.d, power=self.power)
         ok = bool(res.converged and math.isfinite(res.J) and res.J > 0)
         row = (float(res.J), float(res.T_powered_days), float(res.v_inf_km_s), ok,
                "" if ok else str(res.reason or "did not converge"), int(res.revolutions))
@@ -220,9 +227,13 @@ def _lagrange4(t: float) -> np.ndarray:
     return w
 
 
-def surface(case: DatedCase, bodies: tuple, use_disk: bool = True) -> DatedSurface:
-    """The surface of ``case`` with every node already known (memory, disk)."""
-    return DatedSurface(case, bodies, use_disk)
+def surface(case: DatedCase, bodies: tuple, use_disk: bool = True,
+            power=None) -> DatedSurface:
+    """The surface of ``case`` with every node already known (memory, disk); ``power``: the
+    power weight (:mod:`lowthrust_tui.engine.power`) whose numbers ``case.power`` gives."""
+    if bool(power is not None) != bool(case.power):
+        raise ValueError("a dated surface's power weight and its case's power go together")
+    return DatedSurface(case, bodies, use_disk, power=power)
 
 
 def _read_disk(path: Path) -> dict:

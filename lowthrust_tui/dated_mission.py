@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+from lowthrust_tui import solar_mission
 from lowthrust_tui.errors import LowThrustError, MissionError
 
 __all__ = ["is_dated", "dated_split", "target_body", "launch_range"]
@@ -86,6 +87,11 @@ def _surface(m: dict):
     c3 = float(m["departure"].get("c3_km2_s2") or 0.0) if m["departure"]["mode"] == \
         "launch" else 0.0
     thrust = m["heliocentric"]["thrust"]
+    power, power_key = None, ""
+    if solar_mission.is_solar(m):  # J_eff = ∫a²/s dt, of the ideal engine (as circular)
+        power = solar_mission.power_system(m)
+        power_key = repr(solar_mission.power_key(power))
+        thrust = "variable"
     sizing = {}
     if thrust == "constant":
         from lowthrust_tui.analysis import _efficiency_parameter
@@ -93,8 +99,8 @@ def _surface(m: dict):
         sizing = {"alpha_w": float(m["powerplant"]["specific_mass_kg_per_kw"]),
                   "d": float(_efficiency_parameter(m))}
     case = DatedCase(body_key(origin), body_key(target), m["mission"]["heliocentric"], thrust,
-                     c3, **sizing)
-    return surface(case, (origin, target))
+                     c3, **sizing, power=power_key)
+    return surface(case, (origin, target), power=power)
 
 
 def _split_at(surf, launch: float, T: float, J_D, J_C, lowest: float = LOWEST_FRACTION):
@@ -231,9 +237,13 @@ def _describe(m, surf, first, last, launch, sources, warnings) -> None:
     label = (m.get("target_elements", {}).get("name") or "target elements") \
         if target == "elements" else str(target).capitalize()
     c3 = f", C3 = {case.c3_km2_s2:g} km²/s²" if case.c3_km2_s2 else ""
+    solar = (f", solar-electric J_eff = ∫a²/s dt ({solar_mission.describe_power(m)})"
+             if case.power else "")
     sources["J_H"] = (f"dated: {m['departure']['planet'].capitalize()} → {label} "
-                      f"{case.kind}, {case.thrust} thrust{c3} (JPL approximate positions; "
-                      f"{surf.solved} transfers solved, {surf.cached} cached)")
+                      f"{case.kind}, {case.thrust} thrust{c3}{solar} (JPL approximate "
+                      f"positions; {surf.solved} transfers solved, {surf.cached} cached)")
+    if case.power:
+        warnings.extend(solar_mission.solar_warnings(m))
     if last > first:
         sources["launch"] = f"best payload in the window {iso_date(first)} to {iso_date(last)}"
         step = max(1.0, 0.01 * (last - first))

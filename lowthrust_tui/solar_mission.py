@@ -116,7 +116,8 @@ _CURVES: OrderedDict = OrderedDict()
 _MAX_CURVES = 32
 
 
-def _power_key(p) -> tuple:
+def power_key(p) -> tuple:
+    """What the ideal engine's J_eff depends on of a PowerSystem (s(r): not the decay)."""
     return (p.kind, p.bus_kw, p.margin, p.coefficients, p.power_1au_kw if any(p.bus_kw)
             else None)
 
@@ -138,7 +139,7 @@ def solar_curve(m: dict, T_lo_days: float, T_hi_days: float):
     target = radius if radius is not None else m["mission"]["target"]
     kind = m["mission"]["heliocentric"]
     ks = [int(k) for k in grid_nodes(T_lo_days, T_hi_days)]
-    key = (str(origin), str(target), kind, _power_key(power))
+    key = (str(origin), str(target), kind, power_key(power))
     nodes = _CURVES.setdefault(key, {})
     _CURVES.move_to_end(key)
     while len(_CURVES) > _MAX_CURVES:
@@ -322,12 +323,40 @@ def _ordered(section: str, body: dict) -> dict:
     return {k: body[k] for k in keys if k in body}
 
 
+def solar_warnings(m: dict) -> list[str]:
+    """The warnings of the ideal engine's J_eff on solar power (the circular and the dated
+    splits): constant thrust not used, an orbit inside 0.5 AU."""
+    out = []
+    if m["heliocentric"].get("thrust") == "constant":
+        out.append("solar power: J_eff is computed for the ideal engine (variable thrust); "
+                   "heliocentric.thrust = 'constant' is not used")
+    inner = inner_orbit_warning(m)
+    if inner:
+        out.append(inner)
+    return out
+
+
+def _least_radius_au(m: dict, body) -> float:
+    """A body's orbit radius [AU]; a dated target's perihelion ('elements'; a built-in small
+    body: its elements' perihelion)."""
+    if body == "elements":
+        el = m.get("target_elements", {})
+        return float(el.get("a_au", math.inf)) * (1.0 - float(el.get("e", 0.0)))
+    try:
+        return _radius_au(body)
+    except ValueError:  # a built-in small body of the dated transfers
+        from .engine.ephemeris import small_body_elements
+
+        el = small_body_elements(body)
+        return el.a_au * (1.0 - el.e)
+
+
 def inner_orbit_warning(m: dict) -> str:
     """The array curve is checked against EMTG's output at 0.57-1.67 AU; it peaks at
     0.48 AU and falls inside it (the array's heating): say so for orbits inside 0.5 AU."""
     radius = m["mission"].get("target_radius_au")
     bodies = [m["departure"]["planet"], radius if radius is not None else m["mission"]["target"]]
-    inner = [b for b in bodies if _radius_au(b) < 0.5]
+    inner = [b for b in bodies if _least_radius_au(m, b) < 0.5]
     if not inner or not is_solar(m):
         return ""
     return (f"{inner[0]} lies inside 0.5 AU, where the array curve (GMAT's and EMTG's) falls "

@@ -201,3 +201,35 @@ def test_the_dated_split_widens_its_search_and_says_when_t_h_is_at_its_edge(shar
         assert split.T_H_days == pytest.approx(0.08 * T, abs=1.0)
         assert edge == [f"the optimum T_H = {split.T_H_days:.1f} d is at the shortest trip "
                         "time searched (80.0 d)"]
+
+
+def test_a_dated_mission_on_solar_power_takes_j_eff_as_the_circular_one():
+    """On solar power the circular split takes J_eff = ∫a²/s dt (solar_mission.solar_curve);
+    the dated split took the constant-power J (0.623 m²/s³ for the solar Mars orbiter
+    preset against its J_eff 1.153) and said nothing. Now the dated transfers carry the
+    array's weight, and the circular split's solar warnings."""
+    from lowthrust_tui import solar_mission
+
+    m = mission(powerplant__kind="solar")
+    report = analysis.solve(m)
+    t = report.trajectory
+    power = solar_mission.power_system(analysis._merged(m))
+    weighted = dated_transfer("earth", "mars", "2028-10-01", 400.0, c3=4.0, power=power)
+    assert t["J_H"] == pytest.approx(weighted.J, rel=1e-9)
+    assert weighted.J > 1.2 * dated_transfer("earth", "mars", "2028-10-01", 400.0, c3=4.0).J
+    assert "solar-electric J_eff = ∫a²/s dt" in t["sources"]["J_H"]
+    constant = analysis.solve(mission(powerplant__kind="solar", heliocentric__thrust="constant"))
+    assert constant.trajectory["J_H"] == pytest.approx(weighted.J, rel=1e-9)
+    assert "heliocentric.thrust = 'constant' is not used" in " ".join(constant.warnings)
+    nuclear = analysis.solve(mission(heliocentric__thrust="constant")).warnings
+    assert not any("not used" in w for w in nuclear)
+
+
+def test_the_inner_orbit_warning_reads_a_dated_target_without_a_traceback():
+    from lowthrust_tui import solar_mission
+
+    m = analysis._merged(mission(powerplant__kind="solar", mission__target="vesta"))
+    assert solar_mission.inner_orbit_warning(m) == ""  # Vesta: perihelion 2.15 AU
+    m = analysis._merged(mission(powerplant__kind="solar", mission__target="elements"))
+    m["target_elements"] = {"a_au": 0.4, "e": 0.1}
+    assert solar_mission.inner_orbit_warning(m).startswith("elements lies inside 0.5 AU")
