@@ -41,14 +41,18 @@ class CountingSweep:
             on_result(i + 1, len(T_days), res)
 
 
-@pytest.fixture
-def sweep(monkeypatch, tmp_path):
+def _installed(monkeypatch, tmp_path, fake):
+    """``fake`` as the solver, with an empty cache; forgotten again after the test."""
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     computed.clear_memory_cache()
-    fake = CountingSweep()
     monkeypatch.setattr(transfers, "heliocentric_table", fake)
     yield fake
     computed.clear_memory_cache()
+
+
+@pytest.fixture
+def sweep(monkeypatch, tmp_path):
+    yield from _installed(monkeypatch, tmp_path, CountingSweep())
 
 
 def test_the_command_and_the_screen_share_one_computation_and_its_cache(sweep, capsys):
@@ -113,12 +117,7 @@ def test_a_refused_request_is_said_before_anything_is_solved(sweep, request_, wo
 
 
 def test_the_screen_takes_the_trip_times_and_radii_the_solver_takes():
-    from lowthrust_tui.engine import ranges
-
-    assert (transfer_sweep.DAYS.minimum, transfer_sweep.DAYS.maximum) == (
-        ranges.TRIP_TIME_DAYS.minimum, ranges.TRIP_TIME_DAYS.maximum)
-    assert (transfer_sweep.RADIUS.minimum, transfer_sweep.RADIUS.maximum) == (
-        ranges.ORBIT_RADIUS_AU.minimum, ranges.ORBIT_RADIUS_AU.maximum)
+    # (the ranges themselves: tests/test_ranges.py) 6 d and a 150 AU orbit were refused
     request = transfer_sweep.parse_request("earth", "orbit", "150", "flyby", "variable", "6",
                                            "30000", "2")
     assert request.T_days == pytest.approx((6.0, 30000.0)) and request.target == 150.0
@@ -150,12 +149,7 @@ class OnceOutOfTime(CountingSweep):
 
 @pytest.fixture
 def loaded(monkeypatch, tmp_path):
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    computed.clear_memory_cache()
-    fake = OnceOutOfTime()
-    monkeypatch.setattr(transfers, "heliocentric_table", fake)
-    yield fake
-    computed.clear_memory_cache()
+    yield from _installed(monkeypatch, tmp_path, OnceOutOfTime())
 
 
 def test_a_transfer_stopped_at_its_time_budget_is_answered_but_not_cached(loaded):
