@@ -81,8 +81,17 @@ def _computed_sizing(m: dict) -> dict:
     IV-1's 5 kg/kW and 20 km/s)."""
     if m["heliocentric"]["thrust"] != "constant":
         return {}
-    return {"alpha_w": float(m["powerplant"]["specific_mass_kg_per_kw"]),
-            "d": float(_efficiency_parameter(m))}
+    alpha_w, d = constant_thrust_sizing(m)
+    return {"alpha_w": alpha_w, "d": d}
+
+
+def constant_thrust_sizing(mission: dict) -> tuple[float, float]:
+    """(αw [kg/kW], d [km/s]) a computed constant-thrust transfer of ``mission`` is sized
+    at: the mission's own αw and d, d fitted to its efficiency table where it has one
+    (Section III). The mission's computed curve and the Transfers screen's sweep use it."""
+    m = _merged(mission)
+    return (float(m["powerplant"]["specific_mass_kg_per_kw"]),
+            float(_efficiency_parameter(m)))
 
 
 def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool, progress=None):

@@ -35,6 +35,7 @@ from lowthrust_tui.schema import NumberRange
 __all__ = ["DAYS", "FIT_PATHS", "MAX_POINTS", "PHASE_DEG", "POINTS", "RADIUS", "SweepRequest",
            "SweepResult", "J_plot", "check_request", "compute", "clipped",
            "computed_values", "days_around", "default_days", "fit_ok", "fit_values",
+           "mission_sizing",
            "parse_case", "parse_request", "path_plot", "target_values"]
 
 #: the trip times a sweep may ask for [days]: the solver's own (engine.ranges)
@@ -158,6 +159,23 @@ def days_around(T_H: float) -> tuple[float, float]:
     (1460.0, 3280.0)
     """
     return clipped(round(T_H / 1.5, -1), round(1.5 * T_H, -1))
+
+
+def mission_sizing(values) -> tuple[float, float, str]:
+    """(αw [kg/kW], d [km/s], whose) a constant-thrust sweep is sized at for the mission
+    ``values`` (flat, ``section.key``): the mission's own (its computed curve's,
+    :func:`lowthrust_tui.analysis.constant_thrust_sizing`), else Table IV-1's 5 kg/kW and
+    20 km/s when the mission's cannot be read; ``whose`` says which."""
+    from lowthrust_tui.analysis import constant_thrust_sizing
+    from lowthrust_tui.session import nest
+
+    try:
+        alpha_w, d = constant_thrust_sizing(nest(dict(values)))
+    except (LowThrustError, KeyError, TypeError, ValueError):
+        return 5.0, 20.0, "Table IV-1's"
+    if not (SPECIFIC_MASS_KG_PER_KW.contains(alpha_w) and EFFICIENCY_PARAMETER_KM_S.contains(d)):
+        return 5.0, 20.0, "Table IV-1's"
+    return alpha_w, d, "the mission's"
 
 
 def check_request(request: SweepRequest) -> SweepRequest:

@@ -21,6 +21,7 @@ from lowthrust_tui.app.screens.calculators.transition import TransitionScreen
 from lowthrust_tui.engine import transfers
 
 from .conftest import SATURN, SIZE, pilot_test, settle
+from .harness import type_into
 
 
 def fake_table(delay=0.0, started: threading.Event | None = None):
@@ -451,3 +452,31 @@ async def test_esc_stops_a_sweep_within_a_second(cache, monkeypatch):
         took = time.monotonic() - start
         assert took < 1.0, f"Esc took {took:.2f} s"
         assert app.screen is screen  # the first Esc cancels; the screen stays
+
+
+@pilot_test
+async def test_a_constant_thrust_sweep_is_sized_at_the_missions_alpha_w_and_d(cache,
+                                                                              monkeypatch):
+    # it was sized at Table IV-1's 5 kg/kW and 20 km/s whatever the mission, without a word,
+    # while "Use computed" then sized the mission's curve at the mission's own
+    sized = []
+
+    def table(origin, target, kind, T_days, thrust="variable", *, alpha_w=5.0, d=20.0,
+              **kwargs):
+        sized.append((thrust, alpha_w, d))
+        return fake_table()(origin, target, kind, T_days, thrust, **kwargs)
+
+    monkeypatch.setattr(transfers, "heliocentric_table", table)
+    app = LowThrustApp(SATURN)  # αw = 20 kg/kW, d = 20 km/s
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_into(pilot, "thruster-efficiency_parameter_km_s", "31")
+        await settle(pilot)
+        screen = await open_transfers(pilot)
+        await set_inputs(pilot, thrust="constant", **{"from": "800"}, to="1000", points="2")
+        await pilot.press("ctrl+t")
+        status = await wait_sweep(pilot)
+        assert sized == [("constant", 20.0, 31.0)]
+        assert "constant thrust sized at α_w = 20 kg/kW, d = 31 km/s (the mission's)" in \
+            status.replace("\n", " ")
+        assert screen._request.alpha_w == 20.0 and screen._request.d == 31.0

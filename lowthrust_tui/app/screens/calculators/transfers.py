@@ -17,6 +17,7 @@ target, kind and r_T come from the mission.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 from textual import on
@@ -120,6 +121,7 @@ class TransfersScreen(ViewScreen):
         self._request: SweepRequest | None = None
         self._point = 0
         self._kept: dict = {}
+        self._sized_by = "the mission's"  # whose αw and d a constant-thrust sweep is at
 
     # --- layout --------------------------------------------------------------------------
 
@@ -253,9 +255,26 @@ class TransfersScreen(ViewScreen):
             self.query_one("#transfers-to", Input).value = f"{hi:g}"
 
     def request(self) -> SweepRequest:
-        """The form as a :class:`SweepRequest` (a LowThrustError says why not)."""
-        return parse_request(*(self._value(k) for k in (
+        """The form as a :class:`SweepRequest` (a LowThrustError says why not); constant
+        thrust sized at the mission's αw and d, as its computed curve is."""
+        request = parse_request(*(self._value(k) for k in (
             "origin", "target", "radius", "kind", "thrust", "from", "to", "points")))
+        if request.thrust != "constant":
+            return request
+        view = getattr(self.app, "view", None)
+        alpha_w, d, self._sized_by = transfer_sweep.mission_sizing(
+            view.values if view is not None else {})
+        return replace(request, alpha_w=alpha_w, d=d)
+
+    def _case_words(self, req: SweepRequest, bold: bool = False) -> str:
+        """``Earth → Mars rendezvous, constant thrust sized at ...`` (markup escaped; the
+        bodies in bold with ``bold``)."""
+        bodies = f"{escape(req.origin_name)} → {escape(req.target_name)}"
+        words = f"{f'[b]{bodies}[/]' if bold else bodies} {req.kind}, {req.thrust} thrust"
+        if req.thrust == "constant":
+            words += (f" sized at α_w = {req.alpha_w:g} kg/kW, d = {req.d:.4g} km/s "
+                      f"({self._sized_by})")
+        return words
 
     def say(self, text: str) -> None:
         self.query_one("#transfers-status", Static).update(text)
@@ -272,8 +291,7 @@ class TransfersScreen(ViewScreen):
         bar = self.query_one("#transfers-progress", ProgressBar)
         bar.update(total=len(request.T_days), progress=0)
         self.query_one("#transfers-stop", Button).disabled = False
-        self.say(f"Sweeping {len(request.T_days)} trip times: {escape(request.origin_name)}"
-                 f" → {escape(request.target_name)} {request.kind}, {request.thrust} thrust…")
+        self.say(f"Sweeping {len(request.T_days)} trip times: {self._case_words(request)}…")
         job = runner(self.app).start(self, "transfers", transfer_sweep.compute, request)
         job.request = request  # a running sweep of this screen is superseded
         self.call_after_refresh(self.refresh_bindings)
@@ -344,8 +362,7 @@ class TransfersScreen(ViewScreen):
         t, req = self._table, self._request
         fit = t.fit
         n_ok = int(np.count_nonzero(t.converged))
-        lines = [f"[b]{escape(req.origin_name)} → {escape(req.target_name)}[/] "
-                 f"{req.kind}, {req.thrust} thrust: {n_ok} of {len(t.T_days)} converged"]
+        lines = [f"{self._case_words(req, bold=True)}: {n_ok} of {len(t.T_days)} converged"]
         if transfer_sweep.fit_ok(fit):
             lines.append(f"fit Ĵ_H = {fit.J_ref:.5g} m²/s³, T̂_H = {fit.T_ref_days:.5g} d, "
                          f"m_H = {fit.m:.5f}; T̂_HP = {fit.Tp_ref_days:.5g} d, "
