@@ -58,15 +58,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _calculators() -> list:
-    """The calculator modules that exist (other helpers' ``commands.*``)."""
-    found = []
-    for name in CALCULATOR_MODULES:
-        try:
-            found.append(importlib.import_module(name))
-        except ModuleNotFoundError as exc:
-            if exc.name not in (name, name.rpartition(".")[0]):
-                raise
-    return found
+    """The calculator command modules (``commands.*``)."""
+    return [importlib.import_module(name) for name in CALCULATOR_MODULES]
 
 
 def _number_arg(text: str) -> float:
@@ -182,16 +175,14 @@ def _load(name: str | None) -> tuple[str, dict]:
 def _solve(mission: dict, source: str, progress=None) -> dict:
     """The mission's report as a dict; ``progress(done, total, what)`` while a cold computed
     curve is solved."""
-    try:
-        from lowthrust_tui import analysis
-    except ImportError as exc:
-        raise UsageError(f"the mission analysis is not available ({exc})") from None
+    from lowthrust_tui import analysis
+
     try:
         result = analysis.solve(mission, progress=progress)
     except MissionError as exc:
         raise missionfile.MissionFileError(source, exc.path or None, message=exc.message) \
             from None
-    return result.to_dict() if hasattr(result, "to_dict") else result
+    return result.to_dict()
 
 
 def _cmd_solve(args) -> int:
@@ -383,25 +374,13 @@ def _new_file(name: str | None) -> bool:
 
 
 def _cmd_open(args) -> int:
+    from lowthrust_tui.app import LowThrustApp
+
     if _new_file(args.file):
-        try:
-            from lowthrust_tui.app import LowThrustApp
-        except ImportError:
-            raise UsageError(f"{args.file}: no such file (the app is not available to "
-                             "start a new one)") from None
         return _run_app(LowThrustApp(mission_path=args.file))
     # a file that can't be read or isn't TOML is refused before anything opens; one with
     # refused values opens, those cells marked with their reasons (as a spreadsheet does)
-    source = _opened(args.file)
-    try:
-        from lowthrust_tui.app import LowThrustApp
-    except ImportError:
-        from lowthrust_tui import report
-
-        source, mission = _load(args.file)
-        sys.stdout.write(report.render(_solve(mission, source), "text"))
-        return 0
-    return _run_app(LowThrustApp(mission_path=source))
+    return _run_app(LowThrustApp(mission_path=_opened(args.file)))
 
 
 def _run_app(app) -> int:

@@ -168,11 +168,7 @@ def _node_days(k) -> np.ndarray:
 def _solver() -> Callable:
     from lowthrust_tui.engine import transfers
 
-    table = getattr(transfers, "heliocentric_table", None)
-    if table is None:
-        raise CurveUnavailable("computed transfers are not available in this build "
-                               "(engine.transfers.heliocentric_table is missing)")
-    return table
+    return transfers.heliocentric_table
 
 
 @functools.cache
@@ -449,11 +445,8 @@ def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
         kwargs["on_result"] = on_result
     try:
         res = table(case.origin, case.target, case.kind, T, **kwargs)
-    except (NotImplementedError, ValueError) as exc:  # no such solver / case: say so
+    except ValueError as exc:  # a case the solver refuses: say so
         raise CurveUnavailable(str(exc)) from None
-    except ImportError as exc:  # a solver dependency missing from this installation
-        raise CurveUnavailable(f"{case.thrust}-thrust transfers need the Python package "
-                               f"{exc.name or exc}, which is not installed") from None
     J = np.asarray(res.J, dtype=float).ravel()
     Tp = np.asarray(res.T_powered_days, dtype=float).ravel()
     vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()

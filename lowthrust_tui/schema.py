@@ -348,7 +348,7 @@ FIELDS: tuple[Field, ...] = (
                "orbit of radius target_radius_au). Table IV-1 covers Mercury, Jupiter, "
                "Saturn and Uranus (flyby); other targets are computed. Small bodies (Ceres "
                "... 9P/Tempel 1) and 'elements' ([target_elements]) need a launch date.",
-          reference="Table IV-1, issues 9 and 18"),
+          reference="Table IV-1; computed transfers; docs/dated.md"),
     Field("mission", "target_radius_au", "Target orbit radius", symbol="r_T", unit="AU",
           minimum=ranges.ORBIT_RADIUS_AU.minimum, maximum=ranges.ORBIT_RADIUS_AU.maximum,
           help="Radius of the circular heliocentric orbit to reach (target = 'orbit'), e.g. "

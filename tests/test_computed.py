@@ -176,14 +176,6 @@ def test_partly_converged_range_is_used_and_said(fake, monkeypatch):
     assert any("did not converge" in w for w in r.warnings)
 
 
-def test_without_a_solver_the_reason_says_so(monkeypatch, tmp_path):
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    computed.clear_memory_cache()
-    monkeypatch.delattr(transfers, "heliocentric_table", raising=False)
-    r = solve(SATURN + '[heliocentric]\nsource = "computed"\n')
-    assert "not available" in r.warnings[-1]
-
-
 def test_interpolation_between_nodes_of_a_curved_curve(fake):
     # J = Ĵ (T/T̂)^m (1 + 0.3 ln(T/T̂)^2) is not a power law: PCHIP between 16-per-decade
     # nodes must still be within 0.05 % of it at the midpoints
@@ -211,16 +203,6 @@ def test_schema_targets_cover_the_planet_table():
         {"heliocentric": {"source": "computed", "J_ref": 1.0}},
     ):
         assert schema.cross_check(problem), problem
-
-
-def test_a_missing_solver_dependency_is_a_reason(fake, monkeypatch):
-    def table(*args, **kwargs):
-        raise ModuleNotFoundError("No module named 'casadi'", name="casadi")
-
-    monkeypatch.setattr(transfers, "heliocentric_table", table)
-    r = solve(SATURN + '[heliocentric]\nsource = "computed"\n')
-    assert not r.variations["A"]["feasible"]
-    assert any("need the Python package casadi" in w for w in r.warnings)
 
 
 class SizedSolver(FakeSolver):

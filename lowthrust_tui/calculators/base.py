@@ -1,8 +1,9 @@
 """The calculators' inputs and result rows, Textual-free.
 
-Each calculator (spirals, orbit transfer, offsets, approach, escape, capture) declares its
-inputs as a tuple of :class:`Param` here: key, symbol, label, unit, default, allowed range or
-choices, help. The app's calculator forms
+Each calculator (spirals, orbit transfer, offsets, approach, escape, capture, coast-linked,
+transition; the Transfers screen's trip-time sweep and the porkchop have request types of
+their own) declares its inputs as a tuple of :class:`Param`: key, symbol, label, unit,
+default, allowed range or choices, help. The app's calculator forms
 (:mod:`lowthrust_tui.app.screens.calculators`) and the CLI's calculator commands
 (:mod:`lowthrust_tui.commands`) both read these tables, so a range or a help line is written
 once. :class:`Quantity` and :class:`Heading` describe result rows, :class:`CalcResult` what a

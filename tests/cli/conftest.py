@@ -77,10 +77,3 @@ def fake_app(monkeypatch):
     monkeypatch.setitem(sys.modules, "lowthrust_tui.app", module)
     monkeypatch.setattr(lowthrust_tui, "app", module, raising=False)
     return opened
-
-
-@pytest.fixture
-def no_app(monkeypatch):
-    """Make ``from lowthrust_tui.app import LowThrustApp`` fail."""
-    monkeypatch.setitem(sys.modules, "lowthrust_tui.app", None)
-    monkeypatch.delattr(lowthrust_tui, "app", raising=False)

@@ -205,13 +205,6 @@ def test_a_file_with_refused_values_opens_the_app_and_solve_lists_them_all(
     assert "mission.duration_days = -3: out of range" in lines[1]
 
 
-def test_without_the_app_the_report_is_printed(capsys, fake_analysis, no_app):
-    status, out, _ = run(capsys)
-    assert status == 0
-    assert out.startswith("Saturn flyby, SNAP-50-type power system\n")
-    assert "0.30279" in out
-
-
 # --- presets, fields ------------------------------------------------------------------------
 
 

@@ -117,10 +117,12 @@ class SizingScreen(ViewScreen):
             self._shown = shown
             panel = self.query_one(ResultsPanel)
             if pending:  # results for earlier inputs while the edited ones solve
-                panel.show(view.report, True, PENDING_WHY, label="PENDING")
+                panel.show(view.report, True, PENDING_WHY, label="PENDING",
+                           baseline=view.baseline)
             else:
                 panel.show(view.report, view.stale,
-                           view.stale_name(STALE_ROOM) or "see the message line")
+                           view.stale_name(STALE_ROOM) or "see the message line",
+                           baseline=view.baseline)
         problem = view.problem
         marks = dict(view.invalid)
         if problem is not None and problem.path in schema.FIELDS_BY_PATH:

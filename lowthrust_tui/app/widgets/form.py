@@ -13,8 +13,8 @@ go as the results panel widens.
 The form only reports what the user does (messages below, posted straight to the app, which
 handles them: no bubbling through five queues per keystroke); the app owns the committed
 values.
-(Issue 10: one widget per section instead of six per row keeps the start-up and every
-restyle cheap.)
+(One widget per section instead of six per row keeps the start-up and every restyle
+cheap.)
 """
 
 from __future__ import annotations

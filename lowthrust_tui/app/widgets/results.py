@@ -518,16 +518,16 @@ class ResultsPanel(VerticalScroll):
     label = "STALE"
 
     def show(self, report: dict[str, Any] | None, stale: bool, why: str = "",
-             label: str = "STALE") -> None:
+             label: str = "STALE", baseline: dict | None = None) -> None:
         """Display ``report`` (None: nothing yet); ``stale`` greys it and says why, after
         ``label``: STALE (an input refused, or the mission can't be solved) or PENDING
-        (the results are of earlier inputs; the edited ones are being solved)."""
+        (the results are of earlier inputs; the edited ones are being solved); with a
+        ``baseline`` report, every change from it."""
         self.stale, self.why, self.label = stale, why, label
         self.set_class(stale, "-stale")
         if report is not None:
             self.report = report
-            self._compare(report,
-                          getattr(getattr(self.app, "session", None), "baseline", None))
+            self._compare(report, baseline)
             shown = len(self.shown_variations())
             self.set_class(self._wide_compare(), "-wide-compare")
             width = max(49 if self.has_class("-trajectory-changed") else 42,

@@ -142,12 +142,13 @@ def min_J_transfer(origin, target, T_days, *, kind="rendezvous", thrust="variabl
 def _power_weight(power):
     """None for constant power (None, "constant"), else the weight object ("solar" is the
     GMAT/EMTG array curve); anything else is refused."""
+    from ...errors import LowThrustError
     from ..power import resolve_power
 
     try:
         return resolve_power(power)
-    except Exception as exc:  # LowThrustError: the engine's interface speaks ValueError
-        raise ValueError(str(exc).split(": ", 1)[-1]) from None
+    except LowThrustError as exc:  # the transfers' interface speaks ValueError
+        raise ValueError(exc.message) from None
 
 
 def _solve_point(r0, r1, T, kind, thrust, phase_deg, *, budget_s, warm=None, scan=True,
