@@ -57,6 +57,42 @@ def test_a_refused_grid_names_the_control(texts, path, words):
     assert info.value.path == path and words in info.value.message, info.value
 
 
+@pytest.mark.parametrize("values, path, words", [
+    ({"thrust": "impulsive"}, "thrust", "variable, constant"),
+    ({"alpha_w": "0"}, "alpha_w", "0.1 <= value <= 1000 kg/kW, got 0"),
+    ({"d": "x"}, "d", "number"),
+    ({"d": 201.0}, "d", "<= 200 km/s, got 201"),
+    ({"workers": "9"}, "workers", "1 to 8"),
+    ({"workers": "1.5"}, "workers", "1 to 8"),
+    ({"T_days": (300.0, 20001.0)}, "trip times", "at most 20000 days"),
+    ({"T_days": ()}, "trip times", "at least one"),
+    ({"launches": ("2060-01-01",)}, "launches", "2050-12-31"),
+])
+def test_the_commands_values_are_checked_by_the_calculator(values, path, words):
+    """The values only the command sets (thrust, αw, d, workers, any list of dates or trip
+    times) are checked by the calculator, each refusal naming the value."""
+    args = {"launches": ("2028-09-30",), "T_days": (300.0,)}
+    args.update(values)
+    launches, T_days = args.pop("launches"), args.pop("T_days")
+    with pytest.raises(LowThrustError) as info:
+        porkchop.make_request("earth", "mars", "rendezvous", 0, launches, T_days, **args)
+    assert info.value.path == path and words in info.value.message, info.value
+
+
+def test_compute_solves_the_requests_thrust_and_workers(monkeypatch):
+    from lowthrust_tui.engine import porkchop_grid
+
+    calls = []
+    monkeypatch.setattr(porkchop_grid, "porkchop", lambda *a, **kw: calls.append((a, kw)))
+    r = porkchop.make_request("earth", "mars", "flyby", "4", [10500.5], [300], thrust="Constant",
+                              alpha_w="10", d="30", workers="2")
+    porkchop.compute(r)
+    assert calls == [(("earth", "mars", [10500.5], [300.0]), {
+        "kind": "flyby", "c3": 4.0, "thrust": "constant", "alpha_w": 10.0, "d": 30.0,
+        "workers": 2, "progress": None})]
+    assert request().thrust == "variable" and request().workers is None  # the app's
+
+
 def test_bands_are_the_commands_and_cover_every_ratio():
     from lowthrust_tui.commands import dated_cli
 

@@ -98,6 +98,11 @@ def test_the_calculators_read_the_engine_ranges():
     assert ends(transfer_sweep.RADIUS) == ends(coast_linked.RADIUS) == ends(
         ranges.ORBIT_RADIUS_AU)
     assert ends(porkchop.C3) == ends(ranges.LAUNCH_C3_KM2_S2)
+    assert ends(porkchop.ALPHA_W) == ends(ranges.SPECIFIC_MASS_KG_PER_KW)
+    assert ends(porkchop.D) == ends(ranges.EFFICIENCY_PARAMETER_KM_S)
+    # a cell goes into the mission: the solver's shortest trip, the longest mission
+    assert ends(porkchop.TRIP_DAYS) == (ranges.TRIP_TIME_DAYS.minimum, schema.FIELDS_BY_PATH[
+        "mission.duration_days"].maximum)
 
 
 @pytest.mark.parametrize("c3, T, words", [

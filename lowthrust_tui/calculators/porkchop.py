@@ -1,15 +1,23 @@
 """Porkchop: the dated minimum-J heliocentric transfer over launch date × trip time.
 
-What the app's porkchop view (F9) and the CLI's ``lowthrust porkchop`` share, Textual-free:
-the grid a form describes (:func:`parse_request`: bodies, kind, the launch vehicle's C₃, the
-launch dates first, last and step, the trip times from, to and step; each refusal names the
-control), the solve (:func:`compute`, :func:`lowthrust_tui.engine.porkchop` warm-started, two
-worker processes for 24 cells or more, cancel and progress through the job runner), the
-contour bands of the heat map (:func:`band_of`, :data:`BANDS`), one cell's figures
-(:func:`cell`, :func:`cell_text`) and the mission values that fly a cell
-(:func:`use_values`).
+The one porkchop calculator of the app's porkchop view (F9) and the CLI's ``lowthrust
+porkchop``, Textual-free: the request (:class:`PorkchopRequest`: bodies, kind, the launch
+vehicle's C₃, launch dates, trip times, thrust program, αw and d of constant thrust, worker
+processes) and its one validation (:func:`make_request`, from values or their texts, each
+refusal naming the value; :func:`parse_request`, the app's form of first, last and step,
+each refusal naming the control; the command parses its own ``--launch``/``--days`` syntaxes
+and then calls :func:`make_request`), the solve (:func:`compute`,
+:func:`lowthrust_tui.engine.porkchop` warm-started, two worker processes for 24 cells or
+more unless told, cancel and progress through the job runner), the contour bands of the
+heat map (:func:`band_of`, :data:`BANDS`), one cell's figures (:func:`cell`,
+:func:`cell_text`) and the mission values that fly a cell (:func:`use_values`).
 
-Units: dates ISO (TDB), days, C₃ in km²/s², J in m²/s³, V∞ in km/s.
+Trip times are :data:`TRIP_DAYS` for both, 5 to 20,000 days: the engine's shortest, and
+the longest mission (``mission.duration_days``), since a cell goes into the mission as its
+duration.
+
+Units: dates ISO (TDB) or MJD2000 days, days, C₃ in km²/s², αw in kg/kW, d in km/s, J in
+m²/s³, V∞ in km/s.
 """
 
 from __future__ import annotations
@@ -20,23 +28,39 @@ from dataclasses import dataclass
 from typing import Any
 
 from lowthrust_tui import schema
-from lowthrust_tui.engine.ranges import LAUNCH_C3_KM2_S2
-from lowthrust_tui.errors import LowThrustError
-from lowthrust_tui.schema import NumberRange
+from lowthrust_tui.engine.ranges import (
+    EFFICIENCY_PARAMETER_KM_S,
+    LAUNCH_C3_KM2_S2,
+    SPECIFIC_MASS_KG_PER_KW,
+    TRIP_TIME_DAYS,
+)
+from lowthrust_tui.errors import FieldError, LowThrustError
+from lowthrust_tui.schema import NumberRange, OutOfRange
 
-__all__ = ["BANDS", "C3", "Cell", "KINDS", "MAX_CELLS", "PALETTE", "PorkchopRequest",
-           "STEP_DAYS", "TRIP_DAYS", "band_of", "bands_text", "bodies", "cell", "cell_text",
-           "compute", "parse_request", "use_values"]
+__all__ = ["ALPHA_W", "BANDS", "C3", "Cell", "D", "KINDS", "MAX_CELLS", "PALETTE",
+           "PorkchopRequest", "STEP_DAYS", "THRUSTS", "TRIP_DAYS", "WORKERS", "band_of",
+           "bands_text", "bodies", "cell", "cell_text", "compute", "make_request",
+           "parse_request", "use_values"]
 
 #: most launch dates × trip times one porkchop solves (a cell is 0.05-0.5 s of CPU)
 MAX_CELLS = 1600
 #: the launch C3 accepted [km²/s²]: the engine's (``engine.ranges.LAUNCH_C3_KM2_S2``)
 C3 = NumberRange(LAUNCH_C3_KM2_S2.minimum, LAUNCH_C3_KM2_S2.maximum)
-#: trip times [days] (a mission's duration is at most 20,000 days)
-TRIP_DAYS = NumberRange(5.0, 20000.0)
+_DURATION = schema.FIELDS_BY_PATH["mission.duration_days"]
+#: trip times [days]: the engine's shortest (``engine.ranges.TRIP_TIME_DAYS``) to the
+#: longest mission (``mission.duration_days``, 20,000 d): a cell goes into the mission
+TRIP_DAYS = NumberRange(TRIP_TIME_DAYS.minimum, _DURATION.maximum)
+_TRIP_WHY = (f"a cell goes into the mission, whose duration is at most "
+             f"{_DURATION.maximum:g} days")
 #: a step of the launch dates or trip times [days]
 STEP_DAYS = NumberRange(0.0, 10000.0, min_exclusive=True)
+#: constant thrust's powerplant αw [kg/kW] and thruster d [km/s]: the engine's ranges
+ALPHA_W = NumberRange(SPECIFIC_MASS_KG_PER_KW.minimum, SPECIFIC_MASS_KG_PER_KW.maximum)
+D = NumberRange(EFFICIENCY_PARAMETER_KM_S.minimum, EFFICIENCY_PARAMETER_KM_S.maximum)
+#: worker processes one may ask for (None: the engine's choice, two for 24 cells or more)
+WORKERS = NumberRange(1, 8)
 KINDS = ("rendezvous", "flyby")
+THRUSTS = ("variable", "constant")
 #: contour levels of the heat map: J / J_min at the top of each band
 BANDS = (1.05, 1.1, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0, 30.0)
 #: the bands' colours, xterm-256 numbers, low J (blue) → high (red)
@@ -54,32 +78,49 @@ def bodies() -> tuple[tuple[str, str], ...]:
 
 @dataclass(frozen=True)
 class PorkchopRequest:
-    """One grid: the bodies, kind, C₃ [km²/s²], launch dates (ISO) and trip times [days]."""
+    """One grid: the bodies, kind, C₃ [km²/s²], launch dates (ISO dates or MJD2000 days)
+    and trip times [days]; the thrust program, constant thrust's αw [kg/kW] and d [km/s]
+    (Table IV-1's 5 and 20, the command's defaults), the worker processes (None: the
+    engine's choice). Made by :func:`make_request` (checked)."""
 
     origin: str
     target: str
     kind: str
     c3_km2_s2: float
-    launches: tuple[str, ...]
+    launches: tuple[str | float, ...]
     T_days: tuple[float, ...]
+    thrust: str = "variable"
+    alpha_w_kg_per_kw: float = 5.0
+    d_km_s: float = 20.0
+    workers: int | None = None
 
     @property
     def cells(self) -> int:
         return len(self.launches) * len(self.T_days)
 
 
-def _number(text: str, rng: NumberRange, name: str) -> float:
+def _number(value: Any, rng: NumberRange, name: str, unit: str = "", why: str = "") -> float:
+    """A number (or its text) in ``rng``; a LowThrustError whose path is ``name``."""
     try:
-        return rng.parse(text)
+        return rng.parse(value)
+    except OutOfRange as exc:
+        got = value.strip() if isinstance(value, str) else f"{value:g}"
+        unit = f" {unit}" if unit else ""
+        why = f" ({why})" if why else ""
+        raise LowThrustError(f"{exc}{unit}, got {got}{why}", name) from None
     except ValueError as exc:
-        raise LowThrustError(str(exc), name) from None
+        raise LowThrustError(f"{exc}, got {value!r}", name) from None
+
+
+def _trip(value: Any, name: str) -> float:
+    return _number(value, TRIP_DAYS, name, "days", _TRIP_WHY)
 
 
 def _date(text: str, name: str) -> _dt.date:
     try:
         return _dt.date.fromisoformat(_LAUNCH.validate(text))
-    except LowThrustError as exc:
-        raise LowThrustError(exc.message.removeprefix(f"{_LAUNCH.path} = "), name) from None
+    except FieldError as exc:
+        raise LowThrustError(exc.message, name) from None
 
 
 def _count(span: float, step: float, what: str, name: str) -> int:
@@ -89,50 +130,121 @@ def _count(span: float, step: float, what: str, name: str) -> int:
     return count
 
 
-def parse_request(origin: str, target: str, kind: str, c3_text: str, launch_from: str,
-                  launch_to: str, launch_step: str, trip_from: str, trip_to: str,
-                  trip_step: str) -> PorkchopRequest:
-    """The grid a form describes; a :class:`~lowthrust_tui.errors.LowThrustError` whose
-    ``path`` names the control otherwise. The last launch date and trip time are included
-    when the step lands on them; the last arrival must be by 2050-12-31 (the ephemeris).
+def _choice(value: Any, choices: tuple[str, ...], name: str) -> str:
+    word = str(value).strip().casefold()
+    if word not in choices:
+        raise LowThrustError(f"must be one of {', '.join(choices)}, got {value!r}", name)
+    return word
 
-    >>> r = parse_request("earth", "mars", "rendezvous", "0", "2028-06-01", "2028-07-01",
-    ...                   "15", "200", "300", "50")
-    >>> r.launches, r.T_days, r.cells
-    (('2028-06-01', '2028-06-16', '2028-07-01'), (200.0, 250.0, 300.0), 9)
+
+def _workers(value: Any) -> int | None:
+    if value is None or (isinstance(value, str) and not value.strip()):
+        return None
+    text = str(value).strip()
+    if not text.isdigit() or not WORKERS.minimum <= int(text) <= WORKERS.maximum:
+        raise LowThrustError(f"must be {WORKERS.minimum:g} to {WORKERS.maximum:g}, got "
+                             f"{value!r}", "workers")
+    return int(text)
+
+
+def _epochs(launches) -> list[float]:
+    """The launch epochs [MJD2000 days], each a day of the launch field's range."""
+    from lowthrust_tui.engine.epochs import iso_date, mjd2000
+
+    epochs = []
+    for t in launches:
+        try:
+            epochs.append(mjd2000(t))
+            _LAUNCH.validate(iso_date(math.floor(epochs[-1])))
+        except FieldError as exc:
+            raise LowThrustError(f"{exc.message}, got {exc.value}", "launches") from None
+        except LowThrustError as exc:
+            raise LowThrustError(exc.message, "launches") from None
+    if not epochs:
+        raise LowThrustError("give at least one launch date", "launches")
+    return epochs
+
+
+def make_request(origin: str, target: str, kind: str, c3: Any, launches, T_days, *,
+                 thrust: str = "variable", alpha_w: Any = 5.0, d: Any = 20.0,
+                 workers: Any = None) -> PorkchopRequest:
+    """The request of these values, every one checked before anything is solved (a number
+    may be its text; kind and thrust in any case); a
+    :class:`~lowthrust_tui.errors.LowThrustError` whose ``path`` names the value ("from",
+    "to", "kind", "C3", "launches", "trip times", "thrust", "alpha_w", "d", "workers")
+    otherwise. ``launches``: ISO dates or MJD2000 days; the last arrival must be by
+    2050-12-31 (the ephemeris).
+
+    >>> r = make_request("earth", "mars", "Flyby", "4", ["2028-06-01"], [200, 300],
+    ...                  thrust="constant", workers="1")
+    >>> r.kind, r.c3_km2_s2, r.T_days, r.thrust, r.alpha_w_kg_per_kw, r.workers
+    ('flyby', 4.0, (200.0, 300.0), 'constant', 5.0, 1)
     """
+    from lowthrust_tui.engine.epochs import iso_date
+
     known = {key for _, key in bodies()}
     for name, body in (("from", origin), ("to", target)):
         if body not in known:
             raise LowThrustError(f"no body {body!r}", name)
     if origin == target:
         raise LowThrustError("the target is the departure body", "to")
-    if kind not in KINDS:
-        raise LowThrustError(f"kind must be one of {', '.join(KINDS)}", "kind")
-    c3 = _number(c3_text, C3, "C3")
+    kind = _choice(kind, KINDS, "kind")
+    c3_value = _number(c3, C3, "C3", "km²/s²")
+    epochs = _epochs(launches)
+    days = tuple(_trip(T, "trip times") for T in T_days)
+    if not days:
+        raise LowThrustError("give at least one trip time", "trip times")
+    if len(epochs) * len(days) > MAX_CELLS:
+        raise LowThrustError(f"{len(epochs)} launch dates × {len(days)} trip times = "
+                             f"{len(epochs) * len(days):,} cells; at most {MAX_CELLS}",
+                             "launches")
+    arrival = iso_date(math.floor(max(epochs) + max(days)))
+    if arrival > schema.DATE_RANGE[1]:
+        raise LowThrustError(f"the last arrival, {arrival}, is after {schema.DATE_RANGE[1]} "
+                             "(the end of JPL's approximate planet positions)", "trip times")
+    return PorkchopRequest(
+        origin, target, kind, c3_value, tuple(launches), days,
+        thrust=_choice(thrust, THRUSTS, "thrust"),
+        alpha_w_kg_per_kw=_number(alpha_w, ALPHA_W, "alpha_w", "kg/kW"),
+        d_km_s=_number(d, D, "d", "km/s"), workers=_workers(workers))
+
+
+#: the controls of the app's form that a value of :func:`make_request` comes from
+_CONTROLS = {"launches": "launch step", "trip times": "trip to"}
+
+
+def parse_request(origin: str, target: str, kind: str, c3_text: str, launch_from: str,
+                  launch_to: str, launch_step: str, trip_from: str, trip_to: str,
+                  trip_step: str, *, thrust: str = "variable", alpha_w_text: str = "5",
+                  d_text: str = "20", workers_text: str = "") -> PorkchopRequest:
+    """The grid a form describes (:func:`make_request` of its dates and trip times); a
+    :class:`~lowthrust_tui.errors.LowThrustError` whose ``path`` names the control
+    otherwise. The last launch date and trip time are included when the step lands on them.
+
+    >>> r = parse_request("earth", "mars", "rendezvous", "0", "2028-06-01", "2028-07-01",
+    ...                   "15", "200", "300", "50")
+    >>> r.launches, r.T_days, r.cells, r.thrust
+    (('2028-06-01', '2028-06-16', '2028-07-01'), (200.0, 250.0, 300.0), 9, 'variable')
+    """
     first, last = _date(launch_from, "launch from"), _date(launch_to, "launch to")
     if last < first:
         raise LowThrustError("the last launch date is before the first", "launch to")
     step = _number(launch_step, STEP_DAYS, "launch step")
     n_launch = _count((last - first).days, step, "launch dates", "launch step")
-    T0 = _number(trip_from, TRIP_DAYS, "trip from")
-    T1 = _number(trip_to, TRIP_DAYS, "trip to")
+    T0 = _trip(trip_from, "trip from")
+    T1 = _trip(trip_to, "trip to")
     if T1 < T0:
         raise LowThrustError("the longest trip time is below the shortest", "trip to")
     dT = _number(trip_step, STEP_DAYS, "trip step")
     n_T = _count(T1 - T0, dT, "trip times", "trip step")
-    if n_launch * n_T > MAX_CELLS:
-        raise LowThrustError(f"{n_launch} launch dates × {n_T} trip times = "
-                             f"{n_launch * n_T:,} cells; at most {MAX_CELLS}", "launch step")
     launches = tuple(dict.fromkeys(
         (first + _dt.timedelta(days=round(i * step))).isoformat() for i in range(n_launch)))
-    T_days = tuple(T0 + i * dT for i in range(n_T))
-    arrival = _dt.date.fromisoformat(launches[-1]) + _dt.timedelta(days=T_days[-1])
-    if arrival.isoformat() > schema.DATE_RANGE[1]:
-        raise LowThrustError(f"the last arrival, {arrival.isoformat()}, is after "
-                             f"{schema.DATE_RANGE[1]} (the end of JPL's approximate "
-                             "planet positions)", "trip to")
-    return PorkchopRequest(origin, target, kind, c3, launches, T_days)
+    try:
+        return make_request(origin, target, kind, c3_text, launches,
+                            tuple(T0 + i * dT for i in range(n_T)), thrust=thrust,
+                            alpha_w=alpha_w_text, d=d_text, workers=workers_text)
+    except LowThrustError as exc:
+        raise LowThrustError(exc.message, _CONTROLS.get(exc.path, exc.path)) from None
 
 
 def compute(request: PorkchopRequest, progress=None):
@@ -145,7 +257,8 @@ def compute(request: PorkchopRequest, progress=None):
                                                                          "cells"))
     return porkchop(request.origin, request.target, list(request.launches),
                     list(request.T_days), kind=request.kind, c3=request.c3_km2_s2,
-                    progress=report)
+                    thrust=request.thrust, alpha_w=request.alpha_w_kg_per_kw,
+                    d=request.d_km_s, workers=request.workers, progress=report)
 
 
 def band_of(J: float, J_min: float) -> int | None:
