@@ -7,12 +7,18 @@
                        [--thrust variable|constant] [--workers 2] [--progress]
                        [--csv | --json]
 
+A thin adapter over the porkchop calculator (the app's F9 view's own): the options → a
+:class:`~lowthrust_tui.calculators.porkchop.PorkchopRequest`
+(:func:`~lowthrust_tui.calculators.porkchop.make_request`, the app's checks) →
+:func:`~lowthrust_tui.calculators.porkchop.compute` → text, JSON or CSV.
+
 ``--launch`` takes START:STOP:STEP (dates, STEP in days), a comma list or one date;
-``--days`` START:STOP:STEP, a comma list or one value [days]; at most
-:data:`~lowthrust_tui.commands.dated_cli.MAX_CELLS` cells. Every option is checked before
-any solve (exit 2, one line). The text output is a heat map (a row per launch date, a
-column per trip time, contour bands of J/J_min, the least J marked ◆; in colour on a
-terminal, plain text otherwise) with the best cell's launch, trip time, J, V∞ and
+``--days`` START:STOP:STEP, a comma list or one value [days], each 5-20000 days (the app's
+range: a cell goes into a mission, whose duration is at most 20000 days); at most
+:data:`~lowthrust_tui.calculators.porkchop.MAX_CELLS` cells. Every option is checked before
+any solve (exit 2, one line naming the option). The text output is a heat map (a row per
+launch date, a column per trip time, contour bands of J/J_min, the least J marked ◆; in
+colour on a terminal, plain text otherwise) with the best cell's launch, trip time, J, V∞ and
 revolutions; ``--csv`` one row per cell, ``--json`` the grids.
 """
 
@@ -22,6 +28,8 @@ import argparse
 import json
 import sys
 
+from lowthrust_tui.calculators import porkchop
+from lowthrust_tui.calculators.porkchop import PorkchopRequest
 from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.quantities import csv_rows_text, json_safe
 
@@ -42,7 +50,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                    help="launch dates: START:STOP:STEP (YYYY-MM-DD, STEP in days), a comma "
                    "list, or one date")
     p.add_argument("--days", required=True,
-                   help="trip times [days]: START:STOP:STEP, a comma list, or one value")
+                   help=f"trip times [days], each {porkchop.TRIP_DAYS.minimum:g}-"
+                   f"{porkchop.TRIP_DAYS.maximum:g}: START:STOP:STEP, a comma list, or one "
+                   "value")
     p.add_argument("--kind", default="rendezvous", help="rendezvous or flyby")
     p.add_argument("--c3", default="0", help="launch energy C3 [km²/s²] (default 0)")
     p.add_argument("--thrust", default="variable", help="variable or constant")
@@ -58,49 +68,38 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     return p
 
 
-def validate(args) -> dict:
-    """Every option checked before any solve; the porkchop's arguments."""
-    from .transfer import _ranged, parse_days
+#: the option each value of :func:`lowthrust_tui.calculators.porkchop.make_request` comes from
+_OPTIONS = {"from": "--from", "to": "--to", "kind": "--kind", "C3": "--c3",
+            "launches": "--launch", "trip times": "--days", "thrust": "--thrust",
+            "alpha_w": "--alpha-w", "d": "--d", "workers": "--workers"}
+
+
+def validate(args) -> PorkchopRequest:
+    """Every option checked before any solve (the app's checks:
+    :func:`~lowthrust_tui.calculators.porkchop.make_request`): the porkchop to compute.
+    Raises :class:`UsageError` naming the option."""
+    from .transfer import parse_days
 
     origin = dated_cli.check_body("--from", args.origin)
     target = dated_cli.check_body("--to", args.target)
-    if origin == target:
-        raise UsageError("--to is the departure body")
     launches = dated_cli.parse_launches(args.launch)
     days = parse_days(args.days)
-    if len(launches) * len(days) > dated_cli.MAX_CELLS:
-        raise UsageError(f"{len(launches)} launch dates × {len(days)} trip times = "
-                         f"{len(launches) * len(days)} cells; at most {dated_cli.MAX_CELLS}")
-    kind = str(args.kind).strip().casefold()
-    thrust = str(args.thrust).strip().casefold()
-    if kind not in ("rendezvous", "flyby"):
-        raise UsageError(f"--kind must be rendezvous or flyby, got {args.kind!r}")
-    if thrust not in ("variable", "constant"):
-        raise UsageError(f"--thrust must be variable or constant, got {args.thrust!r}")
-    workers = None
-    if args.workers is not None:
-        if not str(args.workers).strip().isdigit() or not 1 <= int(args.workers) <= 8:
-            raise UsageError(f"--workers must be 1 to 8, got {args.workers!r}")
-        workers = int(args.workers)
-    return {"origin": origin, "target": target, "launches": launches, "T_days": days,
-            "kind": kind, "thrust": thrust, "c3": dated_cli.parse_c3(args.c3),
-            "alpha_w": _ranged("--alpha-w", args.alpha_w,
-                               "powerplant.specific_mass_kg_per_kw"),
-            "d": _ranged("--d", args.d, "thruster.efficiency_parameter_km_s"),
-            "workers": workers}
+    try:
+        return porkchop.make_request(origin, target, args.kind, args.c3, launches, days,
+                                     thrust=args.thrust, alpha_w=args.alpha_w, d=args.d,
+                                     workers=args.workers)
+    except LowThrustError as exc:
+        option = _OPTIONS.get(exc.path, exc.path)
+        raise UsageError(f"{option}: {exc.message}" if option else exc.message) from None
+
+
+def _print_progress(done: int, total: int, unit: str) -> None:
+    print(f"lowthrust porkchop: {done}/{total} {unit}", file=sys.stderr, flush=True)
 
 
 def _compute(args):
-    from lowthrust_tui.engine.porkchop_grid import porkchop
-
-    v = validate(args)
-    progress = None
-    if args.progress:
-        def progress(done, total):
-            print(f"lowthrust porkchop: {done}/{total} cells", file=sys.stderr, flush=True)
-    return porkchop(v["origin"], v["target"], v["launches"], v["T_days"], kind=v["kind"],
-                    c3=v["c3"], thrust=v["thrust"], alpha_w=v["alpha_w"], d=v["d"],
-                    workers=v["workers"], progress=progress)
+    request = validate(args)
+    return porkchop.compute(request, progress=_print_progress if args.progress else None)
 
 
 def _best_line(result) -> str:

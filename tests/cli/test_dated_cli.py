@@ -95,9 +95,9 @@ def test_bodies_lists_planets_and_small_bodies_with_sources(capsys):
     (["porkchop", "--to", "vulcan", "--launch", "2030-01-01", "--days", "200"],
      "unknown body"),
     (["porkchop", "--to", "mars", "--launch", "2060-01-01", "--days", "200"],
-     "outside 1800-2050"),
+     "--launch: out of range: allowed 1800-01-01 to 2050-12-31"),
     (["porkchop", "--to", "mars", "--launch", "2030-01-01", "--days", "200", "--c3", "-1"],
-     "--c3 must be between"),
+     "--c3: out of range: allowed 0 <= value <= 400"),
     (["porkchop", "--to", "earth", "--launch", "2030-01-01", "--days", "200"],
      "the departure body"),
     (["porkchop", "--to", "mars", "--launch", "2000-01-01:2049-01-01:1", "--days", "200"],
@@ -114,3 +114,48 @@ def test_bad_dated_options_are_one_line_exit_2(argv, fragment, capsys):
     code, out, err = run(argv, capsys)
     assert code == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and fragment in err
+
+
+def test_the_command_computes_the_calculators_request(monkeypatch, capsys):
+    """``lowthrust porkchop`` is the app's porkchop: its options make the request
+    ``calculators.porkchop.parse_request`` makes of the same grid, and its cells are
+    ``calculators.porkchop.compute``'s (the dated solver a closed-form stand-in)."""
+    from lowthrust_tui.calculators import porkchop
+    from tests.app import fake_dated
+
+    fake_dated.install(monkeypatch)
+    asked = []
+    compute = porkchop.compute
+    monkeypatch.setattr(porkchop, "compute",
+                        lambda request, progress=None: asked.append(request) or compute(
+                            request, progress))
+    code, out, err = run(["porkchop", "--to", "mars", "--launch", "2028-09-01:2028-10-01:30",
+                          "--days", "240:300:60", "--c3", "4", "--json"], capsys)
+    assert code == 0 and err == ""
+    request = porkchop.parse_request("earth", "mars", "rendezvous", "4", "2028-09-01",
+                                     "2028-10-01", "30", "240", "300", "60")
+    assert asked == [porkchop.make_request(
+        "earth", "mars", "rendezvous", 4.0, [mjd2000(t) for t in request.launches],
+        request.T_days)]
+    result = compute(request)
+    data = json.loads(out)
+    assert data["launches"] == result.launches and data["T_days"] == result.T_days.tolist()
+    assert data["J"] == result.J.tolist() and data["converged"] == result.converged.tolist()
+    assert data["thrust"] == "variable" and data["c3_km2_s2"] == 4.0
+
+
+def test_the_command_refuses_the_trip_times_the_app_refuses(capsys):
+    """A cell goes into the mission (duration at most 20000 days): the command refuses a
+    25000-day trip time as the app's form does, in the same words."""
+    from lowthrust_tui.calculators import porkchop
+    from lowthrust_tui.errors import LowThrustError
+
+    with pytest.raises(LowThrustError) as app:
+        porkchop.parse_request("earth", "mars", "rendezvous", "0", "2000-01-01",
+                               "2000-01-01", "1", "200", "25000", "100")
+    assert app.value.path == "trip to"
+    code, out, err = run(["porkchop", "--to", "mars", "--launch", "2000-01-01", "--days",
+                          "200,25000"], capsys)
+    assert code == 2 and out == ""
+    assert err == f"lowthrust porkchop: --days: {app.value.message}\n"
+    assert "at most 20000 days" in err
