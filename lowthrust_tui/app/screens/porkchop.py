@@ -350,9 +350,10 @@ class PorkchopScreen(ViewScreen):
                                                              progress=message.done)
 
     def job_failed(self, message: JobFailed) -> None:
-        why = "cancelled" if isinstance(message.error, Cancelled) else str(message.error)
+        cancelled = isinstance(message.error, Cancelled)
+        why = "cancelled" if cancelled else str(message.error)
         kept = "; the last map stays." if self._result is not None else "."
-        self.say(f"[b]Porkchop {escape(why)}[/]{kept}", error=why != "cancelled")
+        self.say(f"[b]Porkchop {escape(why)}[/]{kept}", error=not cancelled)
         self.refresh_bindings()
 
     def job_done(self, message: JobDone) -> None:
