@@ -28,12 +28,13 @@ from lowthrust_tui.engine.ranges import (
     EFFICIENCY_PARAMETER_KM_S,
     ORBIT_RADIUS_AU,
     SPECIFIC_MASS_KG_PER_KW,
+    Range,
 )
 from lowthrust_tui.errors import LowThrustError
 from lowthrust_tui.schema import NumberRange
 
-__all__ = ["DAYS", "FIT_PATHS", "MAX_POINTS", "PHASE_DEG", "POINTS", "RADIUS", "SweepRequest",
-           "SweepResult", "J_plot", "check_request", "compute", "clipped",
+__all__ = ["DAYS", "FIT_PATHS", "MAX_POINTS", "NAMES", "PHASE_DEG", "POINTS", "RADIUS",
+           "SweepRequest", "SweepResult", "J_plot", "check_request", "compute", "clipped",
            "computed_values", "days_around", "default_days", "fit_ok", "fit_values",
            "mission_sizing",
            "parse_case", "parse_request", "path_plot", "target_values"]
@@ -48,7 +49,9 @@ MAX_POINTS = 200
 #: a circular target orbit's radius [AU]: the solver's own (engine.ranges)
 RADIUS = NumberRange(ORBIT_RADIUS_AU.minimum, ORBIT_RADIUS_AU.maximum)
 #: a given departure phase, target minus spacecraft [deg]
-PHASE_DEG = NumberRange(-360.0, 360.0)
+PHASE_DEG = Range(-360.0, 360.0, "deg", "departure phase, target minus spacecraft")
+#: what :func:`check_request` calls the request's numbers in a refusal
+NAMES = {"alpha_w": "alpha_w", "d": "d", "phase_deg": "departure phase"}
 #: the mission's heliocentric fit constants (replaced by "use computed")
 FIT_PATHS = tuple(f"heliocentric.{k}" for k in schema.FIT_GROUPS["heliocentric"])
 
@@ -178,14 +181,19 @@ def mission_sizing(values) -> tuple[float, float, str]:
     return alpha_w, d, "the mission's"
 
 
-def check_request(request: SweepRequest) -> SweepRequest:
+def check_request(request: SweepRequest, names: dict[str, str] | None = None
+                  ) -> SweepRequest:
     """The request with its kind and thrust normalised, every value checked against the
     solver's ranges (engine.ranges) before anything is solved; a
-    :class:`~lowthrust_tui.errors.LowThrustError` naming the range otherwise."""
+    :class:`~lowthrust_tui.errors.LowThrustError` naming the range otherwise ("NAME must be
+    between ...", NAME from ``names`` over :data:`NAMES`: the command line's options)."""
     from lowthrust_tui.engine import transfers
 
-    checks = ((SPECIFIC_MASS_KG_PER_KW, request.alpha_w, "alpha_w"),
-              (EFFICIENCY_PARAMETER_KM_S, request.d, "d"))
+    names = {**NAMES, **(names or {})}
+    checks = [(SPECIFIC_MASS_KG_PER_KW, request.alpha_w, names["alpha_w"]),
+              (EFFICIENCY_PARAMETER_KM_S, request.d, names["d"])]
+    if request.phase_deg is not None:
+        checks.append((PHASE_DEG, request.phase_deg, names["phase_deg"]))
     try:
         for body in (request.origin, request.target):
             transfers.resolve_radius_au(body)
@@ -199,8 +207,6 @@ def check_request(request: SweepRequest) -> SweepRequest:
         raise LowThrustError("give at least one trip time")
     if len(days) > MAX_POINTS:
         raise LowThrustError(f"{len(days)} trip times; at most {MAX_POINTS}")
-    if request.phase_deg is not None:
-        _number(request.phase_deg, PHASE_DEG, "departure phase (deg)")
     return SweepRequest(request.origin, request.target, kind, thrust, days,
                         float(request.alpha_w), float(request.d), request.phase_deg)
 

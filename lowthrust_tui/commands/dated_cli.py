@@ -8,14 +8,16 @@ from __future__ import annotations
 
 import math
 
-from lowthrust_tui.calculators.porkchop import BANDS, C3, MAX_CELLS, PALETTE, band_of
+from lowthrust_tui.calculators.porkchop import BANDS, MAX_CELLS, PALETTE, band_of
+from lowthrust_tui.engine.ranges import (
+    EFFICIENCY_PARAMETER_KM_S,
+    LAUNCH_C3_KM2_S2,
+    SPECIFIC_MASS_KG_PER_KW,
+)
 from lowthrust_tui.errors import LowThrustError, UsageError
 
-__all__ = ["BANDS", "C3_RANGE", "MAX_CELLS", "band_of", "check_body", "heat_map",
-           "parse_c3", "parse_launches", "run_dated_transfer"]
-
-#: the launch C3 accepted [km²/s²] (the app's porkchop's: calculators.porkchop.C3)
-C3_RANGE = (C3.minimum, C3.maximum)
+__all__ = ["BANDS", "MAX_CELLS", "band_of", "check_body", "heat_map", "parse_c3",
+           "parse_launches", "run_dated_transfer"]
 
 
 def parse_launches(text: str) -> list[float]:
@@ -59,17 +61,11 @@ def _step(text: str) -> float:
 
 
 def parse_c3(text) -> float:
-    """The launch C3 [km²/s²] in its range, else a UsageError naming it."""
-    from lowthrust_tui.schema import parse_number
+    """The launch C3 [km²/s²] in its range (``engine.ranges.LAUNCH_C3_KM2_S2``), else a
+    UsageError naming it."""
+    from .transfer import ranged
 
-    try:
-        value = parse_number(str(text))
-    except (TypeError, ValueError):
-        raise UsageError(f"--c3 must be a number of km²/s², got {text!r}") from None
-    low, high = C3_RANGE
-    if not (math.isfinite(value) and low <= value <= high):
-        raise UsageError(f"--c3 must be between {low:g} and {high:g} km²/s², got {text!r}")
-    return value
+    return ranged("--c3", str(text), LAUNCH_C3_KM2_S2)
 
 
 def check_body(option: str, text: str) -> str:
@@ -140,7 +136,7 @@ def _legend(J_min: float) -> list[str]:
 def validate_dated_transfer(args) -> dict:
     """``transfer``'s options with ``--launch``: one launch date, dated bodies; every
     option checked before any solve."""
-    from .transfer import _ranged, parse_days
+    from .transfer import parse_days, ranged
 
     if args.phase_deg is not None:
         raise UsageError("--phase-deg has no meaning with --launch: the date fixes the phase")
@@ -163,8 +159,8 @@ def validate_dated_transfer(args) -> dict:
     return {"origin": origin, "target": target, "launch": launches[0],
             "days": parse_days(args.days), "kind": kind, "thrust": thrust,
             "c3": parse_c3(args.c3),
-            "alpha_w": _ranged("--alpha-w", args.alpha_w, "powerplant.specific_mass_kg_per_kw"),
-            "d": _ranged("--d", args.d, "thruster.efficiency_parameter_km_s")}
+            "alpha_w": ranged("--alpha-w", args.alpha_w, SPECIFIC_MASS_KG_PER_KW),
+            "d": ranged("--d", args.d, EFFICIENCY_PARAMETER_KM_S)}
 
 
 _DATED_KEYS = ("T_days", "arrival", "J", "T_powered_days", "v_inf_km_s", "revolutions",

@@ -32,8 +32,8 @@ from lowthrust_tui.calculators.transfer_sweep import MAX_POINTS, SweepRequest
 from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.quantities import csv_rows_text, format_value, json_safe
 
-#: the departure phase [deg] accepted by ``--phase-deg``
-PHASE_RANGE_DEG = (transfer_sweep.PHASE_DEG.minimum, transfer_sweep.PHASE_DEG.maximum)
+#: the options that carry the request's numbers (named in a refusal)
+OPTION_NAMES = {"alpha_w": "--alpha-w", "d": "--d", "phase_deg": "--phase-deg"}
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -85,15 +85,15 @@ def _seconds(text: str) -> float:
 
 
 def _number(name: str, text: str) -> float:
-    from lowthrust_tui.schema import parse_number
+    """The finite number an option's text is (the package's number syntax), else a
+    UsageError naming the option."""
+    from lowthrust_tui.schema import NumberRange
 
     try:
-        value = parse_number(text)
-    except (TypeError, ValueError):
-        raise UsageError(f"{name} must be a number, got {text!r}") from None
-    if not math.isfinite(value):
-        raise UsageError(f"{name} must be finite, got {text!r}")
-    return value
+        return NumberRange().parse(text)
+    except ValueError as exc:
+        words = str(exc).replace("a finite number", "finite")
+        raise UsageError(f"{name} {words}, got {text!r}") from None
 
 
 def parse_days(text: str) -> list[float]:
@@ -136,37 +136,27 @@ def _radius_syntax(option: str, text: str) -> None:
     _number(option, text)
 
 
-def _ranged(name: str, text: str, field_path: str) -> float:
-    """A number inside the schema field's range (the mission file's own), else UsageError."""
-    from lowthrust_tui import schema
-
-    value = _number(name, text)
-    f = schema.FIELDS_BY_PATH[field_path]
-    if not f.minimum <= value <= f.maximum:
-        raise UsageError(f"{name} must be between {f.minimum:g} and {f.maximum:g} {f.unit}, "
-                         f"got {value:g}")
-    return value
+def ranged(name: str, text: str, rng) -> float:
+    """The number an option's text is, inside ``rng`` (an :class:`engine.ranges.Range`),
+    else a UsageError "NAME must be between ...": the options the dated commands share."""
+    try:
+        return rng.check(_number(name, text), name)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
 
 
 def validate(args) -> SweepRequest:
     """Every option of ``transfer`` checked before any solve: the sweep to compute. Raises
-    :class:`UsageError` naming the option, or the calculator's LowThrustError naming the
-    solver's range."""
+    :class:`UsageError` for an option's syntax, the calculator's LowThrustError naming the
+    option and the solver's range otherwise."""
     for option, body in (("--from", args.origin), ("--to", args.target)):
         _radius_syntax(option, body)
     days = parse_days(args.days)
-    phase = None
-    if args.phase_deg is not None:
-        phase = _number("--phase-deg", args.phase_deg)
-        low, high = PHASE_RANGE_DEG
-        if not low <= phase <= high:
-            raise UsageError(f"--phase-deg must be between {low:g} and {high:g} deg, "
-                             f"got {phase:g}")
-    request = SweepRequest(
-        str(args.origin), str(args.target), args.kind, args.thrust, tuple(days),
-        alpha_w=_ranged("--alpha-w", args.alpha_w, "powerplant.specific_mass_kg_per_kw"),
-        d=_ranged("--d", args.d, "thruster.efficiency_parameter_km_s"), phase_deg=phase)
-    return transfer_sweep.check_request(request)
+    phase = None if args.phase_deg is None else _number("--phase-deg", args.phase_deg)
+    request = SweepRequest(str(args.origin), str(args.target), args.kind, args.thrust,
+                           tuple(days), alpha_w=_number("--alpha-w", args.alpha_w),
+                           d=_number("--d", args.d), phase_deg=phase)
+    return transfer_sweep.check_request(request, OPTION_NAMES)
 
 
 def _progress(i: int, n: int) -> None:
