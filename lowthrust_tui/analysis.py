@@ -81,8 +81,17 @@ def _computed_sizing(m: dict) -> dict:
     IV-1's 5 kg/kW and 20 km/s)."""
     if m["heliocentric"]["thrust"] != "constant":
         return {}
-    return {"alpha_w": float(m["powerplant"]["specific_mass_kg_per_kw"]),
-            "d": float(_efficiency_parameter(m))}
+    alpha_w, d = constant_thrust_sizing(m)
+    return {"alpha_w": alpha_w, "d": d}
+
+
+def constant_thrust_sizing(mission: dict) -> tuple[float, float]:
+    """(αw [kg/kW], d [km/s]) a computed constant-thrust transfer of ``mission`` is sized
+    at: the mission's own αw and d, d fitted to its efficiency table where it has one
+    (Section III). The mission's computed curve and the Transfers screen's sweep use it."""
+    m = _merged(mission)
+    return (float(m["powerplant"]["specific_mass_kg_per_kw"]),
+            float(_efficiency_parameter(m)))
 
 
 def _computed_curve(m: dict, lo_fraction: float, planetocentric: bool, progress=None):
@@ -329,9 +338,9 @@ def _computed_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list[s
     if curve.cache_note:
         warnings.append(curve.cache_note)
     if curve.failed:
-        first_T, first_why = curve.failed[0]  # e.g. "no payload at this trip time"
+        first = curve.failed[0]  # e.g. "no payload at this trip time"
         warnings.append(f"computed transfer: no answer at {len(curve.failed)} trip times "
-                        f"(at {first_T:.0f} d: {_short(first_why)}; used "
+                        f"(at {first.T_days:.0f} d: {_short(first.reason)}; used "
                         f"{curve.T_min_days:.0f}-{curve.T_max_days:.0f} d)")
     if m["mission"]["heliocentric"] == "flyby":
         extra["v_inf_km_s"] = float(curve.v_inf(split.T_H_days))
@@ -344,8 +353,9 @@ def _short(reason: str) -> str:
 
 
 def _no_payload(failed) -> bool:
-    """Every failed trip time of a computed curve failed for want of payload."""
-    return bool(failed) and all(str(why).startswith("no payload") for _, why in failed)
+    """Every failed trip time of a computed curve (:class:`~.computed.FailedNode`) failed for
+    want of payload."""
+    return bool(failed) and all(node.no_payload for node in failed)
 
 
 def _payload_limit(m: dict, T: float, shortest: float | None = None) -> str:
@@ -377,7 +387,7 @@ def _edge_words(edge: float, searched: float, curve) -> str:
 
     if edge <= searched * (1 + 1e-9):
         return f"the shortest trip time searched ({searched:.1f} d)"
-    if curve.failed and min(t for t, _ in curve.failed) < edge:
+    if curve.failed and min(node.T_days for node in curve.failed) < edge:
         return (f"the shortest converged computed trip time ({edge:.1f} d; shorter ones "
                 "did not converge)")
     return f"the shortest trip time of the solver's grid ({edge:.1f} d; it takes " \

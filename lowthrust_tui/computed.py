@@ -43,6 +43,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -58,6 +59,7 @@ __all__ = [
     "STALE_TMP_S",
     "ComputedCurve",
     "CurveUnavailable",
+    "FailedNode",
     "solver_days",
     "ALPHA_FACTORS",
     "ALPHA_INTERPOLATION_ERROR",
@@ -84,15 +86,28 @@ READ_TIMEOUT_S = 2.0
 #: a write's temporary file older than this was left by a killed process [s]
 STALE_TMP_S = 3600.0
 #: the layout of a cache entry (an entry of another layout is solved again)
-ENTRY_FORMAT = 2
+ENTRY_FORMAT = 3
 
 _LOCK = threading.Lock()
 _MEMORY: dict[str, dict[int, tuple]] = {}
+#: the paths (r [AU], θ [rad] arrays) of the transfers solved in this process, by case
+#: digest and repr(trip time [days]): a transfer's rows are cached on disk, its path here
+_PATHS: dict[str, dict[str, tuple]] = {}
+
+
+class FailedNode(NamedTuple):
+    """A trip time of a computed curve that has no answer: ``T_days`` [days], the solver's
+    ``reason`` in words, and ``no_payload``, True when it failed only for want of payload
+    (:attr:`~lowthrust_tui.engine.transfers.TransferResult.no_payload`)."""
+
+    T_days: float
+    reason: str
+    no_payload: bool = False
 
 
 class CurveUnavailable(LowThrustError):
     """The computed curve cannot be had (no solver in this build, or no converged point);
-    ``failed`` holds the (T_days, reason) of the trip times that were solved and failed.
+    ``failed`` holds the :class:`FailedNode` of each trip time solved without an answer.
 
     A cancel or a time budget running out while the nodes are solved is the budget's
     :class:`~lowthrust_tui.engine.budget.SolveInterrupted` instead; the nodes solved before
@@ -118,9 +133,10 @@ def cache_dir() -> Path:
 
 
 def clear_memory_cache() -> None:
-    """Forget the in-memory nodes (the disk cache stays)."""
+    """Forget the in-memory nodes and transfer paths (the disk cache stays)."""
     with _LOCK:
         _MEMORY.clear()
+        _PATHS.clear()
 
 
 def grid_nodes(T_lo_days: float, T_hi_days: float, margin: int = MARGIN_NODES) -> np.ndarray:
@@ -152,11 +168,7 @@ def _node_days(k) -> np.ndarray:
 def _solver() -> Callable:
     from lowthrust_tui.engine import transfers
 
-    table = getattr(transfers, "heliocentric_table", None)
-    if table is None:
-        raise CurveUnavailable("computed transfers are not available in this build "
-                               "(engine.transfers.heliocentric_table is missing)")
-    return table
+    return transfers.heliocentric_table
 
 
 @functools.cache
@@ -202,7 +214,7 @@ class ComputedCurve:
         arrival V∞ [km/s].
     T_min_days, T_max_days : float
         The converged span; outside it the curve is NaN.
-    failed : tuple of (T_days, reason)
+    failed : tuple of FailedNode
         Nodes in the requested range that did not converge.
     solved, cached : int
         How many nodes were solved now and how many came from the cache.
@@ -275,14 +287,18 @@ def _number(x) -> bool:
 
 
 def _valid_row(k: int, row) -> bool:
-    """A node as it could have come from the solver: [J, T_HP, V∞, converged, reason] with a
-    converged node's J [m²/s³] and T_HP [days] positive, T_HP within the trip time."""
-    if not (isinstance(row, list) and len(row) == 5 and all(map(_number, row[:3]))
-            and isinstance(row[3], bool) and isinstance(row[4], str) and len(row[4]) < 2000):
+    """A node as it could have come from the solver: [J, T_HP, V∞, converged, reason,
+    no_payload] with a converged node's J [m²/s³] and T_HP [days] positive, T_HP within the
+    trip time (and no_payload False)."""
+    if not (isinstance(row, list) and len(row) == 6 and all(map(_number, row[:3]))
+            and isinstance(row[3], bool) and isinstance(row[4], str) and len(row[4]) < 2000
+            and isinstance(row[5], bool)):
         return False
     J, Tp, vinf, ok = row[:4]
     if not ok:
         return True
+    if row[5]:
+        return False
     return (math.isfinite(J) and J > 0 and math.isfinite(vinf) and vinf >= 0
             and math.isfinite(Tp) and 0 < Tp <= float(_node_days(k)) * (1 + 1e-6))
 
@@ -382,16 +398,26 @@ def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tupl
 
 
 def _row(res) -> tuple:
+    """A node from one transfer: (J [m²/s³], T_HP [days], V∞ [km/s], ok, reason,
+    no_payload)."""
     ok = bool(res.converged) and math.isfinite(res.J) and res.J > 0 and math.isfinite(
         res.T_powered_days)
-    return (float(res.J), float(res.T_powered_days), float(res.v_inf_km_s), ok,
-            "" if ok else str(res.reason or "did not converge"))
+    return _node(res.J, res.T_powered_days, res.v_inf_km_s, ok, res.reason,
+                 getattr(res, "no_payload", False))
+
+
+def _node(J, Tp, vinf, ok: bool, reason, no_payload) -> tuple:
+    return (float(J), float(Tp), float(vinf), ok,
+            "" if ok else str(reason or "did not converge"), bool(no_payload) and not ok)
 
 
 def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
-                 progress: Progress | None = None) -> dict[int, tuple]:
+                 progress: Progress | None = None, spent: set | None = None
+                 ) -> dict[int, tuple]:
     """Solve the grid nodes ``ks``; with ``progress``, report before the first node and
-    after each one, and put each node into ``done`` as it is solved (what a cancel keeps)."""
+    after each one, and put each node into ``done`` as it is solved (what a cancel keeps);
+    the nodes stopped at their time budget go into ``spent`` too (not to be cached)."""
+    spent = set() if spent is None else spent
     table = _solver()
     kwargs = {"thrust": case.thrust}
     params = inspect.signature(table).parameters
@@ -408,6 +434,8 @@ def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
             progress(0, len(ks), what)
 
         def on_result(count, total, res):
+            if float(res.T_days) in index and getattr(res, "timed_out", False):
+                spent.add(index[float(res.T_days)])
             if done is not None and float(res.T_days) in index:
                 done[index[float(res.T_days)]] = _row(res)
             if progress is not None:
@@ -417,22 +445,27 @@ def _solve_nodes(case: _Case, ks: list[int], done: dict | None = None,
         kwargs["on_result"] = on_result
     try:
         res = table(case.origin, case.target, case.kind, T, **kwargs)
-    except (NotImplementedError, ValueError) as exc:  # no such solver / case: say so
+    except ValueError as exc:  # a case the solver refuses: say so
         raise CurveUnavailable(str(exc)) from None
-    except ImportError as exc:  # a solver dependency missing from this installation
-        raise CurveUnavailable(f"{case.thrust}-thrust transfers need the Python package "
-                               f"{exc.name or exc}, which is not installed") from None
     J = np.asarray(res.J, dtype=float).ravel()
     Tp = np.asarray(res.T_powered_days, dtype=float).ravel()
     vinf = np.asarray(res.v_inf_km_s, dtype=float).ravel()
     conv = np.asarray(res.converged, dtype=bool).ravel()
     reasons = list(np.broadcast_to(np.asarray(res.reason, dtype=object), J.shape))
+    no_payload, timed_out = (_flags(res, name, J.shape) for name in ("no_payload", "timed_out"))
     out = {}
     for i, k in enumerate(ks):
         ok = bool(conv[i]) and math.isfinite(J[i]) and J[i] > 0 and math.isfinite(Tp[i])
-        out[int(k)] = (float(J[i]), float(Tp[i]), float(vinf[i]), ok,
-                       "" if ok else str(reasons[i] or "did not converge"))
+        out[int(k)] = _node(J[i], Tp[i], vinf[i], ok, reasons[i], no_payload[i])
+        if timed_out[i]:
+            spent.add(int(k))
     return out
+
+
+def _flags(table, name: str, shape) -> np.ndarray:
+    """A sweep's per-point flag ``name`` (False everywhere for a solver without it)."""
+    flags = getattr(table, name, None)
+    return np.broadcast_to(np.asarray(False if flags is None else flags, dtype=bool), shape)
 
 
 def _norm_body(body) -> str | float:
@@ -444,7 +477,9 @@ def _norm_body(body) -> str | float:
 def _nodes(case: _Case, wanted: list[int], use_disk: bool = True,
            progress: Progress | None = None):
     """The grid nodes ``wanted`` of ``case`` (memory, then disk, else solved and cached):
-    (every node known {k: row}, the ks solved now, a note for the user or "")."""
+    (every node known {k: row}, the ks solved now, a note for the user or ""). A node
+    stopped at its time budget is answered but not cached (solved again next time: on an
+    idle machine it may converge)."""
     fingerprint = _fingerprint()
     digest = case.digest(fingerprint)
     path = _disk_path(case, fingerprint)
@@ -455,20 +490,22 @@ def _nodes(case: _Case, wanted: list[int], use_disk: bool = True,
         nodes.update({k: v for k, v in on_disk.items() if k not in nodes})
     missing = [k for k in wanted if k not in nodes]
     note = ""
+    spent: set[int] = set()
     if missing:
         done: dict[int, tuple] = {}
         try:
-            nodes.update(_solve_nodes(case, missing, done, progress))
+            nodes.update(_solve_nodes(case, missing, done, progress, spent))
         except SolveInterrupted:
             nodes.update(done)  # keep what was solved: the next run starts from there
             raise
         finally:
+            kept = {k: v for k, v in nodes.items() if k not in spent}
             with _LOCK:
-                _MEMORY.setdefault(digest, {}).update(nodes)
+                _MEMORY.setdefault(digest, {}).update(kept)
             if use_disk:
-                note = _write_disk(path, case, fingerprint, nodes)
-    with _LOCK:
-        _MEMORY.setdefault(digest, {}).update(nodes)
+                note = _write_disk(path, case, fingerprint, kept)
+    with _LOCK:  # the nodes read from disk, for the next call
+        _MEMORY.setdefault(digest, {}).update({k: v for k, v in nodes.items() if k not in spent})
     return nodes, missing, note
 
 
@@ -505,7 +542,7 @@ def computed_curve(origin, target, kind: str, T_lo_days: float, T_hi_days: float
     cached = len(wanted) - len(missing)
     rows = [(k, *nodes[k]) for k in wanted]
     good = [r for r in rows if r[4]]
-    failed = tuple((float(_node_days(r[0])), r[5]) for r in rows if not r[4])
+    failed = tuple(FailedNode(float(_node_days(r[0])), r[5], r[6]) for r in rows if not r[4])
     if len(good) < 2:
         why = failed[0][1] if failed else "no trip times"
         raise CurveUnavailable(
@@ -813,13 +850,18 @@ def _solve_transfers(origin, target, kind, days: list[float], thrust: str, alpha
 def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
                   alpha_w: float = 5.0, d: float = 20.0, phase_deg: float | None = None,
                   progress: Callable[[int, int], None] | None = None,
-                  use_disk: bool = True) -> list[dict]:
-    """One row per trip time [days] of ``lowthrust transfer`` (keys :data:`TRANSFER_ROW_KEYS`:
-    J [m²/s³], powered time [days], V∞ [km/s], phase and transfer angle [deg], miss [km,
-    m/s], converged, reason, and for constant thrust C [km/s] and μ_w), each solved once:
-    cached on disk as a mission's curve is (``transfer-<digest>.json``, the same checks),
-    keyed by the case, the phase and the program fingerprint. Only the trip times not in the
-    cache are solved (a free-phase sweep continues from one to the next).
+                  use_disk: bool = True, paths: bool = False) -> list[dict]:
+    """One row per trip time [days] of a computed transfer sweep (keys
+    :data:`TRANSFER_ROW_KEYS`: J [m²/s³], powered time [days], V∞ [km/s], phase and transfer
+    angle [deg], miss [km, m/s], converged, reason, and for constant thrust C [km/s] and
+    μ_w), each solved once: cached on disk as a mission's curve is
+    (``transfer-<digest>.json``, the same checks), keyed by the case, the phase and the
+    program fingerprint. Only the trip times not in the cache are solved (a free-phase sweep
+    continues from one to the next).
+
+    ``paths=True`` adds ``path``, the transfer's (r [AU], θ [rad]) arrays (None for one
+    that did not converge): paths are kept in memory only, so a converged trip time whose
+    path this process has not seen is solved again.
     ``progress(i, n)`` after each trip time, cached ones first; it may raise to stop, and
     so may :func:`check_budget` (the rows solved by then are kept)."""
     key = _transfer_key(origin, target, kind, thrust, alpha_w, d, phase_deg)
@@ -828,17 +870,33 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
                                        sort_keys=True).encode()).hexdigest()[:24]
     path = cache_dir() / f"transfer-{digest}.json"
     rows = _read_transfers(path, key, fingerprint) if use_disk else {}
+    with _LOCK:
+        seen = _PATHS.setdefault(digest, {})
+
+    def have(T: float) -> bool:
+        row = rows.get(repr(T))
+        return row is not None and (not paths or not row["converged"] or repr(T) in seen)
+
     wanted = [float(T) for T in days]
-    missing = sorted({T for T in wanted if repr(T) not in rows})
-    done = len(set(wanted)) - len(missing)
+    missing = sorted({T for T in wanted if not have(T)})
     total = len(set(wanted))
+    done = total - len(missing)
     for i in range(done):
         if progress is not None:
             progress(i + 1, total)
 
+    spent: set[str] = set()  # stopped at their time budget: answered, not cached
+
     def on_result(T: float, res) -> None:
         nonlocal done
         rows[repr(float(T))] = _transfer_row(res)
+        if getattr(res, "timed_out", False):
+            spent.add(repr(float(T)))
+        r_au, theta = getattr(res, "r_au", None), getattr(res, "theta_rad", None)
+        if res.converged and np.size(r_au) and np.size(theta):
+            with _LOCK:
+                seen[repr(float(T))] = (np.asarray(r_au, dtype=float),
+                                        np.asarray(theta, dtype=float))
         done += 1
         if progress is not None:
             progress(done, total)
@@ -850,5 +908,10 @@ def transfer_rows(origin, target, kind: str, days, *, thrust: str = "variable",
                              on_result)
     finally:
         if use_disk and missing:
-            _write_transfers(path, key, fingerprint, rows)
-    return [dict(rows[repr(T)]) for T in wanted]
+            _write_transfers(path, key, fingerprint,
+                             {k: v for k, v in rows.items() if k not in spent})
+    out = [dict(rows[repr(T)]) for T in wanted]
+    if paths:
+        for T, row in zip(wanted, out, strict=True):
+            row["path"] = seen.get(repr(T)) if row["converged"] else None
+    return out

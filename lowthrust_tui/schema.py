@@ -348,7 +348,7 @@ FIELDS: tuple[Field, ...] = (
                "orbit of radius target_radius_au). Table IV-1 covers Mercury, Jupiter, "
                "Saturn and Uranus (flyby); other targets are computed. Small bodies (Ceres "
                "... 9P/Tempel 1) and 'elements' ([target_elements]) need a launch date.",
-          reference="Table IV-1, issues 9 and 18"),
+          reference="Table IV-1; computed transfers; docs/dated.md"),
     Field("mission", "target_radius_au", "Target orbit radius", symbol="r_T", unit="AU",
           minimum=ranges.ORBIT_RADIUS_AU.minimum, maximum=ranges.ORBIT_RADIUS_AU.maximum,
           help="Radius of the circular heliocentric orbit to reach (target = 'orbit'), e.g. "
@@ -372,7 +372,7 @@ FIELDS: tuple[Field, ...] = (
           help="spiral: electric spiral from the parking orbit; escape: high-thrust escape.",
           reference="Sec. V"),
     Field("departure", "c3_km2_s2", "Launch energy", symbol="C₃", unit="km²/s²",
-          minimum=0.0, maximum=400.0,
+          minimum=ranges.LAUNCH_C3_KM2_S2.minimum, maximum=ranges.LAUNCH_C3_KM2_S2.maximum,
           help="C3 = V∞² the launch vehicle gives (mode = 'launch'); its direction is "
                "optimised. 0 to 400 km²/s² (20 km/s; a Falcon Heavy gives ~10-100).",
           reference="docs/dated.md"),

@@ -14,7 +14,7 @@ façade (``engine.transfers``) import it; it imports no solver.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -64,6 +64,13 @@ class TransferResult(EngineResult):
         True only when the solver converged *and* the re-integration hits the target.
     reason : str
         Empty when converged; otherwise what went wrong, in words.
+    no_payload : bool
+        True when the transfer failed only for want of payload: at the αw [kg/kW] and d
+        [km/s] it was sized at, the powerplant outweighs what is left (constant thrust);
+        what a caller tests instead of reading ``reason``.
+    timed_out : bool
+        True when the solve was stopped at its own time budget (``budget_s``): an answer
+        that depends on the machine's load, which a cache must not keep.
     kind : str
         "rendezvous" or "flyby".
     thrust : str
@@ -98,6 +105,8 @@ class TransferResult(EngineResult):
     n_coasts: int = 0
     C_km_s: float = float("nan")
     mu_w: float = float("nan")
+    no_payload: bool = False
+    timed_out: bool = False
     t_days: np.ndarray = history_field()
     r_au: np.ndarray = history_field()
     theta_rad: np.ndarray = history_field()
@@ -283,6 +292,9 @@ class TransferTable(EngineResult):
     converged : numpy bool array
     reason : tuple of str
         Per point ('' when converged).
+    no_payload, timed_out : numpy bool arrays
+        Per point: failed only for want of payload, stopped at its time budget
+        (:attr:`TransferResult.no_payload`, :attr:`TransferResult.timed_out`).
     results : tuple of TransferResult
         The full results (histories included).
     fit : PowerLawFit
@@ -307,6 +319,8 @@ class TransferTable(EngineResult):
     reason: tuple
     results: tuple = field(repr=False)
     fit: PowerLawFit = None
+    no_payload: np.ndarray = None
+    timed_out: np.ndarray = None
 
     def toml(self) -> str:
         """The fit's ``[heliocentric]`` block, with the case named in a comment."""
@@ -329,20 +343,22 @@ class TransferTable(EngineResult):
 
 def failed_result(r0_au, r1_au, T_days, kind, thrust, reason, **extra) -> TransferResult:
     """A transfer that has no answer: NaN everywhere, ``converged`` False and the
-    ``reason`` in words (``extra``: the miss_km and miss_m_s measured, if any)."""
+    ``reason`` in words (``extra``: the miss_km and miss_m_s measured, if any, and
+    ``no_payload=True`` for a transfer that carries no payload)."""
     nan = float("nan")
     return TransferResult(J=nan, T_days=T_days, T_powered_days=nan, phase_deg=nan,
                           transfer_angle_deg=nan, v_inf_km_s=nan,
                           miss_km=extra.get("miss_km", nan), miss_m_s=extra.get("miss_m_s", nan),
                           converged=False, reason=reason, kind=kind, thrust=thrust,
-                          r0_au=r0_au, r1_au=r1_au, n_burns=0, n_coasts=0)
+                          r0_au=r0_au, r1_au=r1_au, n_burns=0, n_coasts=0,
+                          no_payload=bool(extra.get("no_payload", False)))
 
 
 def within_budget(seconds, solve, failed):
     """``solve()`` with a time budget of ``seconds`` [s] of its own (None: the caller's
     only). When that budget runs out the answer is ``failed(reason)``, the reason being
-    "stopped at its time budget of N s", instead of the exception; a cancel, or the caller's
-    own budget running out, propagates (the caller stops its work)."""
+    "stopped at its time budget of N s" and ``timed_out`` True, instead of the exception; a
+    cancel, or the caller's own budget running out, propagates (the caller stops its work)."""
     if seconds is None:
         return solve()
     outer = current_budget()
@@ -352,4 +368,4 @@ def within_budget(seconds, solve, failed):
     except BudgetExceeded as exc:
         if outer is not None and outer.remaining_s() <= 0:
             raise
-        return failed(str(exc))
+        return replace(failed(str(exc)), timed_out=True)
