@@ -1096,9 +1096,11 @@ def _flown_effect(m: dict, path: str) -> str:
         return ""
     head = f"has no effect: the mission is flown with real thrusters (thruster.model = " \
            f"{model!r}): "
+    section, key = path.split(".", 1)
+    if section == "target_elements" and m["mission"].get("target") == "elements":
+        return ""  # the flown path has no element targets (its inner-orbit check reads them)
     if path in _NOT_FLOWN:
         return head + _NOT_FLOWN[path]
-    section, key = path.split(".", 1)
     if section != "thruster" or key not in _CUSTOM_FIT_KEYS + _CUSTOM_TABLE_KEYS:
         return ""
     if model != "custom":
