@@ -1161,10 +1161,10 @@ def inert_fields(mission: dict, partial: bool = False) -> dict[str, str]:
     (:func:`field_effect`); with ``partial``, also those that change only some variations
     ("has no effect on variations B-D: ...")."""
     out = {}
+    flown = solar_mission.uses_thrusters(_merged(mission))  # no variations: all or nothing
     for f in FILE_FIELDS:
         why = field_effect(mission, f.path)
-        # those of _ONLY_A change variation A (unless nothing is sized by the handbook)
-        if why and (partial or f.path not in _ONLY_A or why.startswith("has no effect:")):
+        if why and (partial or flown or f.path not in _ONLY_A):  # those change variation A
             out[f.path] = why
     return out
 
