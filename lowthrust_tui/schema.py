@@ -374,12 +374,14 @@ FIELDS: tuple[Field, ...] = (
     Field("departure", "c3_km2_s2", "Launch energy", symbol="C₃", unit="km²/s²",
           minimum=ranges.LAUNCH_C3_KM2_S2.minimum, maximum=ranges.LAUNCH_C3_KM2_S2.maximum,
           help="C3 = V∞² the launch vehicle gives (mode = 'launch'); its direction is "
-               "optimised. 0 to 400 km²/s² (20 km/s; a Falcon Heavy gives ~10-100).",
+               "optimised. 0 to 225 km²/s² (V∞ = 15 km/s; New Horizons: 158).",
           reference="docs/dated.md"),
     Field("departure", "planet", "Departure planet", kind="choice", default="earth",
           choices=SPIRAL_PLANETS, help="Planet the spiral leaves.", reference="Table IV-3"),
     Field("departure", "parking_radius", "Departure parking radius", symbol="r_p",
-          unit="planet radii", default=1.05, minimum=1.0, maximum=100.0,
+          unit="planet radii", default=1.05,
+          minimum=ranges.PARKING_RADIUS_PLANET_RADII.minimum,
+          maximum=ranges.PARKING_RADIUS_PLANET_RADII.maximum,
           help="Circular parking-orbit radius in planet radii: from the surface (1) to 100 "
                "(beyond the Moon's orbit, 60 Earth radii).", reference="Table IV-3"),
     Field("departure", "J_ref", "Departure reference J", symbol="Ĵ_D", unit="m²/s³",
@@ -397,7 +399,9 @@ FIELDS: tuple[Field, ...] = (
                "high-thrust capture from escape (parabolic) conditions.",
           reference="Sec. V"),
     Field("arrival", "parking_radius", "Arrival parking radius", symbol="r_p",
-          unit="planet radii", default=1.05, minimum=1.0, maximum=100.0,
+          unit="planet radii", default=1.05,
+          minimum=ranges.PARKING_RADIUS_PLANET_RADII.minimum,
+          maximum=ranges.PARKING_RADIUS_PLANET_RADII.maximum,
           help="Circular parking-orbit radius at the target, in planet radii (orbit "
                "transfer: the final orbit of the departure planet).",
           reference="Table IV-3"),
@@ -565,8 +569,8 @@ CALCULATOR_FIELDS: tuple[Field, ...] = (
           default=128.9, minimum=0.0, maximum=360.0,
           help="Velocity heading from the outward radial at capture (above 180: "
                "retrograde, the mirror image).", reference="Auelmann & Lane Sec. 4"),
-    Field("capture_guidance", "K1", "Gain", symbol="K₁", default=30.0, minimum=0.0,
-          maximum=1e4,
+    Field("capture_guidance", "K1", "Gain", symbol="K₁", default=30.0,
+          minimum=ranges.CAPTURE_GAIN_K1.minimum, maximum=ranges.CAPTURE_GAIN_K1.maximum,
           help="Gain coefficient of the steering law; 0 is negative-tangential thrust.",
           reference="Auelmann & Lane Eq. 4-14"),
     Field("capture_guidance", "gain", "Gain law", kind="choice", default="linear",
@@ -601,7 +605,8 @@ TARGET_ELEMENT_FIELDS: tuple[Field, ...] = (
 #: below (the sizing form, the defaults of every mission).
 SOLAR_FIELDS: tuple[Field, ...] = (
     Field("departure", "v_inf_km_s", "Launch excess speed", symbol="V∞₀", unit="km/s",
-          default=0.0, minimum=0.0, maximum=15.0,
+          default=0.0, minimum=ranges.LAUNCH_V_INF_KM_S.minimum,
+          maximum=ranges.LAUNCH_V_INF_KM_S.maximum,
           help="Real thrusters without a departure spiral: the launch vehicle's hyperbolic "
                "excess speed, along the departure planet's motion (C3 = V∞²). 0 to 15 km/s.",
           reference="docs/solar-electric.md"),

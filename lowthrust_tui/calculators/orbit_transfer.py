@@ -10,6 +10,7 @@ import numpy as np
 
 from lowthrust_tui.calculators.base import CalcResult, Heading, Param, Quantity, planet_choices
 from lowthrust_tui.engine import orbit_transfer, zero_payload_limit
+from lowthrust_tui.engine.ranges import EFFICIENCY_PARAMETER_KM_S, SPECIFIC_MASS_KG_PER_KW
 
 __all__ = ["COLUMNS", "PARAMS", "QUANTITIES", "SOURCE", "compute"]
 
@@ -26,10 +27,12 @@ PARAMS = (
           maximum=20000.0, help="Powered time of the transfer."),
     Param("C", "C", "Exhaust velocity", "km/s", 40.0, minimum=0.0, min_exclusive=True,
           maximum=1000.0, help="Thruster exhaust velocity."),
-    Param("d", "d", "Efficiency param.", "km/s", 20.0, minimum=0.0, maximum=500.0,
+    Param("d", "d", "Efficiency param.", "km/s", 20.0,
+          minimum=EFFICIENCY_PARAMETER_KM_S.minimum, maximum=EFFICIENCY_PARAMETER_KM_S.maximum,
           help="η = 1/(1 + (d/C)²), enters the zero-payload limit."),
-    Param("alpha_w", "α_w", "Powerplant α_w", "kg/kW", 15.0, minimum=0.0,
-          min_exclusive=True, maximum=1000.0, optional=True,
+    Param("alpha_w", "α_w", "Powerplant α_w", "kg/kW", 15.0,
+          minimum=SPECIFIC_MASS_KG_PER_KW.minimum, maximum=SPECIFIC_MASS_KG_PER_KW.maximum,
+          optional=True,
           help="For the least thrusting time at zero payload (blank: skip)."),
 )
 

@@ -20,6 +20,7 @@ from lowthrust_tui.engine import (
     spiral_melbourne,
     spiral_requirement,
 )
+from lowthrust_tui.engine.ranges import EFFICIENCY_PARAMETER_KM_S, PARKING_RADIUS_PLANET_RADII
 
 __all__ = ["COLUMNS", "PARAMS", "QUANTITIES", "SOURCE", "compute"]
 
@@ -27,13 +28,15 @@ PARAMS = (
     Param("planet", "", "Planet", choices=planet_choices(), default="earth",
           help="Planet the spiral leaves (or is captured at); constants from the planet "
                "table."),
-    Param("r_p", "r_p", "Parking radius", "radii", 1.05, minimum=1.0, maximum=1000.0,
-          help="Circular parking-orbit radius."),
+    Param("r_p", "r_p", "Parking radius", "radii", 1.05,
+          minimum=PARKING_RADIUS_PLANET_RADII.minimum,
+          maximum=PARKING_RADIUS_PLANET_RADII.maximum, help="Circular parking-orbit radius."),
     Param("T", "T", "Thrusting time", "days", 30.0, minimum=0.0, min_exclusive=True,
           maximum=20000.0, help="Powered time of the spiral phase."),
     Param("C", "C", "Exhaust velocity", "km/s", 50.0, minimum=0.0, min_exclusive=True,
           maximum=1000.0, help="Thruster exhaust velocity."),
-    Param("d", "d", "Efficiency param.", "km/s", 20.0, minimum=0.0, maximum=500.0,
+    Param("d", "d", "Efficiency param.", "km/s", 20.0,
+          minimum=EFFICIENCY_PARAMETER_KM_S.minimum, maximum=EFFICIENCY_PARAMETER_KM_S.maximum,
           help="η = 1/(1 + (d/C)²); 0 is a perfect thruster."),
     Param("steering", "ζ", "B-R steering",
           choices=tuple((k, k) for k in STEERING_ZETA), default="optimal",

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from lowthrust_tui.calculators.base import CalcResult, Heading, Param, Quantity, planet_choices
+from lowthrust_tui.engine.ranges import CAPTURE_GAIN_K1
 
 __all__ = ["COLUMNS", "PARAMS", "PLOTS", "QUANTITIES", "SOURCE", "compute"]
 
@@ -32,8 +33,8 @@ PARAMS = (  # defaults: the engine's, the report's case
     Param("alpha", "α", "Thrust/Sun gravity", "f/g☉", 0.225, 0.0, 10.0,
           min_exclusive=True, help="Thrust acceleration over the Sun's gravity at the "
                                    "planet's distance."),
-    Param("K1", "K₁", "Guidance gain", "", 30.0, 0.0, 1000.0, min_exclusive=True,
-          help="Gain of the capture guidance law (4-14)."),
+    Param("K1", "K₁", "Guidance gain", "", 30.0, CAPTURE_GAIN_K1.minimum,
+          CAPTURE_GAIN_K1.maximum, help="Gain of the capture guidance law (4-14)."),
     Param("eta_guidance", "η_g", "Guidance start", "r_i", 0.012, 0.0, 1.0,
           min_exclusive=True, help="Distance from the planet where thrust turns against "
                                    "the velocity."),

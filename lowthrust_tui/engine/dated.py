@@ -38,7 +38,12 @@ from .constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
 from .ephemeris import body_state, resolve_body
 from .epochs import EpochError, iso_date, mjd2000
 from .power import resolve_power
-from .ranges import LAUNCH_C3_KM2_S2, TRIP_TIME_DAYS
+from .ranges import (
+    EFFICIENCY_PARAMETER_KM_S,
+    LAUNCH_C3_KM2_S2,
+    SPECIFIC_MASS_KG_PER_KW,
+    TRIP_TIME_DAYS,
+)
 
 __all__ = ["DatedTransferResult", "dated_transfer", "DATED_KINDS"]
 
@@ -673,7 +678,8 @@ def dated_transfer(origin, target, launch, T_days, *, c3=0.0, kind="rendezvous",
     T_days : float
         Trip time [days] (5-40000); arrival = launch + T.
     c3 : float
-        Launch energy C3 = V∞² [km²/s²] (0-400); its direction is optimised.
+        Launch energy C3 = V∞² [km²/s²] (0-225, ``ranges.LAUNCH_C3_KM2_S2``); its direction
+        is optimised.
     kind : {"rendezvous", "flyby"}
         Match the target's position and velocity, or its position (arrival V∞ reported).
     thrust : {"variable", "constant"}
@@ -723,13 +729,14 @@ def _check_thrust(thrust, power, alpha_w, d) -> str:
         if resolve_power(power) is not None:
             raise EpochError("a power weight is for variable thrust; constant thrust is "
                              "sized at constant power", "power")
-        for name, value, low, high in (("alpha_w", alpha_w, 0.1, 1000.0), ("d", d, 0.0, 200.0)):
+        for name, value, rng in (("alpha_w", alpha_w, SPECIFIC_MASS_KG_PER_KW),
+                                 ("d", d, EFFICIENCY_PARAMETER_KM_S)):
             try:
                 number = float(value)
             except (TypeError, ValueError):
                 raise EpochError(f"must be a number, got {value!r}", name) from None
-            if not (math.isfinite(number) and low <= number <= high):
-                raise EpochError(f"must be between {low:g} and {high:g}, got {value!r}", name)
+            if not rng.contains(number):
+                raise EpochError(f"must be {rng.text()}, got {value!r}", name)
     return t
 
 

@@ -43,6 +43,7 @@ import numpy as np
 
 from .budget import check_budget
 from .constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
+from .ranges import LAUNCH_V_INF_KM_S
 from .transfers import TransferResult
 
 __all__ = ["SolarTransferResult", "solar_J_transfer", "solar_J_direct", "POWER_MODES"]
@@ -353,9 +354,7 @@ def _check_v_inf(v_inf_km_s) -> float:
         v = float(v_inf_km_s)
     except (TypeError, ValueError):
         raise ValueError(f"v_inf_km_s must be a number of km/s, got {v_inf_km_s!r}") from None
-    if not (math.isfinite(v) and 0.0 <= v <= 15.0):
-        raise ValueError(f"v_inf_km_s must be between 0 and 15 km/s, got {v:g}")
-    return v
+    return LAUNCH_V_INF_KM_S.check(v, "v_inf_km_s")
 
 
 def _failed(common: dict, reason: str) -> SolarTransferResult:

@@ -44,6 +44,7 @@ import numpy as np
 from ._common import EngineResult, history_field
 from .constants import AU_KM
 from .planets import get_planet
+from .ranges import CAPTURE_GAIN_K1
 
 __all__ = ["TransitionArrival", "transition_arrival", "jacobi_energy", "capture_steering"]
 
@@ -217,7 +218,8 @@ def transition_arrival(
     alpha : float
         Thrust acceleration over the Sun's gravity at the planet, f/(n^2 r_i) [-]
         (the report's case: 0.225).
-    K1, gain : capture guidance gain and law (Eqs. 4-9 ... 4-14; the report: K1 = 30, linear).
+    K1, gain : capture guidance gain (0-1000, ``ranges.CAPTURE_GAIN_K1``) and law (Eqs. 4-9
+        ... 4-14; the report: K1 = 30, linear).
     eta_guidance : float
         Along-track distance at which the terminal guidance starts [r_i] (the report: 0.012).
     tau_approach : float
@@ -241,9 +243,10 @@ def transition_arrival(
     m = float(body.mass_ratio)
     alpha, K1, alpha_final = float(alpha), float(K1), float(alpha_final)
     if not (alpha > 0 and math.isfinite(alpha) and 0 < alpha_final < 1 and tau_approach > 0
-            and eta_guidance > 0 and math.isfinite(K1)):
+            and eta_guidance > 0):
         raise ValueError("alpha, tau_approach and eta_guidance must be positive and "
                          "0 < alpha_final < 1")
+    CAPTURE_GAIN_K1.check(K1, "K1")
     run = _Run(body=body, m=m, alpha=alpha, K1=K1, gain=gain, alpha_final=alpha_final,
                tau_approach=float(tau_approach), n_points=int(n_points),
                r_i_km=body.distance_au * AU_KM)
