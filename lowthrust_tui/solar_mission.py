@@ -241,7 +241,7 @@ def _legs(m: dict, model, power, warnings: list[str]):
     """(departure spiral or None, heliocentric transfer, capture spiral or None, T_D, T_C):
     the capture spiral's time depends on the mass that arrives, so the split is iterated
     (the heliocentric time is what the spirals leave of the mission's)."""
-    from .engine.solar_power import DAYS_PER_YEAR
+    from .engine.constants import DAYS_PER_YEAR
 
     T = float(m["mission"]["duration_days"])
     m0 = float(m["vehicle"]["gross_mass_kg"])

@@ -132,14 +132,14 @@ def parse_request(origin, target, radius_text, kind, thrust, lo_text, hi_text, n
 def default_days(target: str) -> tuple[float, float]:
     """Table IV-1's trip-time range [days] where it has the target, else 0.6-2 Hohmann
     times (a planet of the table, else a 2.8 AU orbit)."""
-    from lowthrust_tui.engine import PLANETS, heliocentric_fits
+    from lowthrust_tui.engine import DAYS_PER_YEAR, PLANETS, heliocentric_fits
 
     for kind in ("rendezvous", "flyby"):
         fit = heliocentric_fits()[kind].get(target)
         if fit:
             return fit["T_min"], fit["T_max"]
     r = PLANETS[target].distance_au if target in PLANETS else 2.8
-    hohmann = 365.25 * 0.5 * ((1.0 + r) / 2.0) ** 1.5
+    hohmann = DAYS_PER_YEAR * 0.5 * ((1.0 + r) / 2.0) ** 1.5
     return clipped(round(0.6 * hohmann, -1), round(2.0 * hohmann, -1))
 
 

@@ -8,6 +8,8 @@ Physical constants (SI-derived, the handbook's units at the interface):
 - ``MU_SUN_KM3_S2``: the Sun's gravitational parameter GM_sun [km³/s²] (DE440; the planet
   table ``data/planets.csv`` carries the same value to more digits, a test compares them).
 - ``SECONDS_PER_DAY``: 86 400 s (the handbook's day).
+- ``DAYS_PER_YEAR``: the Julian year, 365.25 days (the solar arrays' decay laws: EMTG divides
+  by 365.25 × 86 400 s, GMAT by its DAYS_PER_YEAR, 365.25; a Hohmann time in years).
 - ``STANDARD_GRAVITY_M_S2``: g0 = 9.806 65 m/s² (exact), for the specific impulse C/g0.
 
 The handbook's unit factors (Section II):
@@ -23,6 +25,13 @@ Canonical units of the heliocentric transfer solvers (``engine.transfers``): dis
 - ``AU_M_S2``: the acceleration unit μ_sun/AU² [m/s²] (5.93 mm/s²);
 - ``JU_M2_S3``: the J unit (μ_sun/AU²)² × TU [m²/s³] (176.63 m²/s³).
 
+What every heliocentric transfer solver (``engine.transfers``, ``dated``, ``solar_transfers``,
+``thruster_transfers``) accepts as a hit when it re-integrates its answer forward:
+
+- ``MISS_KM_PER_AU``: the arrival position within 1000 km per AU of the target's distance
+  from the Sun (at least 1000 km);
+- ``MISS_M_S``: the arrival velocity within 1 m/s (a rendezvous).
+
 >>> round(TU_DAYS, 4), round(VU_KM_S, 4), round(JU_M2_S3, 2)
 (58.1324, 29.7847, 176.63)
 >>> JT_TO_KM2_S2 == SECONDS_PER_DAY / 1e6
@@ -33,9 +42,9 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["AU_KM", "MU_SUN_KM3_S2", "SECONDS_PER_DAY", "STANDARD_GRAVITY_M_S2",
-           "JT_TO_KM2_S2", "GAMMA2_PER_ALPHA_J", "DU_KM", "TU_S", "TU_DAYS", "VU_KM_S",
-           "VU_M_S", "AU_M_S2", "JU_M2_S3"]
+__all__ = ["AU_KM", "MU_SUN_KM3_S2", "SECONDS_PER_DAY", "DAYS_PER_YEAR",
+           "STANDARD_GRAVITY_M_S2", "JT_TO_KM2_S2", "GAMMA2_PER_ALPHA_J", "DU_KM", "TU_S",
+           "TU_DAYS", "VU_KM_S", "VU_M_S", "AU_M_S2", "JU_M2_S3", "MISS_KM_PER_AU", "MISS_M_S"]
 
 #: Astronomical unit [km] (IAU 2012, exact).
 AU_KM = 149_597_870.7
@@ -43,6 +52,8 @@ AU_KM = 149_597_870.7
 MU_SUN_KM3_S2 = 1.32712440041e11
 #: Seconds in a day [s].
 SECONDS_PER_DAY = 86_400.0
+#: The Julian year [days].
+DAYS_PER_YEAR = 365.25
 #: Standard gravity g0 [m/s²] (exact): specific impulse Isp = C/g0.
 STANDARD_GRAVITY_M_S2 = 9.80665
 
@@ -65,3 +76,9 @@ VU_M_S = VU_KM_S * 1e3
 AU_M_S2 = MU_SUN_KM3_S2 / AU_KM**2 * 1e3
 #: Canonical J: (μ_sun/AU²)² × TU [m²/s³].
 JU_M2_S3 = AU_M_S2**2 * TU_S
+
+#: A transfer's forward re-integration hits when it arrives within this [km] per AU of the
+#: target's distance from the Sun (counted as at least 1 AU) ...
+MISS_KM_PER_AU = 1000.0
+#: ... and, for a rendezvous, within this of the target's velocity [m/s].
+MISS_M_S = 1.0

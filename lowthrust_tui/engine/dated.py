@@ -34,7 +34,7 @@ import numpy as np
 
 from ._common import EngineResult, history_field
 from .budget import check_budget
-from .constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
+from .constants import AU_KM, AU_M_S2, JU_M2_S3, MISS_KM_PER_AU, MISS_M_S, TU_DAYS, VU_KM_S
 from .ephemeris import body_state, resolve_body
 from .epochs import EpochError, iso_date, mjd2000
 from .power import resolve_power
@@ -48,9 +48,6 @@ from .ranges import (
 __all__ = ["DatedTransferResult", "dated_transfer", "DATED_KINDS"]
 
 DATED_KINDS = ("rendezvous", "flyby")
-#: Forward-integration miss accepted as a hit: [km] per AU of arrival distance, [m/s].
-MISS_KM_PER_AU = 1000.0
-MISS_M_S = 1.0
 #: Initial collocation nodes per radian of the winding (solve_bvp refines where needed).
 NODES_PER_RAD = 4
 #: solve_bvp tolerance of the scan (J only) and of the final answer.

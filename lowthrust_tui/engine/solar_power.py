@@ -42,7 +42,7 @@ import numpy as np
 from ._common import plain
 
 __all__ = [
-    "SOLAR_COEFFICIENTS_GMAT_EMTG", "DECAY_LAWS", "POWER_KINDS", "DAYS_PER_YEAR",
+    "SOLAR_COEFFICIENTS_GMAT_EMTG", "DECAY_LAWS", "POWER_KINDS",
     "solar_power_fraction", "solar_power_fraction_derivative", "bus_power_kw",
     "power_decay_factor", "PowerSystem",
 ]
@@ -52,9 +52,6 @@ __all__ = [
 SOLAR_COEFFICIENTS_GMAT_EMTG = (1.32077, -0.10848, -0.11665, 0.10843, -0.01279)
 DECAY_LAWS = ("exponential", "compound")
 POWER_KINDS = ("solar", "nuclear")
-#: The year of the decay laws [days] (EMTG divides by 365.25 × 86400 s; GMAT by its
-#: DAYS_PER_YEAR, 365.25).
-DAYS_PER_YEAR = 365.25
 
 
 def _coefficients(coefficients) -> tuple[float, float, float, float, float]:

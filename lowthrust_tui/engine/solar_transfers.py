@@ -42,16 +42,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from .budget import check_budget
-from .constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
+from .constants import AU_KM, AU_M_S2, JU_M2_S3, MISS_KM_PER_AU, MISS_M_S, TU_DAYS, VU_KM_S
 from .ranges import LAUNCH_V_INF_KM_S
 from .transfers import TransferResult
 
 __all__ = ["SolarTransferResult", "solar_J_transfer", "solar_J_direct", "POWER_MODES"]
 
 POWER_MODES = ("constant", "solar")
-#: An arrival within these [km] per AU of target radius and [m/s] is a hit (as transfers).
-MISS_KM_PER_AU = 1000.0
-MISS_M_S = 1.0
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,16 @@ import numpy as np
 
 from ._common import EngineResult, history_field
 from .budget import check_budget
-from .constants import AU_KM, AU_M_S2, TU_DAYS, TU_S, VU_KM_S
+from .constants import (
+    AU_KM,
+    AU_M_S2,
+    DAYS_PER_YEAR,
+    MISS_KM_PER_AU,
+    MISS_M_S,
+    TU_DAYS,
+    TU_S,
+    VU_KM_S,
+)
 from .transfers.nlp import _nlpsol, _one_blas_thread, call
 
 __all__ = ["ThrusterTransferResult", "thruster_transfer"]
@@ -55,9 +64,6 @@ SEGMENT_DAYS = 20.0
 MIN_SEGMENTS = 40
 REFINEMENTS = 2
 RK4_SUBSTEPS = 4
-#: A hit: within these [km] per AU of target radius and [m/s] (as the other transfers).
-MISS_KM_PER_AU = 1000.0
-MISS_M_S = 1.0
 #: An IPOPT stop at its iteration limit counts as a flyable answer when every constraint is
 #: met to this (canonical units; the result is then marked not optimal).
 FEASIBLE_VIOLATION = 1e-8
@@ -183,8 +189,6 @@ def _cs_system(cs, model, count: int, P):
 def _cs_power(cs, power, P0, r, t_canon):
     """P_avail(r, t) [kW] as a CasADi expression (Eq. 2 of ``solar_power``, no clamp), with
     the array's power at 1 AU ``P0`` [kW] a symbol (one built solver serves every array)."""
-    from .solar_power import DAYS_PER_YEAR
-
     g0, g1, g2, g3, g4 = power.coefficients
     b1, b2, b3 = power.bus_kw
     years = t_canon * TU_DAYS / DAYS_PER_YEAR
@@ -297,7 +301,6 @@ class _Case:
     def system(self, r, t_canon):
         """Exact (unsmoothed) thrusters on the power at (r, t): ThrusterSet."""
         from .electric_thrusters import thruster_system
-        from .solar_power import DAYS_PER_YEAR
 
         P = self.power.available_kw(r, np.asarray(t_canon) * TU_DAYS / DAYS_PER_YEAR)
         return thruster_system(self.model, P, self.count)

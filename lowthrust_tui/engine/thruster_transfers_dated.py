@@ -218,7 +218,8 @@ def miss(case: DatedCase, y_end) -> tuple[float, float]:
 def fly(case: DatedCase, ideal, meshes: list[int]):
     """Solve on the meshes in turn until the forward check hits: (z, n, forward, ok, status,
     miss) of the last solve (as :func:`.thruster_transfers._fly`)."""
-    from .thruster_transfers import MISS_KM_PER_AU, MISS_M_S, _resample_generic
+    from .constants import MISS_KM_PER_AU, MISS_M_S
+    from .thruster_transfers import _resample_generic
 
     z = _guess(case, ideal, meshes[0])
     last = None

@@ -45,6 +45,25 @@ def test_no_engine_module_writes_a_constant_out_again():
     assert not offenders, "\n".join(offenders)
 
 
+def test_the_miss_of_a_hit_and_the_year_are_defined_once():
+    """MISS_KM_PER_AU and MISS_M_S were defined in four solvers, the year of 365.25 days in
+    solar_power and written out in the transfer-sweep calculator."""
+    assignment = re.compile(r"^\s*(MISS_KM_PER_AU|MISS_M_S|DAYS_PER_YEAR)\s*[:=]")
+    year = re.compile(r"(?<![\d.])365\.25(?!\d)")
+    offenders = []
+    for path in ENGINE.parent.rglob("*.py"):
+        if path.name == "constants.py" and path.parent == ENGINE:
+            continue
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            code = line.split("#")[0]
+            if (assignment.search(code) or year.search(code)) \
+                    and not _in_docstring(path, number):
+                offenders.append(f"{path.relative_to(ENGINE.parent)}:{number}: {line.strip()}")
+    assert not offenders, "\n".join(offenders)
+    assert (k.MISS_KM_PER_AU, k.MISS_M_S, k.DAYS_PER_YEAR) == (1000.0, 1.0, 365.25)
+    assert engine.DAYS_PER_YEAR is k.DAYS_PER_YEAR
+
+
 def _in_docstring(path: Path, number: int) -> bool:
     """True when line ``number`` of ``path`` lies inside a string literal (a docstring)."""
     import ast

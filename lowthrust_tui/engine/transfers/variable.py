@@ -35,14 +35,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..budget import check_budget
-from ..constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
+from ..constants import AU_KM, AU_M_S2, JU_M2_S3, MISS_KM_PER_AU, MISS_M_S, TU_DAYS, VU_KM_S
 from .common import TransferResult
 
 __all__: list[str] = []   # the public face is the façade, engine.transfers
 
-#: Arrival miss accepted as a hit: position [km] per AU of target radius, velocity [m/s].
-MISS_KM_PER_AU = 1000.0
-MISS_M_S = 1.0
 #: The angle scan stops in a direction once J exceeds this multiple of the best J found,
 #: or once J has risen at SCAN_RISES targets in a row: the other local minima of J(θ_f)
 #: (dives toward the Sun) cost 15-25 times more, and where J(θ_f) is flat (many
