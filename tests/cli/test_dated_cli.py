@@ -97,7 +97,7 @@ def test_bodies_lists_planets_and_small_bodies_with_sources(capsys):
     (["porkchop", "--to", "mars", "--launch", "2060-01-01", "--days", "200"],
      "--launch: out of range: allowed 1800-01-01 to 2050-12-31"),
     (["porkchop", "--to", "mars", "--launch", "2030-01-01", "--days", "200", "--c3", "-1"],
-     "--c3: out of range: allowed 0 <= value <= 400"),
+     "--c3: out of range: allowed 0 <= value <= 225"),
     (["porkchop", "--to", "earth", "--launch", "2030-01-01", "--days", "200"],
      "the departure body"),
     (["porkchop", "--to", "mars", "--launch", "2000-01-01:2049-01-01:1", "--days", "200"],
