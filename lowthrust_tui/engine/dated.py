@@ -34,18 +34,20 @@ import numpy as np
 
 from ._common import EngineResult, history_field
 from .budget import check_budget
-from .constants import AU_KM, AU_M_S2, JU_M2_S3, TU_DAYS, VU_KM_S
+from .constants import AU_KM, AU_M_S2, JU_M2_S3, MISS_KM_PER_AU, MISS_M_S, TU_DAYS, VU_KM_S
 from .ephemeris import body_state, resolve_body
 from .epochs import EpochError, iso_date, mjd2000
 from .power import resolve_power
-from .ranges import LAUNCH_C3_KM2_S2, TRIP_TIME_DAYS
+from .ranges import (
+    EFFICIENCY_PARAMETER_KM_S,
+    LAUNCH_C3_KM2_S2,
+    SPECIFIC_MASS_KG_PER_KW,
+    TRIP_TIME_DAYS,
+)
 
 __all__ = ["DatedTransferResult", "dated_transfer", "DATED_KINDS"]
 
 DATED_KINDS = ("rendezvous", "flyby")
-#: Forward-integration miss accepted as a hit: [km] per AU of arrival distance, [m/s].
-MISS_KM_PER_AU = 1000.0
-MISS_M_S = 1.0
 #: Initial collocation nodes per radian of the winding (solve_bvp refines where needed).
 NODES_PER_RAD = 4
 #: solve_bvp tolerance of the scan (J only) and of the final answer.
@@ -673,7 +675,8 @@ def dated_transfer(origin, target, launch, T_days, *, c3=0.0, kind="rendezvous",
     T_days : float
         Trip time [days] (5-40000); arrival = launch + T.
     c3 : float
-        Launch energy C3 = V∞² [km²/s²] (0-400); its direction is optimised.
+        Launch energy C3 = V∞² [km²/s²] (0-225, ``ranges.LAUNCH_C3_KM2_S2``); its direction
+        is optimised.
     kind : {"rendezvous", "flyby"}
         Match the target's position and velocity, or its position (arrival V∞ reported).
     thrust : {"variable", "constant"}
@@ -723,13 +726,14 @@ def _check_thrust(thrust, power, alpha_w, d) -> str:
         if resolve_power(power) is not None:
             raise EpochError("a power weight is for variable thrust; constant thrust is "
                              "sized at constant power", "power")
-        for name, value, low, high in (("alpha_w", alpha_w, 0.1, 1000.0), ("d", d, 0.0, 200.0)):
+        for name, value, rng in (("alpha_w", alpha_w, SPECIFIC_MASS_KG_PER_KW),
+                                 ("d", d, EFFICIENCY_PARAMETER_KM_S)):
             try:
                 number = float(value)
             except (TypeError, ValueError):
                 raise EpochError(f"must be a number, got {value!r}", name) from None
-            if not (math.isfinite(number) and low <= number <= high):
-                raise EpochError(f"must be between {low:g} and {high:g}, got {value!r}", name)
+            if not rng.contains(number):
+                raise EpochError(f"must be {rng.text()}, got {value!r}", name)
     return t
 
 
