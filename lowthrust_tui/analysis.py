@@ -1008,6 +1008,8 @@ def _launch_effect(m: dict, key: str) -> str:
 
 
 def _phase_effect(m: dict, section: str, key: str) -> str:
+    from . import dated_mission
+
     interplanetary = m["mission"].get("kind", "interplanetary") != "orbit-transfer"
     if section == "departure" and key in ("c3_km2_s2", "v_inf_km_s"):
         return _launch_effect(m, key)
@@ -1020,6 +1022,9 @@ def _phase_effect(m: dict, section: str, key: str) -> str:
     if section == "heliocentric" and key in ("source", "thrust") and \
             m["heliocentric"].get("J_ref") is not None:
         return "has no effect: the file's own fit constants ([heliocentric] J_ref ...) give J_H"
+    if section == "heliocentric" and key == "source" and dated_mission.is_dated(m):
+        return ("has no effect: a dated mission's J_H is the dated transfer between the real "
+                "orbits (mission.launch or launch_window)")
     return ""
 
 

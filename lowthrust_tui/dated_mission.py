@@ -29,6 +29,9 @@ LOWEST_FRACTION = 0.25
 #: optimum sits at the shortest (as the circular split's computed curves,
 #: ``analysis._COMPUTED_RANGES``), and a warning says so when it still does.
 SEARCH_FRACTIONS = (LOWEST_FRACTION, 0.08)
+#: The search is not widened below this T_H [days]: the surface's nodes around it (down
+#: to 0.75 T_H) stay within the dated solver's trip times (from 5 d, engine.ranges)
+WIDEST_DAYS = 8.0
 #: An optimum T_H this close [days] to the shortest searched is at that edge (the bounded
 #: searches stop within their 0.5 d tolerance of it).
 EDGE_DAYS = 1.0
@@ -165,7 +168,8 @@ def dated_split(m: dict, T: float, J_D, J_C, sources: dict, warnings: list,
     try:
         for lowest in SEARCH_FRACTIONS:
             launch, best = _best_launch(surf, first, last, T, J_D, J_C, payload, lowest)
-            if not _at_edge(best, lowest * T, J_D, J_C):
+            if not _at_edge(best, lowest * T, J_D, J_C) or lowest == SEARCH_FRACTIONS[-1] \
+                    or SEARCH_FRACTIONS[-1] * T < WIDEST_DAYS:
                 break
     except LowThrustError as exc:
         return _infeasible_split(f"dated transfer: {exc.message}"), {}

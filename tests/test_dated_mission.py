@@ -233,3 +233,30 @@ def test_the_inner_orbit_warning_reads_a_dated_target_without_a_traceback():
     m = analysis._merged(mission(powerplant__kind="solar", mission__target="elements"))
     m["target_elements"] = {"a_au": 0.4, "e": 0.1}
     assert solar_mission.inner_orbit_warning(m).startswith("elements lies inside 0.5 AU")
+
+
+def test_a_short_dated_split_is_not_widened_below_the_solvers_trip_times(monkeypatch):
+    """At T = 80 d, 0.08 T = 6.4 d would put the surface's nodes below the dated solver's
+    5 d (a refusal: the whole split infeasible): the search stays at 0.25 T and says so."""
+    from lowthrust_tui import dated_mission
+
+    T, A, share = 80.0, 100.0, 0.04
+    monkeypatch.setattr(dated_mission, "_surface",
+                        lambda m: _Surface(A * (share / (1 - share)) ** 2))
+    warnings: list[str] = []
+    split, _ = dated_mission.dated_split(mission(arrival__mode="spiral"), T, None,
+                                         lambda t: A / t, {}, warnings, payload=None)
+    assert split.T_H_days == pytest.approx(0.25 * T, abs=1.0)
+    assert warnings == [f"the optimum T_H = {split.T_H_days:.1f} d is at the shortest trip "
+                        "time searched (20.0 d)"]
+
+
+def test_the_heliocentric_source_of_a_dated_mission_changes_nothing_and_says_so():
+    m = mission()
+    why = analysis.field_effect(m, "heliocentric.source")
+    assert why.startswith("has no effect: a dated mission's J_H is the dated transfer")
+    assert analysis.solve(m).to_dict()["no_effect"]["heliocentric.source"] == why
+    base = analysis.solve(m).trajectory["J"]
+    assert analysis.solve(mission(heliocentric__source="computed")).trajectory["J"] == base
+    undated = missionfile.load(missionfile.preset_path("mars-orbiter"))
+    assert analysis.field_effect(undated, "heliocentric.source") == ""
