@@ -984,8 +984,9 @@ def _vehicle_effect(m: dict, key: str) -> str:
 
 
 def _launch_effect(m: dict, key: str) -> str:
-    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' and
-    the ideal engine; departure.v_inf_km_s only with real thrusters (solar_mission)."""
+    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' (the
+    ideal engine's launch, or real thrusters' V∞ = √C3); departure.v_inf_km_s only with real
+    thrusters (solar_mission), unless that launch's C3 gives the V∞."""
     from .dated_mission import is_dated
 
     model = solar_value(m, "thruster.model")
@@ -998,12 +999,12 @@ def _launch_effect(m: dict, key: str) -> str:
         if m["departure"].get("mode") != "launch":
             return (f"has no effect: departure.mode = {m['departure'].get('mode')!r} has no "
                     "launch vehicle (departure.mode = 'launch' has)")
-        if model != "ideal":
-            return (f"has no effect: real thrusters (thruster.model = {model!r}) start "
-                    "from departure.v_inf_km_s")
     if key == "v_inf_km_s" and model == "ideal":
         return ("has no effect: thruster.model = 'ideal' (a launch excess speed is flown with "
                 "real thrusters; the ideal engine's launch vehicle gives departure.c3_km2_s2)")
+    if key == "v_inf_km_s" and is_dated(m) and m["departure"].get("mode") == "launch":
+        return ("has no effect: the launch vehicle's departure.c3_km2_s2 gives the V∞ "
+                "(V∞ = √C3) of a dated launch")
     return ""
 
 

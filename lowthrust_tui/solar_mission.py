@@ -221,19 +221,30 @@ def _transfer_section(t) -> dict:
 
 def _heliocentric(m: dict, model, power, m_start: float, T_H: float, t0_years: float):
     """The flown heliocentric transfer from the departure planet, its power decayed by the
-    time already spent (exact for both decay laws: D(t0 + t) = D(t0) D(t))."""
+    time already spent (exact for both decay laws: D(t0 + t) = D(t0) D(t)); a dated
+    mission flies the 3D transfer between the bodies' real orbits, starting when the
+    departure spiral ends (its first launch date + t0), with the launch vehicle's
+    V∞ = √C3 for ``departure.mode = "launch"``."""
+    from . import dated_mission  # (it imports this module)
     from .engine import power_decay_factor
+    from .engine.constants import DAYS_PER_YEAR
 
     radius = m["mission"].get("target_radius_au")
     target = radius if radius is not None else m["mission"]["target"]
     decay = float(power_decay_factor(t0_years, power.decay_per_year, power.decay_law))
-    return _fly(m["departure"]["planet"], target, T_H, thruster=model,
+    dated, v_inf = {}, float(solar_value(m, "departure.v_inf_km_s"))
+    if dated_mission.is_dated(m):
+        target = dated_mission.target_body(m)
+        dated["launch"] = dated_mission.launch_range(m)[0] + t0_years * DAYS_PER_YEAR
+        if m["departure"]["mode"] == "launch":
+            v_inf = math.sqrt(float(m["departure"].get("c3_km2_s2") or 0.0))
+    return _fly(m["departure"]["planet"], target, T_H, **dated, thruster=model,
                 count=int(solar_value(m, "thruster.count")),
                 power_1au_kw=power.power_1au_kw * decay, m0_kg=m_start,
                 bus_kw=power.bus_kw, margin=power.margin,
                 duty_cycle=float(solar_value(m, "thruster.duty_cycle")),
                 kind=m["mission"]["heliocentric"],
-                v_inf_km_s=float(solar_value(m, "departure.v_inf_km_s")),
+                v_inf_km_s=v_inf,
                 decay_per_year=power.decay_per_year, decay_law=power.decay_law,
                 solar_coefficients=power.coefficients, power_kind=power.kind)
 
@@ -272,6 +283,23 @@ def _legs(m: dict, model, power, warnings: list[str]):
     return dep, helio, cap, T_D, T_C
 
 
+def _flight_words(m: dict, T_D: float, T: float, warnings: list[str]) -> str:
+    """How the heliocentric flight is placed: free phase between circular orbits, or the
+    dated 3D flight (its dates; a launch window's first date, with a warning)."""
+    from . import dated_mission
+    from .engine.epochs import iso_date
+
+    if not dated_mission.is_dated(m):
+        return "free phase"
+    first, last = dated_mission.launch_range(m)
+    if last > first:
+        warnings.append(f"the launch window is not searched for a mission flown with real "
+                        f"thrusters: flown from its first date, {iso_date(first)} (the ideal "
+                        "engine, thruster.model = 'ideal', finds the best date in it)")
+    return (f"dated 3D flight between the bodies' real orbits, launch {iso_date(first)}, "
+            f"heliocentric start {iso_date(first + T_D)}, arrival {iso_date(first + T)}")
+
+
 def solve_thruster_mission(m: dict) -> tuple[dict, dict[str, dict], list[str]]:
     """Fly a complete (defaults-merged) mission with its real thrusters.
 
@@ -299,7 +327,8 @@ def solve_thruster_mission(m: dict) -> tuple[dict, dict[str, dict], list[str]]:
                   "delta_v_km_s": sum(leg["delta_v_km_s"] for leg in legs),
                   "profile": _profile(m, model, count), "sources": {"J_H": (
                       f"flown: {model.name} × {count} on {power.power_1au_kw:g} kW at 1 AU "
-                      f"({describe_power(m)}), multiple shooting, free phase")}}
+                      f"({describe_power(m)}), multiple shooting, "
+                      + _flight_words(m, T_D, T, warnings))}}
     sections["thrusters"] = _totals(m, model, power, count, legs)
     for leg in legs:
         if not leg["feasible"]:

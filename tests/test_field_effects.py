@@ -128,6 +128,8 @@ def test_a_launch_c3_on_a_dated_mission_acts_only_with_a_launch_vehicle():
     assert analysis.field_effect(spiral, "departure.c3_km2_s2") == (
         "has no effect: departure.mode = 'spiral' has no launch vehicle (departure.mode = "
         "'launch' has)")
+    # flown with real thrusters, the dated launch's C3 gives the V∞ (V∞ = √C3), and the
+    # file's departure.v_inf_km_s is the one that changes nothing
     flown = {**dated, "thruster": {"model": "nstar"}}
-    assert "real thrusters (thruster.model = 'nstar') start from departure.v_inf_km_s" in \
-        analysis.field_effect(flown, "departure.c3_km2_s2")
+    assert analysis.field_effect(flown, "departure.c3_km2_s2") == ""
+    assert "gives the V∞ (V∞ = √C3)" in analysis.field_effect(flown, "departure.v_inf_km_s")

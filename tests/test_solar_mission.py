@@ -182,3 +182,45 @@ def test_the_flight_along_its_path_is_the_power_and_the_thruster_curve(flown):
 def test_the_ideal_thruster_has_no_flight_to_plot():
     with pytest.raises(MissionError, match="ideal thruster"):
         analysis.flight_histories(_copy(FLOWN, thruster__model="ideal"))
+
+
+# a dated mission flown with real thrusters: the launch date and the launch vehicle's C3 were
+# ignored without a word (the flight was the circular, free-phase one whatever the date)
+DATED_FLOWN = {
+    "mission": {"name": "Mars on NSTARs, dated", "duration_days": 500.0, "target": "mars",
+                "heliocentric": "rendezvous", "launch": "2028-10-01"},
+    "departure": {"mode": "launch", "planet": "earth", "c3_km2_s2": 4.0},
+    "arrival": {"mode": "none"},
+    "powerplant": {"specific_mass_kg_per_kw": 10.0, "kind": "solar", "power_1au_kw": 10.0},
+    "thruster": {"model": "nstar", "count": 2.0},
+    "vehicle": {"gross_mass_kg": 1000.0},
+}
+
+
+def test_a_dated_flown_mission_flies_the_dated_3d_transfer_from_its_launch_date():
+    r = analysis.solve(DATED_FLOWN)
+    flight = r.variations["flight_heliocentric"]
+    # the same flight asked of the engine directly: Earth on 2028-10-01 to Mars 500 d later,
+    # V∞ = √C3 = 2 km/s, on the mission's array and thrusters
+    direct = engine.thruster_transfer(
+        "earth", "mars", 500.0, launch="2028-10-01", thruster="nstar", count=2,
+        power_1au_kw=10.0, m0_kg=1000.0, kind="rendezvous", v_inf_km_s=2.0)
+    assert direct.converged and flight["feasible"]
+    assert flight["propellant_kg"] == pytest.approx(direct.propellant_kg, rel=1e-9)
+    assert "launch 2028-10-01" in r.trajectory["sources"]["J_H"]
+    assert "arrival 2030-02-13" in r.trajectory["sources"]["J_H"]
+    # another date is another flight (it was the same circular one for every date)
+    later = analysis.solve(_copy(DATED_FLOWN, mission__launch="2029-06-01"))
+    assert later.variations["flight_heliocentric"]["propellant_kg"] != pytest.approx(
+        flight["propellant_kg"], rel=1e-3)
+
+
+def test_a_flown_mission_with_a_launch_window_says_it_flies_the_first_date():
+    window = _copy(DATED_FLOWN, mission__launch=None,
+                   mission__launch_window=["2028-10-01", "2028-12-01"])
+    window["mission"].pop("launch")
+    r = analysis.solve(window)
+    assert any("launch window is not searched" in w and "2028-10-01" in w for w in r.warnings)
+    same = analysis.solve(DATED_FLOWN)
+    assert r.variations["flight_heliocentric"]["propellant_kg"] == pytest.approx(
+        same.variations["flight_heliocentric"]["propellant_kg"], rel=1e-9)
