@@ -1003,9 +1003,9 @@ def _vehicle_effect(m: dict, key: str) -> str:
 
 
 def _launch_effect(m: dict, key: str) -> str:
-    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' (and
-    the ideal engine: :func:`_flown_effect`); departure.v_inf_km_s only with real thrusters
-    (solar_mission)."""
+    """departure.c3_km2_s2 acts only on a dated mission with departure.mode = 'launch' (the
+    ideal engine's launch, or real thrusters' V∞ = √C3); departure.v_inf_km_s only with real
+    thrusters (solar_mission), unless that launch's C3 gives the V∞."""
     from .dated_mission import is_dated
 
     model = solar_value(m, "thruster.model")
@@ -1021,10 +1021,15 @@ def _launch_effect(m: dict, key: str) -> str:
     if key == "v_inf_km_s" and model == "ideal":
         return ("has no effect: thruster.model = 'ideal' (a launch excess speed is flown with "
                 "real thrusters; the ideal engine's launch vehicle gives departure.c3_km2_s2)")
+    if key == "v_inf_km_s" and is_dated(m) and m["departure"].get("mode") == "launch":
+        return ("has no effect: the launch vehicle's departure.c3_km2_s2 gives the V∞ "
+                "(V∞ = √C3) of a dated launch")
     return ""
 
 
 def _phase_effect(m: dict, section: str, key: str) -> str:
+    from . import dated_mission
+
     interplanetary = m["mission"].get("kind", "interplanetary") != "orbit-transfer"
     if section == "departure" and key in ("c3_km2_s2", "v_inf_km_s"):
         return _launch_effect(m, key)
@@ -1037,6 +1042,9 @@ def _phase_effect(m: dict, section: str, key: str) -> str:
     if section == "heliocentric" and key in ("source", "thrust") and \
             m["heliocentric"].get("J_ref") is not None:
         return "has no effect: the file's own fit constants ([heliocentric] J_ref ...) give J_H"
+    if section == "heliocentric" and key == "source" and dated_mission.is_dated(m):
+        return ("has no effect: a dated mission's J_H is the dated transfer between the real "
+                "orbits (mission.launch or launch_window)")
     return ""
 
 
@@ -1050,15 +1058,13 @@ def _mission_effect(m: dict, key: str) -> str:
 
 #: why each field a mission flown with real thrusters does not read
 #: (:func:`solar_mission.solve_thruster_mission`) cannot change its results: found by reading
-#: that path and checked by changing each one (tests/test_field_effects.py)
+#: that path and checked by changing each one (tests/test_field_effects.py). It reads the
+#: launch date, window and C3 (a dated flight: :func:`_launch_effect`)
 _NOT_FLOWN = {
     **dict.fromkeys(
-        ("mission.launch", "mission.launch_window",
-         *(f"target_elements.{k}" for k in ("name", "a_au", "e", "i_deg", "raan_deg",
-                                            "argp_deg", "M_deg", "epoch"))),
-        "the transfer is flown between circular coplanar orbits, at no date"),
-    "departure.c3_km2_s2": "they start from departure.v_inf_km_s (a launch vehicle's C3 is "
-                           "the ideal engine's)",
+        (f"target_elements.{k}" for k in ("name", "a_au", "e", "i_deg", "raan_deg",
+                                          "argp_deg", "M_deg", "epoch")),
+        "[target_elements] is the orbit of mission.target = 'elements' only"),
     **dict.fromkeys(
         (f"{s}.{k}" for s in ("departure", "arrival") for k in ("J_ref", "T_ref_days", "m")),
         "a spiral is flown on the thrusters' own curve, not read from a J(T) fit"),

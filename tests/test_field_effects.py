@@ -128,10 +128,11 @@ def test_a_launch_c3_on_a_dated_mission_acts_only_with_a_launch_vehicle():
     assert analysis.field_effect(spiral, "departure.c3_km2_s2") == (
         "has no effect: departure.mode = 'spiral' has no launch vehicle (departure.mode = "
         "'launch' has)")
+    # flown with real thrusters, the dated launch's C3 gives the V∞ (V∞ = √C3), and the
+    # file's departure.v_inf_km_s is the one that changes nothing
     flown = {**dated, "thruster": {"model": "nstar"}}
-    assert analysis.field_effect(flown, "departure.c3_km2_s2").startswith(
-        "has no effect: the mission is flown with real thrusters (thruster.model = 'nstar'): "
-        "they start from departure.v_inf_km_s")
+    assert analysis.field_effect(flown, "departure.c3_km2_s2") == ""
+    assert "gives the V∞ (V∞ = √C3)" in analysis.field_effect(flown, "departure.v_inf_km_s")
 
 
 # --- missions flown with real thrusters -------------------------------------------------
@@ -148,7 +149,7 @@ FLOWN = {
     "vehicle": {"gross_mass_kg": 1218.0},
 }
 #: the handbook's inputs a flown mission may carry: its own fit constants, an efficiency
-#: table, a launch date
+#: table, a powerplant mass and power, a net mass
 _HANDBOOK_INPUTS = (
     {"departure": {"J_ref": 1.0, "T_ref_days": 100.0, "m": -1.0},
      "arrival": {"J_ref": 1.0, "T_ref_days": 100.0, "m": -1.0},
@@ -157,7 +158,6 @@ _HANDBOOK_INPUTS = (
      "thruster": {"efficiency_table_C_km_s": [20.0, 40.0, 80.0],
                   "efficiency_table_eta": [0.5, 0.7, 0.8]},
      "powerplant": {"mass_kg": 100.0, "power_kw": 10.0}, "vehicle": {"net_mass_kg": 500.0}},
-    {"mission": {"launch": "2030-01-01"}, "departure": {"c3_km2_s2": 9.0}},
 )
 FLOWN_HEAD = "has no effect: the mission is flown with real thrusters (thruster.model = "
 
@@ -224,8 +224,9 @@ def _flown_inert_is_inert(base: dict, paths) -> set:
 def test_every_field_a_flown_mission_does_not_read_says_so_and_changes_nothing():
     """The flown path (solar_mission.solve_thruster_mission) reads no handbook sizing input
     (d, the efficiency table, the thruster mass model, the mean, the fit constants, the
-    heliocentric source, the powerplant mass or power, the net mass, a launch date or C3):
-    each says so, with the thruster, and changing it leaves every result as it was."""
+    heliocentric source, the powerplant mass or power, the net mass): each says so, with
+    the thruster, and changing it leaves every result as it was (a launch date, window and
+    C3 it reads: a dated flight)."""
     inert = {p: why for p, why in analysis.inert_fields(FLOWN).items()
              if why.startswith(FLOWN_HEAD)}
     assert all(why.startswith(FLOWN_HEAD + "'nstar'): ") for why in inert.values())
@@ -234,10 +235,10 @@ def test_every_field_a_flown_mission_does_not_read_says_so_and_changes_nothing()
                 "options.mean", "heliocentric.source", "heliocentric.thrust",
                 "heliocentric.J_ref", "heliocentric.m_p", "departure.J_ref", "arrival.m",
                 "powerplant.mass_kg", "powerplant.power_kw", "vehicle.net_mass_kg",
-                "mission.launch", "mission.launch_window", "departure.c3_km2_s2",
                 "target_elements.a_au", "thruster.table_power_kw",
                 "thruster.thrust_coefficients_mN"}
     assert handbook <= set(inert), handbook - set(inert)
+    assert not {"mission.launch", "mission.launch_window", "departure.c3_km2_s2"} & set(inert)
     assert "thruster.model = 'custom'" in inert["thruster.table_isp_s"]
     assert "not the handbook's efficiency η(C)" in inert["thruster.efficiency_parameter_km_s"]
     changed = _flown_inert_is_inert(FLOWN, inert)
