@@ -99,8 +99,11 @@ def spiral_weight(m: dict, planet: str) -> float:
 def describe_power(m: dict) -> str:
     """The power model in words, for the sources line."""
     p = power_system(m)
-    parts = ["array s(r) of GMAT/EMTG" if p.coefficients == (
-        1.32077, -0.10848, -0.11665, 0.10843, -0.01279) else "own array curve"]
+    if p.kind == "nuclear":
+        parts = ["constant (nuclear) power"]
+    else:
+        parts = ["array s(r) of GMAT/EMTG" if p.coefficients == (
+            1.32077, -0.10848, -0.11665, 0.10843, -0.01279) else "own array curve"]
     if any(p.bus_kw):
         parts.append("bus power")
     if p.margin:

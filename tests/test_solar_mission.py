@@ -224,3 +224,10 @@ def test_a_flown_mission_with_a_launch_window_says_it_flies_the_first_date():
     same = analysis.solve(DATED_FLOWN)
     assert r.variations["flight_heliocentric"]["propellant_kg"] == pytest.approx(
         same.variations["flight_heliocentric"]["propellant_kg"], rel=1e-9)
+
+
+def test_the_source_line_names_the_power_model():
+    assert solar_mission.describe_power(IDEAL) == "array s(r) of GMAT/EMTG"
+    # a nuclear flown mission was described as flown on the GMAT/EMTG array curve
+    nuclear = _copy(FLOWN, powerplant__kind="nuclear")
+    assert solar_mission.describe_power(nuclear) == "constant (nuclear) power"
