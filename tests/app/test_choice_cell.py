@@ -298,6 +298,9 @@ def test_snapshot_choice_cell(snap_compare, name):
     size, steps = SNAPSHOTS[name]
 
     async def run_before(pilot):
+        # the long target list scrolls to its highlight animated, and on a loaded machine the
+        # picture caught the scrollbar's thumb mid-way: no animation, the scroll ends at once
+        pilot.app.animation_level = "none"
         await settle(pilot)
         for step in steps:
             if step.startswith("#"):
@@ -305,8 +308,6 @@ def test_snapshot_choice_cell(snap_compare, name):
             else:
                 await pilot.press(step)
             await settle_still(pilot)  # no cursor blinking
-        # the long target list scrolls to its highlight animated: the picture is taken once
-        # the scroll has ended (the scrollbar's thumb was caught mid-way in some runs)
         await pilot.wait_for_scheduled_animations()
         await pilot.pause()
 
