@@ -70,6 +70,7 @@ __all__ = [
     "cache_dir",
     "computed_curve",
     "clear_memory_cache",
+    "write_entry",
     "grid_nodes",
     "describe",
 ]
@@ -373,12 +374,12 @@ def _clear_the_way(path: Path) -> str:
             "curve is solved again on every run: remove that directory to keep it")
 
 
-def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tuple]) -> str:
-    """Atomic write (a temporary file, then ``os.replace``); a cache that cannot be written
-    is simply not kept. Returns a note for the user when the way is blocked, else ""."""
-    rows = {str(k): list(v) for k, v in sorted(nodes.items())}
-    body = {"format": ENTRY_FORMAT, "case": case.key(), "program": fingerprint,
-            "nodes": rows, "sha256": _entry_hash(case.key(), fingerprint, rows)}
+def write_entry(path: Path, body: dict) -> str:
+    """Write a cache entry atomically (a temporary file, then ``os.replace``), after removing
+    the temporary files of killed writes and making room at ``path``; a cache that cannot be
+    written is simply not kept. Returns a note for the user when the way is blocked, else
+    "". The one writer of the computed curves', the transfers' and the dated surfaces'
+    entries."""
     tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -395,6 +396,14 @@ def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tupl
             with contextlib.suppress(OSError):
                 os.unlink(tmp)
     return ""
+
+
+def _write_disk(path: Path, case: _Case, fingerprint: str, nodes: dict[int, tuple]) -> str:
+    """A curve's nodes as an entry (:func:`write_entry`); its note, or ""."""
+    rows = {str(k): list(v) for k, v in sorted(nodes.items())}
+    return write_entry(path, {"format": ENTRY_FORMAT, "case": case.key(),
+                              "program": fingerprint, "nodes": rows,
+                              "sha256": _entry_hash(case.key(), fingerprint, rows)})
 
 
 def _row(res) -> tuple:
@@ -813,22 +822,8 @@ def _read_transfers(path: Path, key: dict, fingerprint: str) -> dict[str, dict]:
 
 
 def _write_transfers(path: Path, key: dict, fingerprint: str, rows: dict) -> None:
-    body = {"format": ENTRY_FORMAT, "case": key, "program": fingerprint, "rows": rows,
-            "sha256": _entry_hash(key, fingerprint, rows)}
-    tmp = None
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        _clean_stale_tmp(path.parent)
-        if _clear_the_way(path):
-            return
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump(body, handle, allow_nan=True)
-        os.replace(tmp, path)
-    except OSError:
-        if tmp is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(tmp)
+    write_entry(path, {"format": ENTRY_FORMAT, "case": key, "program": fingerprint,
+                       "rows": rows, "sha256": _entry_hash(key, fingerprint, rows)})
 
 
 def _solve_transfers(origin, target, kind, days: list[float], thrust: str, alpha_w: float,

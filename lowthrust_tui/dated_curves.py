@@ -21,8 +21,6 @@ import functools
 import hashlib
 import json
 import math
-import os
-import tempfile
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -262,18 +260,8 @@ def _valid_node(row: tuple) -> bool:
 
 
 def _write_disk(path: Path, case: DatedCase, nodes: dict) -> None:
-    body = {"case": case.key(), "program": _fingerprint(),
-            "nodes": {k: list(v) for k, v in sorted(nodes.items())}}
-    tmp = None
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-dated-", suffix=".json")
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump(body, handle, allow_nan=True)
-        os.replace(tmp, path)
-    except OSError:
-        if tmp is not None:
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass
+    """The surface's nodes as an entry, by the computed curves' writer."""
+    from lowthrust_tui.computed import write_entry
+
+    write_entry(path, {"case": case.key(), "program": _fingerprint(),
+                       "nodes": {k: list(v) for k, v in sorted(nodes.items())}})
