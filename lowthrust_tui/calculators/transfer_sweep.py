@@ -234,18 +234,10 @@ class SweepResult:
 
     T_days = property(lambda self: self.column("T_days"))
     J = property(lambda self: self.column("J"))
-    T_powered_days = property(lambda self: self.column("T_powered_days"))
-    v_inf_km_s = property(lambda self: self.column("v_inf_km_s"))
-    phase_deg = property(lambda self: self.column("phase_deg"))
-    transfer_angle_deg = property(lambda self: self.column("transfer_angle_deg"))
 
     @property
     def converged(self) -> np.ndarray:
         return np.array([bool(row["converged"]) for row in self.rows], dtype=bool)
-
-    @property
-    def reason(self) -> tuple[str, ...]:
-        return tuple(str(row["reason"]) for row in self.rows)
 
     def payload(self) -> dict[str, Any]:
         """The sweep as ``lowthrust transfer --json`` writes it (rows without paths)."""

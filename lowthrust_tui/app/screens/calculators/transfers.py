@@ -384,15 +384,16 @@ class TransfersScreen(ViewScreen):
         width = table.content_region.width or 44
         phase = width >= 41
         rows = ["[b]  T_H d  J m²/s³ T_HP d V∞ km/s" + ("   φ°" if phase else "") + "   θ°[/]"]
-        for i, T in enumerate(t.T_days):
+        for i, row in enumerate(t.rows):  # one row of the sweep each
             mark = "●" if i == self._point else " "
-            if t.converged[i]:
-                rows.append(f"{mark}{T:6.0f} {t.J[i]:8.4g} {t.T_powered_days[i]:6.0f} "
-                            f"{t.v_inf_km_s[i]:7.3f}"
-                            + (f" {t.phase_deg[i]:4.0f}" if phase else "")
-                            + f" {t.transfer_angle_deg[i]:4.0f}")
+            T = row["T_days"]
+            if row["converged"]:
+                rows.append(f"{mark}{T:6.0f} {row['J']:8.4g} {row['T_powered_days']:6.0f} "
+                            f"{row['v_inf_km_s']:7.3f}"
+                            + (f" {row['phase_deg']:4.0f}" if phase else "")
+                            + f" {row['transfer_angle_deg']:4.0f}")
             else:
-                rows.append(f"{mark}{T:6.0f}  — {escape(str(t.reason[i]))[:width - 10]}")
+                rows.append(f"{mark}{T:6.0f}  — {escape(str(row['reason']))[:width - 10]}")
         rows.append("[dim]" + ("φ departure phase, " if phase else "")
                     + "θ transfer angle\n[ ] step ●[/]")
         table.update("\n".join(rows))
