@@ -63,7 +63,7 @@ def _step(text: str) -> float:
 def parse_c3(text) -> float:
     """The launch C3 [km²/s²] in its range (``engine.ranges.LAUNCH_C3_KM2_S2``), else a
     UsageError naming it."""
-    from .transfer import ranged
+    from .options import ranged
 
     return ranged("--c3", str(text), LAUNCH_C3_KM2_S2)
 
@@ -136,7 +136,8 @@ def _legend(J_min: float) -> list[str]:
 def validate_dated_transfer(args) -> dict:
     """``transfer``'s options with ``--launch``: one launch date, dated bodies; every
     option checked before any solve."""
-    from .transfer import parse_days, ranged
+    from .options import ranged
+    from .transfer import parse_days
 
     if args.phase_deg is not None:
         raise UsageError("--phase-deg has no meaning with --launch: the date fixes the phase")

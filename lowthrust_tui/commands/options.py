@@ -15,7 +15,8 @@ from lowthrust_tui.calculators import Param
 from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.schema import OutOfRange
 
-__all__ = ["add_option", "allowed", "choice", "flag", "number", "on_option", "refusal"]
+__all__ = ["add_option", "allowed", "choice", "finite_number", "flag", "number", "on_option",
+           "ranged", "refusal"]
 
 
 def flag(key: str) -> str:
@@ -97,3 +98,24 @@ def on_option(error: LowThrustError, options: dict[str, str]) -> LowThrustError:
     if error.path not in options:
         return error
     return UsageError(f"{options[error.path]} {error.message}")
+
+
+def finite_number(name: str, text: str) -> float:
+    """The finite number an option's text is (the package's number syntax), else a
+    UsageError naming the option."""
+    from lowthrust_tui.schema import NumberRange
+
+    try:
+        return NumberRange().parse(text)
+    except ValueError as exc:
+        words = str(exc).replace("a finite number", "finite")
+        raise UsageError(f"{name} {words}, got {text!r}") from None
+
+
+def ranged(name: str, text: str, rng) -> float:
+    """The number an option's text is, inside ``rng`` (an :class:`engine.ranges.Range`),
+    else a UsageError "NAME must be between ..."."""
+    try:
+        return rng.check(finite_number(name, text), name)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None

@@ -29,6 +29,7 @@ import sys
 
 from lowthrust_tui.calculators import transfer_sweep
 from lowthrust_tui.calculators.transfer_sweep import MAX_POINTS, SweepRequest
+from lowthrust_tui.commands.options import finite_number
 from lowthrust_tui.errors import LowThrustError, UsageError
 from lowthrust_tui.quantities import csv_rows_text, format_value, json_safe
 
@@ -79,21 +80,9 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 def _seconds(text: str) -> float:
     """``--time-limit``'s seconds, in ASCII notation (argparse reports a refusal)."""
     try:
-        return _number("--time-limit", text)
+        return finite_number("--time-limit", text)
     except UsageError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
-
-
-def _number(name: str, text: str) -> float:
-    """The finite number an option's text is (the package's number syntax), else a
-    UsageError naming the option."""
-    from lowthrust_tui.schema import NumberRange
-
-    try:
-        return NumberRange().parse(text)
-    except ValueError as exc:
-        words = str(exc).replace("a finite number", "finite")
-        raise UsageError(f"{name} {words}, got {text!r}") from None
 
 
 def parse_days(text: str) -> list[float]:
@@ -103,7 +92,7 @@ def parse_days(text: str) -> list[float]:
         parts = text.split(":")
         if len(parts) != 3:
             raise UsageError(f"--days range must be START:STOP:STEP, got {text!r}")
-        start, stop, step = (_number("--days", part) for part in parts)
+        start, stop, step = (finite_number("--days", part) for part in parts)
         if step <= 0 or stop < start:
             raise UsageError(f"--days needs STOP >= START and STEP > 0, got {text!r}")
         count = (stop - start) / step
@@ -114,7 +103,7 @@ def parse_days(text: str) -> list[float]:
         if n > MAX_POINTS:
             raise UsageError(f"--days gives {n} trip times; at most {MAX_POINTS}")
         return [start + i * step for i in range(n)]
-    values = [_number("--days", part) for part in text.split(",") if part.strip()]
+    values = [finite_number("--days", part) for part in text.split(",") if part.strip()]
     if not values:
         raise UsageError("--days is empty")
     if len(values) > MAX_POINTS:
@@ -133,16 +122,7 @@ def _radius_syntax(option: str, text: str) -> None:
         float(text)
     except (TypeError, ValueError):
         return  # a name: the calculator checks it
-    _number(option, text)
-
-
-def ranged(name: str, text: str, rng) -> float:
-    """The number an option's text is, inside ``rng`` (an :class:`engine.ranges.Range`),
-    else a UsageError "NAME must be between ...": the options the dated commands share."""
-    try:
-        return rng.check(_number(name, text), name)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
+    finite_number(option, text)
 
 
 def validate(args) -> SweepRequest:
@@ -152,10 +132,10 @@ def validate(args) -> SweepRequest:
     for option, body in (("--from", args.origin), ("--to", args.target)):
         _radius_syntax(option, body)
     days = parse_days(args.days)
-    phase = None if args.phase_deg is None else _number("--phase-deg", args.phase_deg)
+    phase = None if args.phase_deg is None else finite_number("--phase-deg", args.phase_deg)
     request = SweepRequest(str(args.origin), str(args.target), args.kind, args.thrust,
-                           tuple(days), alpha_w=_number("--alpha-w", args.alpha_w),
-                           d=_number("--d", args.d), phase_deg=phase)
+                           tuple(days), alpha_w=finite_number("--alpha-w", args.alpha_w),
+                           d=finite_number("--d", args.d), phase_deg=phase)
     return transfer_sweep.check_request(request, OPTION_NAMES)
 
 
