@@ -309,6 +309,12 @@ def test_snapshot_choice_cell(snap_compare, name):
                 await pilot.press(step)
             await settle_still(pilot)  # no cursor blinking
         await pilot.wait_for_scheduled_animations()
+        # the open list's scroll: where the list scrolled on opening (its value at the top)
+        # and where the highlight's move took it arrive in either order on a loaded machine
+        # (the scrollbar's thumb was a row off in fresh-clone CI runs): the picture is taken
+        # with the highlight at the list's top, however the two arrived
+        for options in pilot.app.screen.query(OptionList):
+            options.scroll_to_highlight(top=True)
         await pilot.pause()
 
     assert snap_compare(LowThrustApp(SATURN), terminal_size=size, run_before=run_before)
