@@ -29,7 +29,7 @@ import numpy as np
 
 from .budget import check_budget, nlp_lock
 from .constants import AU_M_S2, JU_M2_S3, SECONDS_PER_DAY, TU_DAYS, VU_KM_S, VU_M_S
-from .transfers.nlp import IPOPT_OPTIONS, _nlpsol, _one_blas_thread, call, lgl
+from .transfers.nlp import IPOPT_OPTIONS, _nlpsol, _one_blas_thread, call, lgl, lgl_interpolator
 
 __all__ = ["direct_variable_transfer", "direct_constant_transfer"]
 
@@ -354,7 +354,6 @@ def fly_constant(case, summary: dict, rtol: float = 1e-11):
     """Re-integrate a constant-thrust solution (DOP853), the mass as a state and
     ∫ (F/m)² dt alongside. Returns (r, v, J canonical, t, x) or None."""
     from scipy.integrate import solve_ivp
-    from scipy.interpolate import BarycentricInterpolator
 
     z, layout, pattern = summary["z"], summary["layout"], summary["pattern"]
     a0, c = summary["a0"], summary["c"]
@@ -364,8 +363,7 @@ def fly_constant(case, summary: dict, rtol: float = 1e-11):
         dur = summary["durations"][q]
         if dur <= 0.0:
             continue
-        x, _, _ = lgl(NODES[arc])
-        steer = (BarycentricInterpolator(x, z[layout["u"][q]:layout["u"][q] + 3 * NODES[
+        steer = (lgl_interpolator(NODES[arc], z[layout["u"][q]:layout["u"][q] + 3 * NODES[
             arc]].reshape(NODES[arc], 3)) if arc == "B" else None)
 
         def rhs(t, s, t0=t0, dur=dur, steer=steer):

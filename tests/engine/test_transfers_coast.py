@@ -164,10 +164,10 @@ def _payload(r):
 
 #: Two solves of one case reach the same maximum payload μL (what the NLP optimises) to what
 #: IPOPT's tolerances determine: the constraint tolerance 1e-10, times multipliers of order
-#: one, lets μL move by ~1e-10 (seen: 4e-13 here run to run, 4e-11 once on the CI machine).
-#: μL is stationary there, so J, T_HP and C lie in a valley that μL hardly sees: runs on
-#: different machines (or the same machine, run to run: MUMPS is not bit-reproducible here)
-#: have ended 1e-9 … 2.6e-6 apart in J. So the same optimum is asserted through μL (1e-9),
+#: one, lets μL move by ~1e-10 (seen: 4e-13 here, 4e-11 once on the CI machine). μL is
+#: stationary there, so J, T_HP and C lie in a valley that μL hardly sees: solves from
+#: different starts (another guess, another phase path) have ended 1e-9 … 2.6e-6 apart in J.
+#: (One solve repeated is now bit-identical: see test_the_solve_is_repeatable.) So the same optimum is asserted through μL (1e-9),
 #: and J to 1e-5; a different local optimum (another switching structure or revolution
 #: count) differs by far more in both.
 SAME_OPTIMUM_MU_L = 1e-9
@@ -233,20 +233,39 @@ def test_bad_input_is_one_line_error(kwargs, word):
     assert word in str(e.value) and "\n" not in str(e.value)
 
 
-def test_two_meshes_agree(jupiter, monkeypatch):
-    """Mesh convergence of the exact solve: a coarser LGL mesh gives the same J and T_HP."""
+#: Meshes (LGL nodes per burn and per coast segment) either side of the default (36, 24).
+#: Measured at Earth→Jupiter 600 d: from (32, 24) to (52, 36) J agrees to 1e-9 and C to 1e-8;
+#: (28, 20) is under-resolved (C 2.4e-5 high, T_HP 5e-5 long) and (24, 16) finds another
+#: answer (J 0.2 % higher, C 1.7 % high).
+MESHES = [{"B": 32, "C": 24}, {"B": 44, "C": 30}]
+
+
+@pytest.mark.parametrize("nodes", MESHES, ids=lambda m: f"{m['B']}-{m['C']}")
+def test_the_default_mesh_is_converged(jupiter, monkeypatch, nodes):
+    """Mesh convergence of the exact solve: a coarser and a finer LGL mesh than the default
+    give the same J, T_HP and C."""
     import lowthrust_tui.engine.transfers.constant as tc
 
-    monkeypatch.setattr(tc, "NODES", {"B": 28, "C": 20})
-    coarse = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0)
-    fine = jupiter[600.0]
-    assert coarse.converged
-    assert coarse.J == pytest.approx(fine.J, rel=1e-5)
-    # J is stationary in the switch time, so a J agreed to 1e-9 (IPOPT's tol) fixes T_HP only
-    # to about its square root: the warm start (which solves ran before in this worker) moved
-    # it by 1.1e-5 once under load; 1e-4 is 0.04 d of 374 d
-    assert coarse.T_powered_days == pytest.approx(fine.T_powered_days, rel=1e-4)
-    assert coarse.C_km_s == pytest.approx(fine.C_km_s, rel=1e-5)
+    monkeypatch.setattr(tc, "NODES", nodes)
+    other = constant_thrust_transfer(R_EARTH, R_JUPITER, 600.0)
+    default = jupiter[600.0]
+    assert other.converged
+    assert other.J == pytest.approx(default.J, rel=1e-7)
+    # J and the payload are stationary in the switch time and in C, so they are fixed only
+    # to about the square root of what fixes J
+    assert other.T_powered_days == pytest.approx(default.T_powered_days, rel=1e-5)
+    assert other.C_km_s == pytest.approx(default.C_km_s, rel=1e-6)
+
+
+def test_the_solve_is_repeatable():
+    """The same case twice in one process gives the same numbers to the last bit (scipy's
+    barycentric weights, computed over a random permutation of the nodes, once made the
+    Earth→Mercury 1000 d solve land anywhere between J 3.964 and 4.023 m²/s³)."""
+    first, second = (constant_thrust_transfer(R_EARTH, R_JUPITER, 450.0) for _ in range(2))
+    assert first.converged
+    assert (first.J, first.C_km_s, first.T_powered_days, first.miss_km) == (
+        second.J, second.C_km_s, second.T_powered_days, second.miss_km)
+    assert np.array_equal(first.r_au, second.r_au)
 
 
 @pytest.mark.parametrize("target, kind, T", [

@@ -37,7 +37,16 @@ import numpy as np
 from ..budget import check_budget
 from ..constants import AU_KM, AU_M_S2, JU_M2_S3, SECONDS_PER_DAY, TU_DAYS, VU_M_S
 from .common import DEFAULT_BUDGET_S, TransferResult, failed_result, within_budget
-from .nlp import Layout, call, constant_thrust_nlp, lgl, params, relaxed_nlp, variable_thrust_nlp
+from .nlp import (
+    Layout,
+    call,
+    constant_thrust_nlp,
+    lgl,
+    lgl_interpolator,
+    params,
+    relaxed_nlp,
+    variable_thrust_nlp,
+)
 
 __all__ = ["constant_thrust_transfer", "variable_thrust_estimate", "j_quadrature",
            "MISS_TOL_KM", "MISS_TOL_M_S"]
@@ -340,8 +349,6 @@ def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
     a dynamically consistent first guess).
     """
     from scipy.integrate import solve_ivp
-    from scipy.interpolate import BarycentricInterpolator
-
     a0, c = z[layout.a0], z[layout.c]
     g = case.g
     y = np.concatenate((case.x0, [1.0, 0.0]))  # r, θ, vr, vt, μ, ∫a²
@@ -353,7 +360,7 @@ def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
         tau, _, _ = lgl(layout.n[p])
         kind = layout.kinds[p]
         if kind == "B":
-            interp = BarycentricInterpolator(tau, layout.U(z, p).T)
+            interp = lgl_interpolator(layout.n[p], layout.U(z, p).T)
 
             def f(t, yy, t0=t0, tk=tk, interp=interp):
                 check_budget()

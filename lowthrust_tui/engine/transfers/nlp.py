@@ -56,6 +56,28 @@ def lgl(n: int):
     return x, w, D
 
 
+_BARY_CACHE: dict[int, np.ndarray] = {}
+
+
+def lgl_interpolator(n: int, values):
+    """The polynomial through ``values`` (n × m) at the n LGL nodes on τ ∈ [−1, 1], as
+    scipy's barycentric interpolator with its weights w_j = 1 / Π_{k≠j} (τ_j − τ_k) given.
+
+    Left to itself scipy computes the weights over a random permutation of the nodes: the
+    last bits of the steering then differ from call to call, and IPOPT amplified them (the
+    same Earth→Mercury case gave J 3.964-4.023 m²/s³ and missed by 0.003-50 km).
+    """
+    from scipy.interpolate import BarycentricInterpolator
+
+    x = lgl(n)[0]
+    if n not in _BARY_CACHE:
+        diff = x[:, None] - x[None, :]
+        np.fill_diagonal(diff, 1.0)
+        w = 1.0 / np.prod(diff, axis=1)
+        _BARY_CACHE[n] = w / np.abs(w).max()
+    return BarycentricInterpolator(x, values, wi=_BARY_CACHE[n])
+
+
 class Layout:
     """Index bookkeeping of the multi-phase NLP vector.
 
