@@ -61,6 +61,24 @@ async def test_choice_cells_are_one_widget_each_and_build_no_list_at_start():
 
 
 @pilot_test
+async def test_every_label_of_every_open_list_is_one_line_beside_its_scrollbar():
+    """A label wrapped onto a second line (the list one column short once its scrollbar
+    showed) made the scroll range, and so the thumb, differ from run to run."""
+    app = LowThrustApp(SATURN)
+    async with app.run_test(size=(80, 24)) as pilot:
+        for field in CHOICES:
+            cell = await focused_cell(pilot, field)
+            await pilot.press("enter")
+            await settle(pilot)
+            options = shown_list(cell)
+            assert options.virtual_size.height == options.option_count, field.path
+            assert options.scrollable_content_region.width >= max(
+                len(text) for text in cell.choice_labels), field.path
+            await pilot.press("escape")
+            await settle(pilot)
+
+
+@pilot_test
 async def test_keys_open_move_and_pick_and_escape_closes_without_a_change():
     app = LowThrustApp(SATURN)
     async with app.run_test(size=SIZE) as pilot:
@@ -309,12 +327,5 @@ def test_snapshot_choice_cell(snap_compare, name):
                 await pilot.press(step)
             await settle_still(pilot)  # no cursor blinking
         await pilot.wait_for_scheduled_animations()
-        # the open list's scroll: where the list scrolled on opening (its value at the top)
-        # and where the highlight's move took it arrive in either order on a loaded machine
-        # (the scrollbar's thumb was a row off in fresh-clone CI runs): the picture is taken
-        # with the highlight at the list's top, however the two arrived
-        for options in pilot.app.screen.query(OptionList):
-            options.scroll_to_highlight(top=True)
-        await pilot.pause()
 
     assert snap_compare(LowThrustApp(SATURN), terminal_size=size, run_before=run_before)

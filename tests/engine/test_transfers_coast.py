@@ -167,9 +167,9 @@ def _payload(r):
 #: one, lets μL move by ~1e-10 (seen: 4e-13 here, 4e-11 once on the CI machine). μL is
 #: stationary there, so J, T_HP and C lie in a valley that μL hardly sees: solves from
 #: different starts (another guess, another phase path) have ended 1e-9 … 2.6e-6 apart in J.
-#: (One solve repeated is now bit-identical: see test_the_solve_is_repeatable.) So the same optimum is asserted through μL (1e-9),
-#: and J to 1e-5; a different local optimum (another switching structure or revolution
-#: count) differs by far more in both.
+#: (One solve repeated is bit-identical: see test_the_solve_is_repeatable.) So the same
+#: optimum is asserted through μL (1e-9), and J to 1e-5; a different local optimum (another
+#: switching structure or revolution count) differs by far more in both.
 SAME_OPTIMUM_MU_L = 1e-9
 SAME_OPTIMUM_J = 1e-5
 

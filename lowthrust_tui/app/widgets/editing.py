@@ -127,22 +127,26 @@ class ChoiceList(OptionList, can_focus=False):
     picks it (``OptionSelected`` reaches the cell).
     """
 
-    DEFAULT_CSS = """
-    ChoiceList {
+    #: the width of its scrollbar, as the app's other scrollbars [columns]
+    SCROLLBAR_COLUMNS = 1
+
+    DEFAULT_CSS = f"""
+    ChoiceList {{
         overlay: screen;
         constrain: inside none;
         height: auto;
         border: none;
         padding: 0;
+        scrollbar-size-vertical: {SCROLLBAR_COLUMNS};
         background: $surface;
         color: $foreground;
-        & > .option-list--option { padding: 0; }
-        & > .option-list--option-highlighted {
+        & > .option-list--option {{ padding: 0; }}
+        & > .option-list--option-highlighted {{
             color: $block-cursor-foreground;
             background: $block-cursor-background;
             text-style: $block-cursor-text-style;
-        }
-    }
+        }}
+    }}
     """
 
     def on_click(self, event: events.Click) -> None:
@@ -298,8 +302,13 @@ class OrderedSelect(Widget, can_focus=True):
         styles = self._list.styles
         styles.offset = (0, y)
         styles.max_height = rows
+        # room for the longest label and, when the list scrolls, its scrollbar: a label one
+        # column short wraps onto a second line, and whether the list measured its lines
+        # before or after its scrollbar appeared decided the scroll range (the thumb drawn
+        # an eighth of a row apart from run to run)
+        bar = ChoiceList.SCROLLBAR_COLUMNS if rows < len(self.choice_labels) else 0
         styles.width = max(self.size.width,
-                           max(cell_len(label) for label in self.choice_labels) + 1)
+                           max(cell_len(label) for label in self.choice_labels) + 1 + bar)
 
     def _show_cursor(self) -> None:
         if self._list is not None and self._expanded:
