@@ -132,7 +132,7 @@ def solar_curve(m: dict, T_lo_days: float, T_hi_days: float):
     nodes converge."""
     import numpy as np
 
-    from .computed import NODES_PER_DECADE, ComputedCurve, CurveUnavailable, grid_nodes
+    from .computed import NODES_PER_DECADE, ComputedCurve, CurveUnavailable, FailedNode, grid_nodes
     from .engine.solar_transfers import solar_J_transfer
     from .engine.transfers import heliocentric_table
 
@@ -154,17 +154,18 @@ def solar_curve(m: dict, T_lo_days: float, T_hi_days: float):
         for k, t, base in zip(missing, T, bases, strict=True):
             res = solar_J_transfer(origin, target, float(t), kind=kind, power_system=power,
                                    base=base)
-            nodes[k] = (float(res.J), float(res.v_inf_km_s), bool(res.converged), res.reason)
+            nodes[k] = (float(res.J), float(res.v_inf_km_s), bool(res.converged), res.reason,
+                        res.no_payload)
     good = [k for k in ks if nodes[k][2]]
+    failed = tuple(FailedNode(10 ** (k / NODES_PER_DECADE), nodes[k][3], nodes[k][4])
+                   for k in ks if not nodes[k][2])
     if len(good) < 2:
-        why = next((nodes[k][3] for k in ks if not nodes[k][2]), "no node converged")
-        raise CurveUnavailable(f"the solar-electric J_eff did not converge: {why}")
+        why = failed[0].reason if failed else "no node converged"
+        raise CurveUnavailable(f"the solar-electric J_eff did not converge: {why}", failed)
     T = 10.0 ** (np.asarray(good, dtype=float) / NODES_PER_DECADE)
     return ComputedCurve(T_days=T, J=np.array([nodes[k][0] for k in good]),
                          T_powered_days=T.copy(),
-                         v_inf_km_s=np.array([nodes[k][1] for k in good]),
-                         failed=tuple((10 ** (k / NODES_PER_DECADE), nodes[k][3]) for k in ks
-                                      if not nodes[k][2]))
+                         v_inf_km_s=np.array([nodes[k][1] for k in good]), failed=failed)
 
 
 # --------------------------------------------------------------------------------------

@@ -4,6 +4,7 @@ in the handbook's sizing) and missions flown with real thrusters."""
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 
@@ -231,3 +232,31 @@ def test_the_source_line_names_the_power_model():
     # a nuclear flown mission was described as flown on the GMAT/EMTG array curve
     nuclear = _copy(FLOWN, powerplant__kind="nuclear")
     assert solar_mission.describe_power(nuclear) == "constant (nuclear) power"
+
+
+def test_trip_times_the_solar_solver_cannot_answer_are_named_not_a_traceback(monkeypatch):
+    """The solar J_eff curve gave its failed trip times as bare tuples, and the split's
+    warning about them (``first.T_days``) raised AttributeError: Saturn on an array, whose
+    shortest trip times do not converge, ended in a traceback."""
+    from collections import OrderedDict
+    from dataclasses import replace
+
+    from lowthrust_tui.computed import FailedNode
+    from lowthrust_tui.engine import solar_transfers
+
+    real = solar_transfers.solar_J_transfer
+
+    def short_ones_fail(origin, target, T_days, **kwargs):
+        res = real(origin, target, T_days, **kwargs)
+        return res if T_days > 300.0 else replace(res, converged=False, reason="made to fail")
+
+    monkeypatch.setattr(solar_transfers, "solar_J_transfer", short_ones_fail)
+    monkeypatch.setattr(solar_mission, "_CURVES", OrderedDict())
+    curve = solar_mission.solar_curve(IDEAL, 150.0, 700.0)
+    assert curve.failed and all(isinstance(node, FailedNode) and node.T_days <= 300.0
+                                and node.reason == "made to fail" and not node.no_payload
+                                for node in curve.failed)
+    report = analysis.solve(IDEAL)
+    (warning,) = [w for w in report.warnings if w.startswith("computed transfer: no answer")]
+    first_days = float(re.search(r"\(at (\d+) d: made to fail; used ", warning).group(1))
+    assert first_days <= 300.0
