@@ -1121,6 +1121,45 @@ def _flown_effect(m: dict, path: str) -> str:
     return ""
 
 
+#: the power system's fields that describe a solar array (schema.SOLAR_FIELDS)
+_ARRAY_KEYS = ("power_1au_kw", "bus_kw", "bus_kw_au", "bus_kw_au2", "margin",
+               "decay_per_year", "decay_law", "solar_coefficients")
+_REAL_THRUSTER_KEYS = ("count", "duty_cycle", "mass_per_thruster_kg")
+
+
+def _ideal_effect(m: dict, path: str) -> str:
+    """Why ``path`` cannot change a mission sized with the handbook's ideal thruster
+    (thruster.model = 'ideal'), or "": the fields of real thrusters, of a solar array on
+    nuclear power, of an element target for a planet, and on solar power the array's decay
+    and size (J_eff = ∫a²/s dt weighs by the shape s(r) at launch only) and constant thrust."""
+    if solar_value(m, "thruster.model") != "ideal":
+        return ""
+    section, key = path.split(".", 1)
+    if section == "target_elements" and m["mission"].get("target") != "elements":
+        return "has no effect: " + _NOT_FLOWN[path]
+    if section == "thruster" and key in _REAL_THRUSTER_KEYS + _CUSTOM_FIT_KEYS \
+            + _CUSTOM_TABLE_KEYS:
+        return ("has no effect: thruster.model = 'ideal' (the handbook's thruster, any C at "
+                "η(C)); the field describes real thrusters (a library or custom model)")
+    solar = solar_value(m, "powerplant.kind") == "solar"
+    if section == "powerplant" and key in _ARRAY_KEYS and not solar:
+        return ("has no effect: powerplant.kind = 'nuclear' (the handbook's constant power); "
+                "the field describes a solar array (powerplant.kind = 'solar')")
+    if not solar:
+        return ""
+    if path in ("powerplant.decay_per_year", "powerplant.decay_law"):
+        return ("has no effect: the ideal engine's J_eff = ∫a²/s dt weighs by the array's "
+                "s(r) at launch, not by its decay (real thrusters fly the decay)")
+    bus = any(solar_value(m, f"powerplant.{k}") for k in ("bus_kw", "bus_kw_au", "bus_kw_au2"))
+    if path == "powerplant.power_1au_kw" and not bus:
+        return ("has no effect: without bus power J_eff depends on the shape s(r) of the "
+                "array's power only, and α_w is per kW at 1 AU")
+    if path == "heliocentric.thrust":
+        return ("has no effect: on solar power J_eff is computed for the ideal engine "
+                "(variable thrust)")
+    return ""
+
+
 def field_effect(mission: dict, path: str) -> str:
     """Why the mission-file field ``path`` cannot change any result of ``mission`` (a
     sentence starting "has no effect: ..."), or which variations it cannot change ("has no
@@ -1143,9 +1182,9 @@ def field_effect(mission: dict, path: str) -> str:
     if section in CALCULATOR_SECTIONS.values():
         return ("has no effect on the sizing: an input of the F8 calculator "
                 f"({section.replace('_', ' ')}) only")
-    flown = _flown_effect(m, path)
-    if flown:
-        return flown
+    model = _flown_effect(m, path) or _ideal_effect(m, path)
+    if model:
+        return model
     if section == "thruster" and key == "efficiency_parameter_km_s" and \
             _efficiency_table(m) is not None:
         return "has no effect: d is fitted to the efficiency table (thruster.efficiency_table_*)"

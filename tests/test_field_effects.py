@@ -9,6 +9,8 @@ import pytest
 
 from lowthrust_tui import analysis, missionfile, schema
 
+from .test_solar_mission import IDEAL as SOLAR_IDEAL  # the ideal thruster on a solar array
+
 
 def _preset(name):
     return missionfile.load(missionfile.preset_path(name))
@@ -62,25 +64,71 @@ def _other_value(field, value):
     return min(max(candidate, lo * 1.01 + 1e-9), hi * 0.99)
 
 
+def _mission(name: str) -> dict:
+    return {s: dict(v) for s, v in SOLAR_IDEAL.items()} if name == "solar-ideal" \
+        else _preset(name)
+
+
 @pytest.mark.parametrize("preset", ["saturn-flyby-snap50", "jupiter-flyby-given-net-mass",
-                                    "saturn-rendezvous-high-thrust-escape"])
+                                    "saturn-rendezvous-high-thrust-escape", "solar-ideal"])
 def test_every_field_said_inert_is_inert_by_a_solve(preset):
-    m = _preset(preset)
+    m = _mission(preset)
     base = _numbers(analysis.solve(m))
     inert = analysis.inert_fields(m)
     assert inert, "nothing found"
     for path, why in inert.items():
         field = schema.FIELDS_BY_PATH[path]
-        if field.kind != "float" or path.split(".")[0] in schema.CALCULATOR_SECTIONS.values():
+        if path.split(".")[0] in schema.CALCULATOR_SECTIONS.values():
             continue
         section, key = path.split(".")
         value = m.get(section, {}).get(key, field.default)
         trial = {s: dict(v) for s, v in m.items()}
-        trial.setdefault(section, {})[key] = _other_value(field, value if value else 1.0)
-        if schema.cross_check(trial):
+        trial.setdefault(section, {})[key] = _trial_value(field, value)
+        if trial[section][key] is None or schema.cross_check(trial):
             continue
         assert _numbers(analysis.solve(trial)) == pytest.approx(base, rel=1e-12,
                                                                  nan_ok=True), (path, why)
+
+
+def _results(report) -> dict:
+    """Everything a report answers (its inputs' echo and its no_effect left out)."""
+    return {k: v for k, v in report.to_dict().items() if k not in ("mission", "no_effect")}
+
+
+def _trial_value(field, value):
+    """Another value of a float or choice field, or None."""
+    if field.kind == "float":
+        return _other_value(field, value if value else 1.0)
+    if field.kind == "choice":
+        others = [c for c in field.choices if c != value]
+        return others[-1] if others else None
+    return None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["saturn-flyby-snap50", "solar-ideal"])
+def test_every_field_that_changes_nothing_says_so(name):
+    """The converse of the test above: each float or choice field changed in turn, and a
+    field whose change leaves every answer the same must be said to have no effect (the
+    real thrusters' and the solar array's fields on the ideal thruster, a solar array's decay
+    under the ideal engine's J_eff, an element target's orbit for a planet were not)."""
+    m = _mission(name)
+    base = _results(analysis.solve(m))
+    inert = analysis.inert_fields(m, partial=True)
+    silent = []
+    for field in schema.FILE_FIELDS:
+        section, key = field.path.split(".")
+        if field.path in inert or section in schema.CALCULATOR_SECTIONS.values():
+            continue
+        value = m.get(section, {}).get(key, field.default)
+        new = _trial_value(field, value)
+        trial = {s: dict(v) for s, v in m.items()}
+        trial.setdefault(section, {})[key] = new
+        if new is None or schema.cross_check(trial):
+            continue
+        if _results(analysis.solve(trial)) == base:
+            silent.append(field.path)
+    assert silent == []
 
 
 def test_a_field_that_changes_only_variation_a_says_which_it_cannot_change():
