@@ -358,11 +358,16 @@ def _ordered(section: str, body: dict) -> dict:
 
 def solar_warnings(m: dict) -> list[str]:
     """The warnings of the ideal engine's J_eff on solar power (the circular and the dated
-    splits): constant thrust not used, an orbit inside 0.5 AU."""
+    splits): constant thrust not used, a power decay not modelled, an orbit inside 0.5 AU."""
     out = []
     if m["heliocentric"].get("thrust") == "constant":
         out.append("solar power: J_eff is computed for the ideal engine (variable thrust); "
                    "heliocentric.thrust = 'constant' is not used")
+    decay = float(solar_value(m, "powerplant.decay_per_year") or 0.0)
+    if decay > 0.0:
+        out.append(f"solar power: the ideal engine's J_eff weighs by the array's s(r) at "
+                   f"launch; its decay of {100 * decay:g} %/yr (powerplant.decay_per_year) is "
+                   "not modelled: real thrusters (thruster.model) fly it")
     inner = inner_orbit_warning(m)
     if inner:
         out.append(inner)

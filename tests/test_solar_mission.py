@@ -260,3 +260,15 @@ def test_trip_times_the_solar_solver_cannot_answer_are_named_not_a_traceback(mon
     (warning,) = [w for w in report.warnings if w.startswith("computed transfer: no answer")]
     first_days = float(re.search(r"\(at (\d+) d: made to fail; used ", warning).group(1))
     assert first_days <= 300.0
+
+
+def test_a_decay_the_ideal_engine_does_not_model_is_a_warning_not_silence(ideal):
+    """The ideal engine's J_eff weighs by s(r) at launch: a power decay changes no number,
+    and the report says it is not modelled (and field_effect that it has no effect)."""
+    decaying = analysis.solve(_copy(IDEAL, powerplant__decay_per_year=0.02))
+    assert decaying.trajectory["J_H"] == ideal.trajectory["J_H"]
+    assert decaying.variations["A"]["mu_L"] == ideal.variations["A"]["mu_L"]
+    (warning,) = [w for w in decaying.warnings if "decay" in w]
+    assert "2 %/yr" in warning and "not modelled" in warning
+    assert not any("decay" in w for w in ideal.warnings)
+    assert "powerplant.decay_per_year" in decaying.to_dict()["no_effect"]
