@@ -397,9 +397,20 @@ def inner_orbit_warning(m: dict) -> str:
     inner = [b for b in bodies if _least_radius_au(m, b) < 0.5]
     if not inner or not is_solar(m):
         return ""
-    return (f"{inner[0]} lies inside 0.5 AU, where the array curve (GMAT's and EMTG's) falls "
-            "with decreasing distance (its peak is at 0.48 AU): a real array is off-pointed "
-            "there; check the power model")
+    return (f"{_body_words(m, inner[0])} lies inside 0.5 AU, where the array curve (GMAT's and "
+            "EMTG's) falls with decreasing distance (its peak is at 0.48 AU): a real array is "
+            "off-pointed there; check the power model")
+
+
+def _body_words(m: dict, body) -> str:
+    """A body of the transfer as the warnings name it: a planet or small body by name, an
+    orbit by its radius [AU], an element target by its name and perihelion [AU]."""
+    if body == "elements":
+        name = m.get("target_elements", {}).get("name") or "the target"
+        return f"{name} (perihelion {_least_radius_au(m, body):.3g} AU)"
+    if isinstance(body, int | float):
+        return f"the target orbit at {body:g} AU"
+    return str(body).capitalize()
 
 
 def _profile(m: dict, model, count: int) -> str:

@@ -232,7 +232,12 @@ def test_the_inner_orbit_warning_reads_a_dated_target_without_a_traceback():
     assert solar_mission.inner_orbit_warning(m) == ""  # Vesta: perihelion 2.15 AU
     m = analysis._merged(mission(powerplant__kind="solar", mission__target="elements"))
     m["target_elements"] = {"a_au": 0.4, "e": 0.1}
-    assert solar_mission.inner_orbit_warning(m).startswith("elements lies inside 0.5 AU")
+    assert solar_mission.inner_orbit_warning(m).startswith(
+        "the target (perihelion 0.36 AU) lies inside 0.5 AU")
+    m["target_elements"]["name"] = "Sun-grazer"
+    assert solar_mission.inner_orbit_warning(m).startswith("Sun-grazer (perihelion 0.36 AU)")
+    m = analysis._merged(mission(powerplant__kind="solar", mission__target="mercury"))
+    assert solar_mission.inner_orbit_warning(m).startswith("Mercury lies inside 0.5 AU")
 
 
 def test_a_short_dated_split_is_not_widened_below_the_solvers_trip_times(monkeypatch):
