@@ -240,10 +240,17 @@ def _fit_beside(split, replaced: dict, warnings: list[str], extra: dict) -> None
         fit = float(check(t).J) / check.weight  # in the J the split uses (J/s if solar)
         extra[f"{name}_fit"] = fit
         used = float(getattr(split, name))
-        warnings.append(
-            f"{phase} spiral: Table IV-3's fit is outside its validity at T = {t:.1f} d "
-            f"({check.why_invalid(t) or why}); {name} = {used:.4g} m²/s³ is the integrated "
-            f"spiral's, the fit would give {fit:.4g} (not used)")
+        here = check.why_invalid(t)
+        if here:
+            warnings.append(
+                f"{phase} spiral: Table IV-3's fit is outside its validity at T = {t:.1f} d "
+                f"({here}); {name} = {used:.4g} m²/s³ is the integrated spiral's, the fit "
+                f"would give {fit:.4g} (not used)")
+        else:  # replaced on an earlier pass; the split then moved to where the fit holds
+            warnings.append(
+                f"{phase} spiral: {name} = {used:.4g} m²/s³ is the integrated spiral's, kept "
+                f"from an earlier pass of the split ({why}); at T = {t:.1f} d Table IV-3's "
+                f"fit would give {fit:.4g} (not used)")
 
 
 def _range_warnings(split, checks, warnings: list[str], replaced=()) -> None:

@@ -109,3 +109,22 @@ def test_a_dated_mission_replaces_an_invalid_capture_fit_too(monkeypatch):
         engine.spiral_requirement("jupiter", 26.3, t["T_C_days"]).J, rel=1e-12)
     assert t["launch"] == "2030-01-01"
     assert any("capture spiral" in w and "outside its validity" in w for w in r.warnings)
+
+
+@pytest.mark.slow
+def test_a_spiral_replaced_on_an_earlier_pass_says_so_and_not_that_the_fit_fails_here():
+    """Mercury orbiter captured at 1.5 radii: the first split put T_C = 13.4 d, outside the
+    fit's 15-90 d, so the integrated spiral replaced it; with that curve the split moved to
+    T_C = 22.4 d, where the fit holds. The warning said the fit was "outside its validity
+    at T = 22.4 d (T = 13.4 d outside ...)", contradicting itself."""
+    m = missionfile.load(missionfile.preset_path("mercury-orbiter"))
+    m["arrival"]["parking_radius"] = 1.5
+    r = analysis.solve(m)
+    t = r.trajectory
+    assert t["sources"]["J_C"].startswith("integrated spiral")
+    assert engine.spiral_requirement("mercury", 1.5, t["T_C_days"]).valid  # holds here
+    (warning,) = [w for w in r.warnings if w.startswith("capture spiral")]
+    assert "kept from an earlier pass of the split" in warning
+    assert "outside its validity at" not in warning
+    assert f"at T = {t['T_C_days']:.1f} d Table IV-3's fit would give" in warning
+    assert f"{t['J_C_fit']:.4g} (not used)" in warning
