@@ -889,7 +889,8 @@ def _target_problems(mission) -> list[tuple[str, str]]:
     if helio.get("J_ref") is not None and source in ("table", "computed"):
         problems.append(("heliocentric.source", f"source = {source!r} and own fit constants "
                          "(J_ref ...) are both given: remove one"))
-    elif source == "table":
+    elif source == "table" and (get("thruster", "model") or "ideal") == "ideal":
+        # (real thrusters fly the transfer and do not read the source: no refusal)
         why = _table_refusal(mission)
         if why:
             problems.append(("heliocentric.source", f"{why}: use source = 'computed' or "

@@ -272,3 +272,24 @@ def test_a_decay_the_ideal_engine_does_not_model_is_a_warning_not_silence(ideal)
     assert "2 %/yr" in warning and "not modelled" in warning
     assert not any("decay" in w for w in ideal.warnings)
     assert "powerplant.decay_per_year" in decaying.to_dict()["no_effect"]
+
+
+def test_a_flown_mission_does_not_refuse_a_table_source_it_never_reads(flown):
+    """heliocentric.source = 'table' on a mission flown with real thrusters was refused
+    ("Table IV-1 has no circular-orbit targets", or the ideal engine's J_eff wording) though
+    the flown path never reads it: now it is kept and said to have no effect."""
+    from lowthrust_tui import schema
+
+    for target in ("mars", "orbit"):
+        flown = _copy(FLOWN, heliocentric__source="table", mission__target=target)
+        if target == "orbit":
+            flown["mission"]["target_radius_au"] = 1.3
+            flown["arrival"]["mode"] = "none"
+        assert schema.cross_check(flown) == []
+        assert analysis.field_effect(flown, "heliocentric.source").startswith(
+            "has no effect: the mission is flown with real thrusters")
+    same = analysis.solve(_copy(FLOWN, heliocentric__source="table")).to_dict()
+    for key, value in flown.to_dict().items():
+        assert key in ("mission", "no_effect") or same[key] == value, key
+    ideal = _copy(IDEAL, heliocentric__source="table")
+    assert {path for path, _ in schema.cross_check(ideal)} == {"heliocentric.source"}
