@@ -281,12 +281,12 @@ def test_a_flown_mission_does_not_refuse_a_table_source_it_never_reads(flown):
     from lowthrust_tui import schema
 
     for target in ("mars", "orbit"):
-        flown = _copy(FLOWN, heliocentric__source="table", mission__target=target)
+        tabled = _copy(FLOWN, heliocentric__source="table", mission__target=target)
         if target == "orbit":
-            flown["mission"]["target_radius_au"] = 1.3
-            flown["arrival"]["mode"] = "none"
-        assert schema.cross_check(flown) == []
-        assert analysis.field_effect(flown, "heliocentric.source").startswith(
+            tabled["mission"]["target_radius_au"] = 1.3
+            tabled["arrival"]["mode"] = "none"
+        assert schema.cross_check(tabled) == []
+        assert analysis.field_effect(tabled, "heliocentric.source").startswith(
             "has no effect: the mission is flown with real thrusters")
     same = analysis.solve(_copy(FLOWN, heliocentric__source="table")).to_dict()
     for key, value in flown.to_dict().items():
