@@ -1157,8 +1157,8 @@ def _ideal_effect(m: dict, path: str) -> str:
     if path in ("powerplant.decay_per_year", "powerplant.decay_law"):
         return ("has no effect: the ideal engine's J_eff = ∫a²/s dt weighs by the array's "
                 "s(r) at launch, not by its decay (real thrusters fly the decay)")
-    bus = any(solar_value(m, f"powerplant.{k}") for k in ("bus_kw", "bus_kw_au", "bus_kw_au2"))
-    if path == "powerplant.power_1au_kw" and not bus:
+    # the array's size matters only through the bus power (solar_mission.power_key)
+    if path == "powerplant.power_1au_kw" and not any(solar_mission.power_system(m).bus_kw):
         return ("has no effect: without bus power J_eff depends on the shape s(r) of the "
                 "array's power only, and α_w is per kW at 1 AU")
     if path == "heliocentric.thrust":
