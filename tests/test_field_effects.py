@@ -65,8 +65,7 @@ def _other_value(field, value):
 
 
 def _mission(name: str) -> dict:
-    return {s: dict(v) for s, v in SOLAR_IDEAL.items()} if name == "solar-ideal" \
-        else _preset(name)
+    return _with(SOLAR_IDEAL) if name == "solar-ideal" else _preset(name)
 
 
 @pytest.mark.parametrize("preset", ["saturn-flyby-snap50", "jupiter-flyby-given-net-mass",
@@ -81,10 +80,9 @@ def test_every_field_said_inert_is_inert_by_a_solve(preset):
         if path.split(".")[0] in schema.CALCULATOR_SECTIONS.values():
             continue
         section, key = path.split(".")
-        value = m.get(section, {}).get(key, field.default)
-        trial = {s: dict(v) for s, v in m.items()}
-        trial.setdefault(section, {})[key] = _trial_value(field, value)
-        if trial[section][key] is None or schema.cross_check(trial):
+        new = _trial_value(field, m.get(section, {}).get(key, field.default))
+        trial = _with(m, {section: {key: new}})
+        if new is None or schema.cross_check(trial):
             continue
         assert _numbers(analysis.solve(trial)) == pytest.approx(base, rel=1e-12,
                                                                  nan_ok=True), (path, why)
@@ -120,10 +118,8 @@ def test_every_field_that_changes_nothing_says_so(name):
         section, key = field.path.split(".")
         if field.path in inert or section in schema.CALCULATOR_SECTIONS.values():
             continue
-        value = m.get(section, {}).get(key, field.default)
-        new = _trial_value(field, value)
-        trial = {s: dict(v) for s, v in m.items()}
-        trial.setdefault(section, {})[key] = new
+        new = _trial_value(field, m.get(section, {}).get(key, field.default))
+        trial = _with(m, {section: {key: new}})
         if new is None or schema.cross_check(trial):
             continue
         if _results(analysis.solve(trial)) == base:
