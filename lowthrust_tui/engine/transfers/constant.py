@@ -349,6 +349,7 @@ def _forward(case, layout, z, n_out=40, nodes=False, rtol=1e-12):
     a dynamically consistent first guess).
     """
     from scipy.integrate import solve_ivp
+
     a0, c = z[layout.a0], z[layout.c]
     g = case.g
     y = np.concatenate((case.x0, [1.0, 0.0]))  # r, θ, vr, vt, μ, ∫a²
